@@ -239,10 +239,8 @@ double loop_seam_ratio(const BodyFramePositions& p) {
     for (int j = 0; j < p.joints; ++j) s += (p.at(b, j) - p.at(a, j)).norm();
     return s / p.joints;
   };
-  double mean = 0;
-  for (int f = 1; f < n; ++f) mean += step(f - 1, f);
-  mean /= n - 1;
-  return mean > 0 ? step(n - 1, 0) / mean : 0.0;
+  const double around = 0.5 * (step(n - 2, n - 1) + step(0, 1));
+  return around > 0 ? step(n - 1, 0) / around : 0.0;
 }
 
 double root_speed(const Motion& motion, const BodyRoot& body, int first, int last) {

@@ -65,7 +65,7 @@ double foot_skating_speed(const Motion& motion, int foot_joint, int begin, int e
                           double contact_cm = 2.0);
 
 // Seam of a loop: the joint step (body frame) from the last frame back to the first,
-// divided by the mean step between consecutive frames. ~1 for a seamless loop.
+// divided by the mean of the steps just before and after it. ~1 for a seamless loop.
 double loop_seam_ratio(const BodyFramePositions& p);
 
 // Horizontal speed of the body root from frame `first` to frame `last` (straight-line

@@ -1,0 +1,54 @@
+// The set's body root by majority (core/prep/body_root.h): one odd clip whose translation
+// rides on the static top joint does not move it, and folding that clip keeps its poses.
+#include <doctest/doctest.h>
+
+#include "core/kinematics.h"
+#include "core/prep/body_root.h"
+#include "synthetic_gait.h"
+
+using namespace manimo;
+
+namespace {
+// The same walk with the Hips translation moved onto joint_Root (world poses unchanged).
+Motion odd_clip(const test::GaitParams& p) {
+  Motion m = test::make_gait(p);
+  const int root = m.skeleton.find("joint_Root"), hips = m.skeleton.find("Hips");
+  for (int f = 0; f < m.frame_count; ++f) {
+    Eigen::Vector3d t = m.translation(f, hips) - m.skeleton.joints[hips].offset;
+    t.y() = 0;
+    m.translation(f, root) = m.skeleton.joints[root].offset + t;
+    m.translation(f, hips) -= t;
+  }
+  return m;
+}
+}  // namespace
+
+TEST_CASE("the body root is the joint most clips move, not any clip's topmost") {
+  test::GaitParams p;
+  const Motion a = test::make_gait(p), b = test::make_gait(p), odd = odd_clip(p);
+  const int hips = a.skeleton.find("Hips"), root = a.skeleton.find("joint_Root");
+  const BodyRootVote v = vote_body_root({&a, &odd, &b});
+  CHECK(v.body_root == hips);
+  REQUIRE(v.per_clip.size() == 3);
+  CHECK(v.per_clip[0] == hips);
+  CHECK(v.per_clip[1] == root);
+  CHECK(v.per_clip[2] == hips);
+}
+
+TEST_CASE("folding the top joint's motion into the body root keeps every world pose") {
+  test::GaitParams p;
+  p.frames = 60;
+  const Motion before = odd_clip(p);
+  Motion after = before;
+  const int hips = before.skeleton.find("Hips"), root = before.skeleton.find("joint_Root");
+  CHECK(fold_into_body_root(after, hips));
+  CHECK(vote_body_root({&after}).body_root == hips);
+  for (int f = 0; f < before.frame_count; f += 7) {
+    const WorldPose x = forward_kinematics(before, f), y = forward_kinematics(after, f);
+    for (int j = 0; j < before.joint_count(); ++j)
+      if (j != root) CHECK((x.positions[j] - y.positions[j]).norm() < 1e-9);
+    CHECK(after.translation(f, root) == before.skeleton.joints[root].offset);
+  }
+  Motion plain = test::make_gait(p);
+  CHECK_FALSE(fold_into_body_root(plain, hips));  // joint_Root is already at rest
+}
