@@ -3,6 +3,7 @@
 #include <doctest/doctest.h>
 
 #include "core/kinematics.h"
+#include "core/preprocess.h"
 #include "core/prep/body_root.h"
 #include "synthetic_gait.h"
 
@@ -51,4 +52,28 @@ TEST_CASE("folding the top joint's motion into the body root keeps every world p
   }
   Motion plain = test::make_gait(p);
   CHECK_FALSE(fold_into_body_root(plain, hips));  // joint_Root is already at rest
+}
+
+TEST_CASE("preprocessing keeps the majority's body root and folds the odd clip, with a note") {
+  std::vector<SourceClip> clips;
+  for (int i = 0; i < 4; ++i) {
+    test::GaitParams p;
+    p.swing_rad = 0.4 + 0.03 * i;
+    clips.push_back({"walk_" + std::to_string(i), "", test::make_gait(p)});
+  }
+  test::GaitParams odd_params;
+  odd_params.swing_rad = 0.4 + 0.03 * 3;
+  clips.push_back({"odd", "", odd_clip(odd_params)});
+  auto set = preprocess(clips, {});
+  REQUIRE_MESSAGE(set.ok(), set.error());
+  CHECK(set->skeleton.joints[set->body_root].name == "Hips");
+  bool noted = false;
+  for (const std::string& n : set->notes) noted |= n.rfind("odd:", 0) == 0 && n.find("joint_Root") != std::string::npos;
+  CHECK(noted);
+  // The odd clip prepares like its ordinary twin (walk_3 has the same parameters).
+  CHECK(set->clips[4].warp == set->clips[3].warp);
+  const WorldPose a = forward_kinematics(set->clips[3].motion, 10);
+  const WorldPose b = forward_kinematics(set->clips[4].motion, 10);
+  const int toe = set->skeleton.find("Toes_L");
+  CHECK((a.positions[toe] - b.positions[toe]).norm() < 1e-6);
 }
