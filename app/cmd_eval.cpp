@@ -10,12 +10,12 @@
 #include <vector>
 
 #include "app/commands.h"
-#include "core/atomic_file.h"
-#include "core/clip_inputs.h"
+#include "core/base/atomic_file.h"
+#include "core/bvh/clip_inputs.h"
 #include "core/eval/eval_chart.h"
 #include "core/eval/eval_report.h"
 #include "core/eval/evaluation.h"
-#include "core/space_builder.h"
+#include "core/space/space_builder.h"
 
 namespace manimo::app {
 namespace {

@@ -12,7 +12,7 @@
 #include <cmath>
 #include <cstdio>
 
-#include "core/atomic_file.h"
+#include "core/base/atomic_file.h"
 
 namespace manimo {
 

@@ -4,10 +4,10 @@
 #include <cmath>
 #include <limits>
 
-#include "core/common_frame.h"
-#include "core/space_builder.h"
-#include "core/space_projection.h"
-#include "core/synthesis.h"
+#include "core/prep/common_frame.h"
+#include "core/space/space_builder.h"
+#include "core/space/space_projection.h"
+#include "core/space/synthesis.h"
 
 namespace manimo {
 

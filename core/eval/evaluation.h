@@ -9,9 +9,9 @@
 #include <vector>
 
 #include "core/eval/motion_metrics.h"
-#include "core/preprocess.h"
-#include "core/result.h"
-#include "core/space.h"
+#include "core/prep/preprocess.h"
+#include "core/base/result.h"
+#include "core/space/space.h"
 
 namespace manimo {
 

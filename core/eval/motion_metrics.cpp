@@ -4,8 +4,8 @@
 #include <cmath>
 #include <limits>
 
-#include "core/common_frame.h"
-#include "core/kinematics.h"
+#include "core/motion/body_frame.h"
+#include "core/motion/kinematics.h"
 
 namespace manimo {
 

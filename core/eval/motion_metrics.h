@@ -6,8 +6,8 @@
 #include <Eigen/Core>
 #include <vector>
 
-#include "core/motion.h"
-#include "core/motion_blend.h"
+#include "core/motion/motion.h"
+#include "core/motion/motion_blend.h"
 
 namespace manimo {
 

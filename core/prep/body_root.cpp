@@ -2,7 +2,7 @@
 
 #include <map>
 
-#include "core/common_frame.h"
+#include "core/prep/common_frame.h"
 
 namespace manimo {
 

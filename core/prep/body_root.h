@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "core/motion.h"
+#include "core/motion/motion.h"
 
 namespace manimo {
 

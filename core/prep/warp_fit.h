@@ -21,7 +21,7 @@ namespace manimo {
 struct WarpFitOptions {
   double min_rate = 0.7;   // of the mean step
   double max_rate = 1.4;   // of the mean step
-  double smoothness = 4.0;  // weight of the squared change of rate
+  double smoothness = 16.0;  // weight of the squared change of rate
   bool loop = false;
   int iterations = 400;
 };

@@ -6,7 +6,7 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 
-#include "core/bvh.h"
+#include "core/bvh/bvh.h"
 #include "synthetic_gait.h"
 #include "test_support.h"
 

@@ -4,7 +4,7 @@
 
 #include <filesystem>
 
-#include "core/bvh.h"
+#include "core/bvh/bvh.h"
 #include "core/eval/eval_chart.h"
 #include "core/eval/eval_report.h"
 #include "core/eval/evaluation.h"

@@ -4,7 +4,7 @@
 #include <cmath>
 
 #include "core/eval/motion_metrics.h"
-#include "core/time_warp.h"
+#include "core/prep/time_warp.h"
 #include "synthetic_gait.h"
 
 using namespace manimo;

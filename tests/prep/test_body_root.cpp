@@ -2,8 +2,8 @@
 // rides on the static top joint does not move it, and folding that clip keeps its poses.
 #include <doctest/doctest.h>
 
-#include "core/kinematics.h"
-#include "core/preprocess.h"
+#include "core/motion/kinematics.h"
+#include "core/prep/preprocess.h"
 #include "core/prep/body_root.h"
 #include "synthetic_gait.h"
 
