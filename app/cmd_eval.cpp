@@ -86,8 +86,9 @@ void add_eval_command(CLI::App& cli, Action& action) {
   args->options.parameters.samples = 1000;
   args->options.parameters.time_limit_s = 10.0;
   CLI::App* c = cli.add_subcommand(
-      "eval", "Measure a space on held-out clips: synthesis against the nearest clip, the nearest "
-              "sample and the space without resampling; jitter, warp rate, skating, seams");
+      "eval",
+      "Measure a space on held-out clips: synthesis against the nearest clip, the nearest "
+      "sample and the space without resampling; jitter, warp rate, skating, seams");
   c->add_option("CLIPS", args->inputs, "BVH files or folders the space is built from")->required();
   c->add_option("--holdout", args->holdout, "BVH clips (or folders) to hold out and project");
   c->add_flag("--leave-one-out", args->options.leave_one_out,

@@ -35,8 +35,8 @@ void fill(ChartImage& img, int x0, int y0, int x1, int y1, const Rgb& c) {
 // stb_easy_font gives axis-aligned quads (4 vertices of 16 bytes each).
 void text(ChartImage& img, int x, int y, const std::string& s, const Rgb& c) {
   static char buffer[99999];
-  const int quads = stb_easy_font_print(0, 0, const_cast<char*>(s.c_str()), nullptr, buffer,
-                                        sizeof buffer);
+  const int quads =
+      stb_easy_font_print(0, 0, const_cast<char*>(s.c_str()), nullptr, buffer, sizeof buffer);
   for (int q = 0; q < quads; ++q) {
     const float* v = reinterpret_cast<const float*>(buffer + q * 64);
     fill(img, x + int(v[0]), y + int(v[1]), x + int(v[8]), y + int(v[9]), c);
@@ -54,10 +54,10 @@ ChartImage render_error_chart(const EvalReport& report) {
   const EvalTotals totals = eval_totals(report);
   std::vector<std::array<double, 4>> groups;
   for (const HeldOutResult& r : report.held_out)
-    groups.push_back({r.synthesis_error, r.nearest_clip_error, r.nearest_sample_error,
-                      r.no_resampling_error});
-  groups.push_back({totals.synthesis_error, totals.nearest_clip_error,
-                    totals.nearest_sample_error, totals.no_resampling_error});
+    groups.push_back(
+        {r.synthesis_error, r.nearest_clip_error, r.nearest_sample_error, r.no_resampling_error});
+  groups.push_back({totals.synthesis_error, totals.nearest_clip_error, totals.nearest_sample_error,
+                    totals.no_resampling_error});
   double top = 0;
   for (const auto& g : groups)
     for (double v : g)

@@ -3,8 +3,8 @@
 #pragma once
 #include <string>
 
-#include "core/eval/evaluation.h"
 #include "core/base/result.h"
+#include "core/eval/evaluation.h"
 
 namespace manimo {
 

@@ -100,19 +100,21 @@ std::string eval_summary_text(const EvalReport& r) {
               t.no_resampling_error);
   const double gain =
       t.nearest_clip_error > 0 ? 100.0 * (1.0 - t.synthesis_error / t.nearest_clip_error) : 0.0;
-  s += format("synthesis below the nearest clip by %.1f %%, better on %.0f %% of clips; "
-              "held-out 1-NN style %.0f %%\n",
-              gain, 100.0 * t.synthesis_wins, 100.0 * t.style_1nn);
-  s += format("prepared clips: warp step %.2f-%.2f x mean, %.0f frozen, %.0f skipped; ",
-              t.rate_min, t.rate_max, double(t.frozen), double(t.skipped));
+  s += format(
+      "synthesis below the nearest clip by %.1f %%, better on %.0f %% of clips; "
+      "held-out 1-NN style %.0f %%\n",
+      gain, 100.0 * t.synthesis_wins, 100.0 * t.style_1nn);
+  s += format("prepared clips: warp step %.2f-%.2f x mean, %.0f frozen, %.0f skipped; ", t.rate_min,
+              t.rate_max, double(t.frozen), double(t.skipped));
   s += format("jitter %.2f x raw (world %.2f x)\n", t.prepared_jitter_ratio,
               t.prepared_world_jitter_ratio);
-  s += format("synthesis: jitter %.2f x raw blend (world %.2f x); speed within %.1f %%, "
-              "cadence within %.1f %% of the raw blend\n",
-              t.jitter_ratio, t.world_jitter_ratio, 100.0 * t.speed_ratio_worst,
-              100.0 * t.cadence_ratio_worst);
-  s += format("space of all clips: %.0f samples, nearest clip of the same style %.0f", double(r.sample_count),
-              double(r.style_matches));
+  s += format(
+      "synthesis: jitter %.2f x raw blend (world %.2f x); speed within %.1f %%, "
+      "cadence within %.1f %% of the raw blend\n",
+      t.jitter_ratio, t.world_jitter_ratio, 100.0 * t.speed_ratio_worst,
+      100.0 * t.cadence_ratio_worst);
+  s += format("space of all clips: %.0f samples, nearest clip of the same style %.0f",
+              double(r.sample_count), double(r.style_matches));
   s += format("/%.0f, residual variance %.4f, uncovered %.2f %% of the hull grid\n",
               double(r.labelled_clips), r.residual_variance, 100.0 * r.coverage.fraction());
   return s;

@@ -76,8 +76,8 @@ Result<EvalSpace> make_eval_space(const std::vector<SourceClip>& clips,
   if (!projector) return Error{projector.error()};
   EvalSpace e{std::move(*space), std::move(*projector), {}};
   for (int c = 0; c < e.space.clip_count(); ++c)
-    e.raw.push_back(raw_values(clips[c].motion, e.space.clips[c], e.space.body(), e.space.cyclic,
-                               foot));
+    e.raw.push_back(
+        raw_values(clips[c].motion, e.space.clips[c], e.space.body(), e.space.cyclic, foot));
   return e;
 }
 
@@ -223,7 +223,8 @@ EvalTotals eval_totals(const EvalReport& report) {
     t.speed_ratio_worst = std::max(t.speed_ratio_worst, std::abs(r.speed_ratio - 1));
     t.cadence_ratio_worst = std::max(t.cadence_ratio_worst, std::abs(r.cadence_ratio - 1));
   }
-  if (!h.empty()) t.synthesis_wins = double(wins) / h.size(), t.style_1nn = double(style) / h.size();
+  if (!h.empty())
+    t.synthesis_wins = double(wins) / h.size(), t.style_1nn = double(style) / h.size();
   t.rate_min = std::numeric_limits<double>::infinity();
   t.rate_max = 0;
   for (const PreparedResult& p : report.prepared) {
@@ -274,9 +275,9 @@ Result<EvalReport> evaluate(const std::vector<SourceClip>& clips,
   report.frames = s.frames;
   report.cyclic = s.cyclic;
   report.notes = s.notes;
-  report.residual_variance =
-      s.dims() <= static_cast<int>(s.residual_variance.size()) ? s.residual_variance[s.dims() - 1]
-                                                               : 0.0;
+  report.residual_variance = s.dims() <= static_cast<int>(s.residual_variance.size())
+                                 ? s.residual_variance[s.dims() - 1]
+                                 : 0.0;
   for (int c = 0; c < s.clip_count(); ++c) {
     const SpaceClip& sc = s.clips[c];
     PreparedResult p;
@@ -334,8 +335,8 @@ Result<EvalReport> evaluate(const std::vector<SourceClip>& clips,
       if (!space) return Error{"without " + clips[i].name + ": " + space.error()};
       auto bare = make_eval_space(others, bare_parameters, foot);
       if (!bare) return Error{"without " + clips[i].name + ": " + bare.error()};
-      auto r = evaluate_held_out(*space, *bare, clips[i], clip_labels[i], other_labels, options,
-                                 foot);
+      auto r =
+          evaluate_held_out(*space, *bare, clips[i], clip_labels[i], other_labels, options, foot);
       if (!r) return Error{r.error()};
       report.held_out.push_back(std::move(*r));
       ++done;

@@ -8,15 +8,15 @@
 #include <string>
 #include <vector>
 
+#include "core/base/result.h"
 #include "core/eval/motion_metrics.h"
 #include "core/prep/preprocess.h"
-#include "core/base/result.h"
 #include "core/space/space.h"
 
 namespace manimo {
 
 struct EvalOptions {
-  SpaceParameters parameters;  // of every space built
+  SpaceParameters parameters;   // of every space built
   int synthesis_neighbors = 4;  // k of eq. (4)
   bool leave_one_out = false;   // each clip held out of a space of the others
   int coverage_grid = 200;      // grid x grid points over the clips' bounding box (2-D spaces)
@@ -68,7 +68,7 @@ struct EvalReport {
   bool cyclic = false;
   std::vector<HeldOutResult> held_out;
   std::vector<PreparedResult> prepared;
-  Coverage coverage;  // of the space built from all clips (2-D spaces)
+  Coverage coverage;      // of the space built from all clips (2-D spaces)
   int style_matches = 0;  // clips whose nearest clip in that space has their label
   int labelled_clips = 0;
   double residual_variance = 0;  // of that space at its dims

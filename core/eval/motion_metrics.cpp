@@ -67,7 +67,8 @@ JointErrorMatch match_once(const BodyFramePositions& c, const std::vector<int>& 
   int end = -1;
   for (int j = 0; j < m; ++j)
     for (int held = 0; held < 2; ++held)
-      if (g[idx(n - 1, j, held)] < best) best = g[idx(n - 1, j, held)], end = static_cast<int>(idx(n - 1, j, held));
+      if (g[idx(n - 1, j, held)] < best)
+        best = g[idx(n - 1, j, held)], end = static_cast<int>(idx(n - 1, j, held));
   if (end < 0) {
     r.error = kInf;
     return r;
@@ -133,7 +134,8 @@ JointErrorMatch subsequence_joint_error(const BodyFramePositions& candidate,
   for (int s = 0; s < shifts; s += stride) {
     std::vector<int> order(n);
     for (int i = 0; i < n; ++i) order[i] = (i + s) % n;
-    JointErrorMatch r = fits ? match_once(candidate, order, target) : match_uniform(candidate, order, target);
+    JointErrorMatch r =
+        fits ? match_once(candidate, order, target) : match_uniform(candidate, order, target);
     if (!(r.error < kInf)) r = match_uniform(candidate, order, target);
     r.candidate_shift = s;
     if (r.error < best.error) best = r;
@@ -155,8 +157,8 @@ double mean_joint_acceleration(const BodyFramePositions& p, double frame_time_s,
   return sum / count / (frame_time_s * frame_time_s);
 }
 
-double mean_world_joint_acceleration(const Motion& motion, const BodyRoot& body, int begin,
-                                     int end, bool loop) {
+double mean_world_joint_acceleration(const Motion& motion, const BodyRoot& body, int begin, int end,
+                                     bool loop) {
   const std::vector<int> joints = subtree(motion.skeleton, body.joint);
   BodyFramePositions p;
   p.frames = std::max(0, end - begin);
@@ -170,15 +172,17 @@ double mean_world_joint_acceleration(const Motion& motion, const BodyRoot& body,
   }
   if (loop && p.frames > 1) {
     // A loop travels: continue the last frame by the cycle's displacement, not back to 0.
-    const Eigen::Vector3d shift = p.at(p.frames - 1, 0) - p.at(0, 0) +
-                                  (p.at(p.frames - 1, 0) - p.at(p.frames - 2, 0));
+    const Eigen::Vector3d shift =
+        p.at(p.frames - 1, 0) - p.at(0, 0) + (p.at(p.frames - 1, 0) - p.at(p.frames - 2, 0));
     double sum = 0;
     int count = 0;
     const int n = p.frames;
     for (int f = 0; f < n; ++f) {
       for (int j = 0; j < p.joints; ++j) {
-        const Eigen::Vector3d prev = f == 0 ? Eigen::Vector3d(p.at(n - 1, j) - shift) : p.at(f - 1, j);
-        const Eigen::Vector3d next = f == n - 1 ? Eigen::Vector3d(p.at(0, j) + shift) : p.at(f + 1, j);
+        const Eigen::Vector3d prev =
+            f == 0 ? Eigen::Vector3d(p.at(n - 1, j) - shift) : p.at(f - 1, j);
+        const Eigen::Vector3d next =
+            f == n - 1 ? Eigen::Vector3d(p.at(0, j) + shift) : p.at(f + 1, j);
         sum += (next - 2 * p.at(f, j) + prev).norm();
       }
       count += p.joints;

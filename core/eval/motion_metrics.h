@@ -16,7 +16,7 @@ namespace manimo {
 // Comparing two motions in this frame needs no global alignment: it is "heading aligned".
 struct BodyFramePositions {
   int frames = 0;
-  int joints = 0;  // joints kept (the body root's subtree)
+  int joints = 0;                          // joints kept (the body root's subtree)
   std::vector<Eigen::Vector3d> positions;  // [frame * joints + joint]
   const Eigen::Vector3d& at(int frame, int joint) const {
     return positions[static_cast<size_t>(frame) * joints + joint];
@@ -45,15 +45,15 @@ JointErrorMatch subsequence_joint_error(const BodyFramePositions& candidate,
 // `loop`: frames wrap around (a cycle), so the seam counts as well.
 double mean_joint_acceleration(const BodyFramePositions& p, double frame_time_s, bool loop);
 // The same on world positions of the body root's subtree (no heading or root removed).
-double mean_world_joint_acceleration(const Motion& motion, const BodyRoot& body, int begin,
-                                     int end, bool loop);
+double mean_world_joint_acceleration(const Motion& motion, const BodyRoot& body, int begin, int end,
+                                     bool loop);
 
 // Steps of a warp (output frame -> fractional source frame) against its mean step.
 struct WarpRate {
-  double mean_step = 0;                  // source frames per output frame
-  double min_ratio = 0, max_ratio = 0;   // smallest and largest step / mean_step
-  int frozen = 0;                        // steps below 0.6 x mean_step
-  int skipped = 0;                       // steps above 1.6 x mean_step
+  double mean_step = 0;                 // source frames per output frame
+  double min_ratio = 0, max_ratio = 0;  // smallest and largest step / mean_step
+  int frozen = 0;                       // steps below 0.6 x mean_step
+  int skipped = 0;                      // steps above 1.6 x mean_step
 };
 // `closing`: the source frame the step after the last output frame reaches (a cut cycle's
 // end); < 0 when the warp is not a loop.

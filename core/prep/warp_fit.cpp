@@ -21,8 +21,7 @@ Eigen::VectorXd project_steps(const Eigen::VectorXd& x, double lo, double hi, do
 
 }  // namespace
 
-std::vector<double> fit_smooth_warp(const std::vector<double>& alignment,
-                                    const WarpFitOptions& o) {
+std::vector<double> fit_smooth_warp(const std::vector<double>& alignment, const WarpFitOptions& o) {
   const int n = static_cast<int>(alignment.size());
   if (n < 3) return alignment;
   const double total = alignment.back() - alignment.front();
@@ -42,7 +41,8 @@ std::vector<double> fit_smooth_warp(const std::vector<double>& alignment,
   if (o.loop) d(m - 1, 0) = 1, d(m - 1, m - 1) = -1;
   const Eigen::MatrixXd h = c.transpose() * c + o.smoothness * d.transpose() * d;
   const Eigen::VectorXd g0 = c.transpose() * a;
-  const double lipschitz = Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(h).eigenvalues().maxCoeff();
+  const double lipschitz =
+      Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(h).eigenvalues().maxCoeff();
 
   // FISTA on 1/2 s'Hs - g0's over the constraint set.
   Eigen::VectorXd s = project_steps(Eigen::VectorXd::Constant(m, rate), lo, hi, total);

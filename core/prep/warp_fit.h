@@ -19,8 +19,8 @@
 namespace manimo {
 
 struct WarpFitOptions {
-  double min_rate = 0.7;   // of the mean step
-  double max_rate = 1.4;   // of the mean step
+  double min_rate = 0.7;     // of the mean step
+  double max_rate = 1.4;     // of the mean step
   double smoothness = 16.0;  // weight of the squared change of rate
   bool loop = false;
   int iterations = 400;

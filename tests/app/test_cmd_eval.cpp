@@ -41,8 +41,9 @@ TEST_CASE("manimo eval on synthetic walks writes a report and a chart") {
     clips += " " + f;
   }
   const std::string report = folder + "/r.json", chart = folder + "/c.png";
-  const test::RunResult r = test::run_manimo("eval" + clips + " --leave-one-out --samples 40 --json --report " +
-                                             report + " --chart " + chart);
+  const test::RunResult r =
+      test::run_manimo("eval" + clips + " --leave-one-out --samples 40 --json --report " + report +
+                       " --chart " + chart);
   REQUIRE_MESSAGE(r.exit_code == 0, r.err);
   const nlohmann::json out = nlohmann::json::parse(r.out);
   CHECK(out["held_out"].size() == 5);

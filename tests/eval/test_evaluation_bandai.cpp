@@ -48,7 +48,8 @@ TEST_CASE("held-out Bandai walks: smooth warps, own timing, synthesis against th
   // Each clip keeps its timing: synthesis blends speed and cadence like the sources' raw ones.
   CHECK(t.speed_ratio_worst <= 0.03);
   CHECK(t.cadence_ratio_worst <= 0.03);
-  for (const PreparedResult& p : report->prepared) CHECK(p.cadence_ratio == doctest::Approx(1).epsilon(0.01));
+  for (const PreparedResult& p : report->prepared)
+    CHECK(p.cadence_ratio == doctest::Approx(1).epsilon(0.01));
   // Style structure and held-out style.
   CHECK(report->style_matches == report->labelled_clips);
   CHECK(t.style_1nn == doctest::Approx(1.0));

@@ -12,7 +12,8 @@ using namespace manimo;
 namespace {
 BodyRoot gait_body(const Motion& m) {
   // Heading = yaw of the Hips orientation times its local forward axis (body +Z).
-  return BodyRoot(m.skeleton.find("Hips"), test::hips_base().conjugate() * Eigen::Vector3d::UnitZ());
+  return BodyRoot(m.skeleton.find("Hips"),
+                  test::hips_base().conjugate() * Eigen::Vector3d::UnitZ());
 }
 test::GaitParams steady() {
   test::GaitParams p;
@@ -47,7 +48,8 @@ TEST_CASE("a different style has a larger error than the same style") {
   std::vector<double> frames;
   for (int k = 0; k < 33; ++k) frames.push_back(20 + k);
   const BodyRoot body = gait_body(ma);
-  const BodyFramePositions cycle = body_frame_positions(resample_motion(ma, frames, ma.frame_time_s), body);
+  const BodyFramePositions cycle =
+      body_frame_positions(resample_motion(ma, frames, ma.frame_time_s), body);
   const double same = subsequence_joint_error(cycle, body_frame_positions(ma, body), true).error;
   const double other = subsequence_joint_error(cycle, body_frame_positions(mb, body), true).error;
   CHECK(same < 1e-6);
@@ -80,8 +82,8 @@ TEST_CASE("acceleration, speed, seam and skating of a steady analytic walk") {
   for (int k = 0; k < 66; ++k) held.push_back(33 + (k / 2) * 1.0);
   const Motion frozen = resample_motion(m, held, m.frame_time_s);
   const double smooth_acc = mean_joint_acceleration(cycle, m.frame_time_s, true);
-  const double held_acc = mean_joint_acceleration(body_frame_positions(frozen, body),
-                                                  m.frame_time_s, false);
+  const double held_acc =
+      mean_joint_acceleration(body_frame_positions(frozen, body), m.frame_time_s, false);
   CHECK(smooth_acc > 0);
   CHECK(held_acc > 1.5 * smooth_acc);
   CHECK(mean_world_joint_acceleration(m, body, 33, 66, true) > 0);

@@ -3,8 +3,8 @@
 #include <doctest/doctest.h>
 
 #include "core/motion/kinematics.h"
-#include "core/prep/preprocess.h"
 #include "core/prep/body_root.h"
+#include "core/prep/preprocess.h"
 #include "synthetic_gait.h"
 
 using namespace manimo;
@@ -68,7 +68,8 @@ TEST_CASE("preprocessing keeps the majority's body root and folds the odd clip, 
   REQUIRE_MESSAGE(set.ok(), set.error());
   CHECK(set->skeleton.joints[set->body_root].name == "Hips");
   bool noted = false;
-  for (const std::string& n : set->notes) noted |= n.rfind("odd:", 0) == 0 && n.find("joint_Root") != std::string::npos;
+  for (const std::string& n : set->notes)
+    noted |= n.rfind("odd:", 0) == 0 && n.find("joint_Root") != std::string::npos;
   CHECK(noted);
   // The odd clip prepares like its ordinary twin (walk_3 has the same parameters).
   CHECK(set->clips[4].warp == set->clips[3].warp);
