@@ -12,6 +12,7 @@
 #include "core/eval/motion_metrics.h"
 #include "core/prep/preprocess.h"
 #include "core/space/space.h"
+#include "core/space/space_coverage.h"
 
 namespace manimo {
 
@@ -54,13 +55,6 @@ struct PreparedResult {
   double seam_ratio = 0, raw_seam_ratio = 0;
 };
 
-struct Coverage {
-  int grid_points = 0;  // grid points inside the clips' convex hull
-  int uncovered = 0;    // of those, farther than the `outside` threshold from every sample
-  double threshold = 0;
-  double fraction() const { return grid_points ? double(uncovered) / grid_points : 0.0; }
-};
-
 struct EvalReport {
   int clip_count = 0;
   int sample_count = 0;  // of the space built from all clips
@@ -90,10 +84,6 @@ EvalTotals eval_totals(const EvalReport& report);
 
 // The clip weights of sample `index` of `space` (its recipe expanded down to the clips).
 std::vector<double> clip_weights_of_sample(const Space& space, int index);
-
-// Coverage of a 2-D space: grid x grid points over the clips' bounding box, those inside
-// the clips' convex hull, checked against `threshold` (space.max_spacing).
-Coverage space_coverage(const Space& space, int grid);
 
 // Builds the space of `clips` (and, for leave-one-out, one per held-out clip) and measures.
 // `holdout`: clips that are never in a space. Errors: whatever building, projecting or
