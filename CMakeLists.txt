@@ -40,27 +40,62 @@ add_library(glad STATIC ${GLAD_DIR}/src/gl.c)
 target_include_directories(glad SYSTEM PUBLIC ${GLAD_DIR}/include)
 target_compile_options(glad PRIVATE -w)
 
-# --- core: the motion library. No GL, GLFW or ImGui here.
-file(GLOB CORE_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/core/*.cpp)
-add_library(core STATIC ${CORE_SOURCES})
-target_include_directories(core PUBLIC ${CMAKE_SOURCE_DIR})
-target_link_libraries(core PUBLIC Eigen3::Eigen Spectra::Spectra nanoflann::nanoflann
-                                  nlohmann_json::nlohmann_json Threads::Threads)
+# --- Libraries: one folder, one target. Each target sees only its own folder and the folders
+# of the targets it links: its include root (build/include/<target>/) holds a link to its folder
+# alone, so including a header of a library that is not linked is a compile error. The layers,
+# lowest first (docs/architecture.md): base <- motion <- bvh, prep <- embed <- space <- demo;
+# scene <- render; ui_model <- ui_engine <- ui_actions <- ui_panels; platform; app.
+function(manimo_library name dir)
+  cmake_parse_arguments(ARG "" "" "DEPS" ${ARGN})
+  set(root ${CMAKE_BINARY_DIR}/include/${name})
+  get_filename_component(parent ${root}/${dir} DIRECTORY)
+  file(MAKE_DIRECTORY ${parent})
+  file(CREATE_LINK ${CMAKE_SOURCE_DIR}/${dir} ${root}/${dir} SYMBOLIC)
+  file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/${dir}/*.cpp)
+  if(sources)
+    add_library(${name} STATIC ${sources})
+    target_include_directories(${name} PUBLIC ${root})
+    target_link_libraries(${name} PUBLIC ${ARG_DEPS})
+  else()
+    add_library(${name} INTERFACE)
+    target_include_directories(${name} INTERFACE ${root})
+    target_link_libraries(${name} INTERFACE ${ARG_DEPS})
+  endif()
+endfunction()
 
-# --- render: OpenGL 3.3 drawing. No ImGui here.
-file(GLOB RENDER_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/render/*.cpp)
-add_library(render STATIC ${RENDER_SOURCES})
-target_link_libraries(render PUBLIC core glad glm::glm)
+# core/: the motion library. No GL, GLFW or ImGui here.
+manimo_library(manimo_base core/base DEPS Threads::Threads)
+manimo_library(manimo_motion core/motion DEPS manimo_base Eigen3::Eigen)
+manimo_library(manimo_bvh core/bvh DEPS manimo_motion)
+manimo_library(manimo_prep core/prep DEPS manimo_motion)
+manimo_library(manimo_embed core/embed DEPS manimo_prep Spectra::Spectra nanoflann::nanoflann)
+manimo_library(manimo_space core/space DEPS manimo_embed manimo_bvh)
+manimo_library(manimo_demo core/demo DEPS manimo_space nlohmann_json::nlohmann_json)
+add_library(manimo_core INTERFACE)  # all of core/, for the command line, tests and benchmarks
+target_link_libraries(manimo_core INTERFACE manimo_demo)
 
-# --- ui: ImGui panels and plain-struct UI state. No raw GL here.
-file(GLOB UI_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/ui/*.cpp)
-add_library(ui STATIC ${UI_SOURCES})
-target_link_libraries(ui PUBLIC core PkgConfig::IMGUI)
+# render/: OpenGL 3.3 drawing of the scene contract (render/scene/, header-only). No ImGui.
+manimo_library(manimo_scene render/scene DEPS manimo_motion)
+manimo_library(manimo_render render DEPS manimo_scene glad glm::glm)
 
-# --- app: the manimo executable (editor and command-line subcommands).
+# ui/: plain UI state (model), the engine seam's adapter and jobs (engine), the actions on the
+# editor state (actions), and the ImGui panels (panels). No raw GL.
+manimo_library(manimo_ui_model ui/model DEPS manimo_motion nlohmann_json::nlohmann_json)
+manimo_library(manimo_ui_engine ui/engine DEPS manimo_ui_model manimo_space)
+manimo_library(manimo_ui_actions ui/actions DEPS manimo_ui_engine manimo_scene manimo_demo)
+manimo_library(manimo_ui_panels ui/panels DEPS manimo_ui_actions PkgConfig::IMGUI)
+
+# app/platform/: the GLFW window, the ImGui backends and compositor, screenshots.
+manimo_library(manimo_platform app/platform DEPS manimo_render PkgConfig::IMGUI glfw ${CMAKE_DL_LIBS})
+
+# app/: the manimo executable (editor and command-line subcommands).
 file(GLOB APP_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/app/*.cpp)
 add_executable(manimo ${APP_SOURCES})
-target_link_libraries(manimo PRIVATE core render ui glfw CLI11::CLI11 ${CMAKE_DL_LIBS})
+set(root ${CMAKE_BINARY_DIR}/include/manimo)
+file(MAKE_DIRECTORY ${root})
+file(CREATE_LINK ${CMAKE_SOURCE_DIR}/app ${root}/app SYMBOLIC)
+target_include_directories(manimo PRIVATE ${root})
+target_link_libraries(manimo PRIVATE manimo_core manimo_ui_panels manimo_platform CLI11::CLI11)
 target_compile_definitions(manimo PRIVATE MANIMO_ASSETS_DIR="${CMAKE_SOURCE_DIR}/assets")
 
 enable_testing()

@@ -2,9 +2,9 @@
 
 #include <cmath>
 
-#include "core/bvh.h"
-#include "core/kinematics.h"
-#include "core/root_motion.h"
+#include "core/bvh/bvh.h"
+#include "core/motion/kinematics.h"
+#include "core/motion/root_motion.h"
 
 namespace manimo::app {
 

@@ -6,9 +6,9 @@
 #include <string>
 #include <vector>
 
-#include "core/motion.h"
-#include "core/result.h"
-#include "render/scene.h"
+#include "core/base/result.h"
+#include "core/motion/motion.h"
+#include "render/scene/scene.h"
 
 namespace manimo::app {
 

@@ -1,5 +1,5 @@
-// The manimo command line: one registration function per group of subcommands, each in
-// its own file. main.cpp dispatches to the editor when no subcommand is named.
+// The manimo command line: one registration function per subcommand, each in its own file
+// (app/cmd_NAME.cpp). main.cpp dispatches to the editor when no subcommand is named.
 #pragma once
 #include <CLI/CLI.hpp>
 #include <functional>
@@ -10,15 +10,14 @@ namespace manimo::app {
 // A subcommand's action returns the process exit code.
 using Action = std::function<int()>;
 
-// Each adds its subcommands to `cli` and sets `action` when one of them is parsed.
-void add_bvh_commands(CLI::App& cli, Action& action);    // info (BVH and space files), convert
-void add_demo_commands(CLI::App& cli, Action& action);   // generate-demo
-void add_space_commands(CLI::App& cli, Action& action);  // build, embed, synth, project
-void add_embed_command(CLI::App& cli, Action& action);   // embed (app/cli_embed.cpp)
-
-// `manimo info` on a file that is not a .bvh: prints the space file's JSON summary and
-// returns the exit code (implemented with the space commands).
-int print_space_info(const std::string& path);
+// Each adds its subcommand to `cli` and sets `action` when it is parsed (app/cmd_NAME.cpp).
+void add_info_command(CLI::App& cli, Action& action);           // info (BVH and space files)
+void add_convert_command(CLI::App& cli, Action& action);        // convert
+void add_generate_demo_command(CLI::App& cli, Action& action);  // generate-demo
+void add_build_command(CLI::App& cli, Action& action);          // build
+void add_embed_command(CLI::App& cli, Action& action);          // embed
+void add_synth_command(CLI::App& cli, Action& action);          // synth
+void add_project_command(CLI::App& cli, Action& action);        // project
 
 // The editor (`manimo`, `manimo SPACE`, `manimo FILES/FOLDERS...`); returns the exit code.
 int run_editor(int argc, char** argv);

@@ -6,8 +6,8 @@
 #include "app/commands.h"
 
 namespace {
-const char* const kSubcommands[] = {"info", "convert", "generate-demo", "build",
-                                    "embed", "synth", "project"};
+const char* const kSubcommands[] = {"info",  "convert", "generate-demo", "build",
+                                    "embed", "synth",   "project"};
 
 bool names_subcommand(int argc, char** argv) {
   if (argc < 2) return false;
@@ -21,15 +21,19 @@ bool names_subcommand(int argc, char** argv) {
 int main(int argc, char** argv) {
   if (!names_subcommand(argc, argv)) return manimo::app::run_editor(argc, argv);
 
-  CLI::App cli{"Manimo: motion synthesis on a learned semantic space.\n"
-               "Run without a subcommand to open the editor."};
+  CLI::App cli{
+      "Manimo: motion synthesis on a learned semantic space.\n"
+      "Run without a subcommand to open the editor."};
   cli.set_version_flag("--version", "manimo 0.1.0");
   cli.require_subcommand(1);
   manimo::app::Action action;
-  manimo::app::add_bvh_commands(cli, action);
-  manimo::app::add_demo_commands(cli, action);
-  manimo::app::add_space_commands(cli, action);
+  manimo::app::add_info_command(cli, action);
+  manimo::app::add_convert_command(cli, action);
+  manimo::app::add_generate_demo_command(cli, action);
+  manimo::app::add_build_command(cli, action);
   manimo::app::add_embed_command(cli, action);
+  manimo::app::add_synth_command(cli, action);
+  manimo::app::add_project_command(cli, action);
   try {
     cli.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

@@ -9,7 +9,7 @@ endif()
 
 file(GLOB BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_executable(manimo_bench EXCLUDE_FROM_ALL ${BENCH_SOURCES})
-target_link_libraries(manimo_bench PRIVATE core benchmark::benchmark benchmark::benchmark_main)
+target_link_libraries(manimo_bench PRIVATE manimo_core benchmark::benchmark benchmark::benchmark_main)
 target_compile_definitions(manimo_bench PRIVATE
   MANIMO_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
   MANIMO_BANDAI_DIR="${CMAKE_SOURCE_DIR}/../shared/data/bandai")

@@ -10,9 +10,9 @@
 #include <filesystem>
 
 #include "bench/bench_support.h"
-#include "core/bvh.h"
-#include "core/space_builder.h"
-#include "core/space_file.h"
+#include "core/bvh/bvh.h"
+#include "core/space/space_builder.h"
+#include "core/space/space_file.h"
 
 namespace manimo::bench {
 namespace {

@@ -1,4 +1,4 @@
-// BVH parse of all 92 Bandai clips (in memory, so disk speed does not count): core/bvh.h's
+// BVH parse of all 92 Bandai clips (in memory, so disk speed does not count): core/bvh/bvh.h's
 // parse_bvh against the naive iostream reference (naive_bvh_parser.h), and read_bvh from
 // disk (page cache) for the whole path a user waits on.
 #include <benchmark/benchmark.h>
@@ -7,7 +7,7 @@
 
 #include "bench/bench_support.h"
 #include "bench/naive_bvh_parser.h"
-#include "core/bvh.h"
+#include "core/bvh/bvh.h"
 
 namespace manimo::bench {
 namespace {

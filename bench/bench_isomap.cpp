@@ -9,11 +9,11 @@
 #include <nlohmann/json.hpp>
 
 #include "bench/bench_support.h"
-#include "core/atomic_file.h"
-#include "core/bvh.h"
-#include "core/features.h"
-#include "core/isomap.h"
-#include "core/space_builder.h"
+#include "core/base/atomic_file.h"
+#include "core/bvh/bvh.h"
+#include "core/embed/features.h"
+#include "core/embed/isomap.h"
+#include "core/space/space_builder.h"
 
 namespace manimo::bench {
 namespace {

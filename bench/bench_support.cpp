@@ -1,6 +1,5 @@
 #include "bench/bench_support.h"
 
-
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
@@ -9,9 +8,9 @@
 #include <mutex>
 #include <numeric>
 
-#include "core/atomic_file.h"
-#include "core/demo_spaces.h"
-#include "core/bvh.h"
+#include "core/base/atomic_file.h"
+#include "core/bvh/bvh.h"
+#include "core/demo/demo_spaces.h"
 
 namespace manimo::bench {
 
@@ -102,7 +101,7 @@ const Space* bandai_walk_space(std::string& why) {
 }
 
 const Space* demo_space(const std::string& group, std::string& why) {
-  // ui/demo_library.cpp demo_build_params: 600 samples, 1 s limit, cycles cut for walks.
+  // ui/actions/demo_library.cpp demo_build_params: 600 samples, 1 s limit, cycles cut for walks.
   SpaceParameters p;
   p.samples = 600;
   p.time_limit_s = 1.0;

@@ -5,8 +5,8 @@
 #include <string>
 #include <vector>
 
-#include "core/space.h"
-#include "core/space_builder.h"
+#include "core/space/space.h"
+#include "core/space/space_builder.h"
 
 namespace manimo::bench {
 
@@ -20,7 +20,7 @@ extern const char* const kNoBandai;
 std::string read_whole_file(const std::string& path);
 
 // The editor's demo build parameters for a group ("grab", "walk", "step_over"), as
-// ui/demo_library.cpp demo_build_params: 600 samples, 1 s limit, cycles cut for walks.
+// ui/actions/demo_library.cpp demo_build_params: 600 samples, 1 s limit, cycles cut for walks.
 SpaceParameters demo_parameters(const std::string& group);
 std::string demo_dir(const std::string& group);  // assets/demo/GROUP
 // Reads the files (file stems as names) and builds a space.

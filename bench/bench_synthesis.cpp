@@ -10,7 +10,7 @@
 #include <random>
 
 #include "bench/bench_support.h"
-#include "core/synthesis.h"
+#include "core/space/synthesis.h"
 
 namespace manimo::bench {
 namespace {

@@ -3,7 +3,7 @@
 #include <array>
 #include <sstream>
 
-#include "core/rotation.h"
+#include "core/motion/rotation.h"
 
 namespace manimo::bench {
 namespace {

@@ -4,7 +4,7 @@
 #pragma once
 #include <glm/glm.hpp>
 
-#include "render/scene.h"
+#include "render/scene/scene.h"
 
 namespace manimo::render {
 

@@ -1,6 +1,6 @@
 // Rectangle maths for redrawing only part of a window: union, intersection, merging a
 // frame's damage into a few disjoint rectangles, snapping to whole pixels and GL scissor
-// boxes. Plain data, no GL: the UI compositor (app/ui_compositor.h) draws with these.
+// boxes. Plain data, no GL: the UI compositor (app/platform/ui_compositor.h) draws with these.
 #pragma once
 #include <vector>
 

@@ -1,5 +1,5 @@
 // Frame-to-frame damage of an ImGui frame, decided from plain summaries of its draw lists
-// (app/ui_compositor.cpp makes them from ImDrawData): a list that changed, or that shows a
+// (app/platform/ui_compositor.cpp makes them from ImDrawData): a list that changed, or that shows a
 // live texture, dirties where it is now and where it was; a reordering, a resize or the
 // first frame redraw everything. No GL and no ImGui, so every case is unit-tested.
 #pragma once

@@ -29,7 +29,8 @@ Result<GLuint> compile(const char* name, GLenum type, const char* src) {
 }
 }  // namespace
 
-Result<GLuint> gl_program_build(const char* name, const char* vertex_src, const char* fragment_src) {
+Result<GLuint> gl_program_build(const char* name, const char* vertex_src,
+                                const char* fragment_src) {
   Result<GLuint> vs = compile(name, GL_VERTEX_SHADER, vertex_src);
   if (!vs) return Error{vs.error()};
   Result<GLuint> fs = compile(name, GL_FRAGMENT_SHADER, fragment_src);

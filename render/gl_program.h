@@ -3,7 +3,7 @@
 #pragma once
 #include <glad/gl.h>
 
-#include "core/result.h"
+#include "core/base/result.h"
 
 namespace manimo::render {
 

@@ -97,7 +97,8 @@ float grid_cell_for_scale(float scale) {
   const float power = std::pow(10.0f, std::floor(std::log10(target)));
   float best = power;
   for (float m : {1.0f, 2.0f, 5.0f, 10.0f})
-    if (std::abs(std::log(m * power / target)) < std::abs(std::log(best / target))) best = m * power;
+    if (std::abs(std::log(m * power / target)) < std::abs(std::log(best / target)))
+      best = m * power;
   return best;
 }
 
@@ -139,7 +140,8 @@ Status ground_renderer_create(GroundRenderer& g) {
   glGenVertexArrays(1, &g.blob_vao);
   glBindVertexArray(g.blob_vao);
   glEnableVertexAttribArray(0);
-  glVertexAttribPointer(0, 2, GL_FLOAT, GL_FALSE, 2 * sizeof(float), nullptr);  // quad_vbo still bound
+  glVertexAttribPointer(0, 2, GL_FLOAT, GL_FALSE, 2 * sizeof(float),
+                        nullptr);  // quad_vbo still bound
   glBindBuffer(GL_ARRAY_BUFFER, g.blob_vbo);
   glEnableVertexAttribArray(1);
   glVertexAttribPointer(1, 4, GL_FLOAT, GL_FALSE, sizeof(BlobInstance), nullptr);
@@ -159,8 +161,8 @@ void ground_renderer_destroy(GroundRenderer& g) {
   g = GroundRenderer{};
 }
 
-void ground_draw_grid(GroundRenderer& g, const glm::mat4& view_proj, glm::vec2 center, float extent, float ground_y,
-                      float cell, const GroundStyle& style) {
+void ground_draw_grid(GroundRenderer& g, const glm::mat4& view_proj, glm::vec2 center, float extent,
+                      float ground_y, float cell, const GroundStyle& style) {
   glUseProgram(g.grid_program);
   glUniformMatrix4fv(g.grid_view_proj, 1, GL_FALSE, glm::value_ptr(view_proj));
   glUniform2f(g.grid_center, center.x, center.y);
@@ -199,7 +201,8 @@ void ground_draw_shadows(GroundRenderer& g, const glm::mat4& view_proj, float gr
     glDrawArrays(GL_TRIANGLES, 0, 6);
 
     glBindBuffer(GL_ARRAY_BUFFER, g.blob_vbo);
-    glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(blobs.size() * sizeof(BlobInstance)), blobs.data(), GL_STREAM_DRAW);
+    glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(blobs.size() * sizeof(BlobInstance)), blobs.data(),
+                 GL_STREAM_DRAW);
     glUseProgram(g.blob_program);
     glUniformMatrix4fv(g.blob_view_proj, 1, GL_FALSE, glm::value_ptr(view_proj));
     glUniform1f(g.blob_y, ground_y);

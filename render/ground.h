@@ -1,14 +1,14 @@
 // The ground: an anti-aliased grid that fades into the background, and soft shadows.
 // Shadows are blobs accumulated with MAX into the framebuffer's alpha channel (zeroed under
-// them first), then one pass over their bounding rectangle darkens the colour by it, so overlapping blobs never get darker than the
-// darkest one (no blotches where many joints overlap).
+// them first), then one pass over their bounding rectangle darkens the colour by it, so overlapping
+// blobs never get darker than the darkest one (no blotches where many joints overlap).
 #pragma once
 #include <glad/gl.h>
 
 #include <glm/glm.hpp>
 #include <vector>
 
-#include "core/result.h"
+#include "core/base/result.h"
 #include "render/instances.h"
 
 namespace manimo::render {
@@ -37,8 +37,8 @@ void ground_renderer_destroy(GroundRenderer& g);
 
 // Draws the grid plane y = ground_y around `center` (xz) out to `extent` (opaque, no
 // depth writes: the skeletons are above it).
-void ground_draw_grid(GroundRenderer& g, const glm::mat4& view_proj, glm::vec2 center, float extent, float ground_y,
-                      float cell, const GroundStyle& style);
+void ground_draw_grid(GroundRenderer& g, const glm::mat4& view_proj, glm::vec2 center, float extent,
+                      float ground_y, float cell, const GroundStyle& style);
 // Zeroes alpha under the blobs' rectangle, accumulates the blobs into it, then darkens the
 // colour by it and restores alpha to 1, so the view stays opaque for the ui's image.
 void ground_draw_shadows(GroundRenderer& g, const glm::mat4& view_proj, float ground_y,

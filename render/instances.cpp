@@ -52,7 +52,8 @@ float character_scale(const SkeletonPose& pose) {
   return std::max(1.0f, static_cast<float>(total / 2.3));
 }
 
-void append_skeleton_instances(const SkeletonPose& pose, float scale, std::vector<MeshInstance>& bones,
+void append_skeleton_instances(const SkeletonPose& pose, float scale,
+                               std::vector<MeshInstance>& bones,
                                std::vector<MeshInstance>& joints) {
   const size_t n = pose.joint_positions.size();
   // Each joint's sphere must cover the widest bone end meeting it; 0 means no bone.
@@ -85,14 +86,16 @@ void append_skeleton_instances(const SkeletonPose& pose, float scale, std::vecto
   }
 }
 
-void append_shadow_blobs(const SkeletonPose& pose, float scale, float ground_y, std::vector<BlobInstance>& blobs) {
+void append_shadow_blobs(const SkeletonPose& pose, float scale, float ground_y,
+                         std::vector<BlobInstance>& blobs) {
   // One blob per bone end and one mid-bone for long bones: few enough that a software
   // rasteriser does not pay for heavy overdraw, dense enough to read as one soft shadow.
   auto add = [&](const Eigen::Vector3d& p) {
     const float h = std::max(0.0f, static_cast<float>(p.y()) - ground_y);
     const float strength = 0.65f * std::exp(-h / (0.35f * scale));
     if (strength < 0.05f) return;
-    blobs.push_back({static_cast<float>(p.x()), static_cast<float>(p.z()), 0.05f * scale + 0.15f * h, strength});
+    blobs.push_back({static_cast<float>(p.x()), static_cast<float>(p.z()),
+                     0.05f * scale + 0.15f * h, strength});
   };
   for_each_bone(pose, [&](const Bone& b) {
     add(b.to);

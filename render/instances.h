@@ -3,7 +3,7 @@
 #pragma once
 #include <vector>
 
-#include "render/scene.h"
+#include "render/scene/scene.h"
 
 namespace manimo::render {
 
@@ -26,11 +26,12 @@ struct BlobInstance {
 float character_scale(const SkeletonPose& pose);
 
 // Appends one tapered cylinder per bone and one sphere per joint a bone meets.
-void append_skeleton_instances(const SkeletonPose& pose, float scale, std::vector<MeshInstance>& bones,
-                               std::vector<MeshInstance>& joints);
+void append_skeleton_instances(const SkeletonPose& pose, float scale,
+                               std::vector<MeshInstance>& bones, std::vector<MeshInstance>& joints);
 
 // Appends shadow blobs under the joints and along the bones: darker and tighter near the
 // ground (contact marks), wider and fainter higher up.
-void append_shadow_blobs(const SkeletonPose& pose, float scale, float ground_y, std::vector<BlobInstance>& blobs);
+void append_shadow_blobs(const SkeletonPose& pose, float scale, float ground_y,
+                         std::vector<BlobInstance>& blobs);
 
 }  // namespace manimo::render

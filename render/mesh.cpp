@@ -14,8 +14,8 @@ UnitMesh make_unit_sphere(int slices, int stacks) {
     const float polar = kPi * float(i) / float(stacks);  // 0 at +Y
     for (int j = 0; j <= slices; ++j) {
       const float az = 2 * kPi * float(j) / float(slices);
-      m.positions.insert(m.positions.end(),
-                         {std::sin(polar) * std::sin(az), std::cos(polar), std::sin(polar) * std::cos(az)});
+      m.positions.insert(m.positions.end(), {std::sin(polar) * std::sin(az), std::cos(polar),
+                                             std::sin(polar) * std::cos(az)});
     }
   }
   const int row = slices + 1;
@@ -37,7 +37,8 @@ UnitMesh make_unit_cylinder(int slices) {
     m.positions.insert(m.positions.end(), {x, 0.0f, z, x, 1.0f, z});
   }
   for (int j = 0; j < slices; ++j) {
-    const auto a = std::uint16_t(2 * j), b = std::uint16_t(a + 1), c = std::uint16_t(a + 2), d = std::uint16_t(a + 3);
+    const auto a = std::uint16_t(2 * j), b = std::uint16_t(a + 1), c = std::uint16_t(a + 2),
+               d = std::uint16_t(a + 3);
     m.indices.insert(m.indices.end(), {a, c, b, b, c, d});
   }
   return m;

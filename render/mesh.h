@@ -9,7 +9,7 @@ namespace manimo::render {
 // Positions only: on the unit sphere a vertex is its own normal; on the cylinder (radius 1,
 // y from 0 to 1) the normal is (x, 0, z). Valid when every index < vertex count.
 struct UnitMesh {
-  std::vector<float> positions;  // xyz per vertex
+  std::vector<float> positions;        // xyz per vertex
   std::vector<std::uint16_t> indices;  // triangles, counter-clockwise seen from outside
   int vertex_count() const { return static_cast<int>(positions.size() / 3); }
 };

@@ -70,12 +70,13 @@ void upload_mesh(const UnitMesh& mesh, GLuint& vao, GLuint& vbo, GLuint& ibo, GL
   glGenBuffers(1, &ibo);
   glBindVertexArray(vao);
   glBindBuffer(GL_ARRAY_BUFFER, vbo);
-  glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(mesh.positions.size() * sizeof(float)), mesh.positions.data(), GL_STATIC_DRAW);
+  glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(mesh.positions.size() * sizeof(float)),
+               mesh.positions.data(), GL_STATIC_DRAW);
   glEnableVertexAttribArray(0);
   glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, 3 * sizeof(float), nullptr);
   glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, ibo);
-  glBufferData(GL_ELEMENT_ARRAY_BUFFER, GLsizeiptr(mesh.indices.size() * sizeof(std::uint16_t)), mesh.indices.data(),
-               GL_STATIC_DRAW);
+  glBufferData(GL_ELEMENT_ARRAY_BUFFER, GLsizeiptr(mesh.indices.size() * sizeof(std::uint16_t)),
+               mesh.indices.data(), GL_STATIC_DRAW);
   glBindBuffer(GL_ARRAY_BUFFER, instance_vbo);
   for (GLuint a = 1; a <= 3; ++a) {
     glEnableVertexAttribArray(a);
@@ -89,9 +90,12 @@ void upload_mesh(const UnitMesh& mesh, GLuint& vao, GLuint& vbo, GLuint& ibo, GL
 void point_instances_at(size_t first) {
   const size_t base = first * sizeof(MeshInstance);
   const GLsizei stride = sizeof(MeshInstance);
-  glVertexAttribPointer(1, 4, GL_FLOAT, GL_FALSE, stride, reinterpret_cast<void*>(base + offsetof(MeshInstance, p0)));
-  glVertexAttribPointer(2, 4, GL_FLOAT, GL_FALSE, stride, reinterpret_cast<void*>(base + offsetof(MeshInstance, p1)));
-  glVertexAttribPointer(3, 4, GL_FLOAT, GL_FALSE, stride, reinterpret_cast<void*>(base + offsetof(MeshInstance, color)));
+  glVertexAttribPointer(1, 4, GL_FLOAT, GL_FALSE, stride,
+                        reinterpret_cast<void*>(base + offsetof(MeshInstance, p0)));
+  glVertexAttribPointer(2, 4, GL_FLOAT, GL_FALSE, stride,
+                        reinterpret_cast<void*>(base + offsetof(MeshInstance, p1)));
+  glVertexAttribPointer(3, 4, GL_FLOAT, GL_FALSE, stride,
+                        reinterpret_cast<void*>(base + offsetof(MeshInstance, color)));
 }
 }  // namespace
 
@@ -115,7 +119,8 @@ Status skeleton_renderer_create(SkeletonRenderer& r) {
 
 void skeleton_renderer_destroy(SkeletonRenderer& r) {
   const GLuint vaos[] = {r.sphere_vao, r.cylinder_vao};
-  const GLuint buffers[] = {r.sphere_vbo, r.sphere_ibo, r.cylinder_vbo, r.cylinder_ibo, r.instance_vbo};
+  const GLuint buffers[] = {r.sphere_vbo, r.sphere_ibo, r.cylinder_vbo, r.cylinder_ibo,
+                            r.instance_vbo};
   glDeleteVertexArrays(2, vaos);
   glDeleteBuffers(5, buffers);
   if (r.program) glDeleteProgram(r.program);
@@ -123,13 +128,15 @@ void skeleton_renderer_destroy(SkeletonRenderer& r) {
 }
 
 void skeleton_renderer_draw(SkeletonRenderer& r, const glm::mat4& view_proj, const glm::vec3& eye,
-                            const std::vector<MeshInstance>& cylinders, const std::vector<MeshInstance>& spheres) {
+                            const std::vector<MeshInstance>& cylinders,
+                            const std::vector<MeshInstance>& spheres) {
   if (cylinders.empty() && spheres.empty()) return;
   const size_t total = cylinders.size() + spheres.size();
   glBindBuffer(GL_ARRAY_BUFFER, r.instance_vbo);
   // Orphan and refill: the driver hands back fresh storage instead of stalling on the last frame.
   glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(total * sizeof(MeshInstance)), nullptr, GL_STREAM_DRAW);
-  glBufferSubData(GL_ARRAY_BUFFER, 0, GLsizeiptr(cylinders.size() * sizeof(MeshInstance)), cylinders.data());
+  glBufferSubData(GL_ARRAY_BUFFER, 0, GLsizeiptr(cylinders.size() * sizeof(MeshInstance)),
+                  cylinders.data());
   glBufferSubData(GL_ARRAY_BUFFER, GLintptr(cylinders.size() * sizeof(MeshInstance)),
                   GLsizeiptr(spheres.size() * sizeof(MeshInstance)), spheres.data());
 
@@ -141,13 +148,15 @@ void skeleton_renderer_draw(SkeletonRenderer& r, const glm::mat4& view_proj, con
     glBindVertexArray(r.cylinder_vao);
     point_instances_at(0);
     glUniform1i(r.u_cylinder, 1);
-    glDrawElementsInstanced(GL_TRIANGLES, r.cylinder_index_count, GL_UNSIGNED_SHORT, nullptr, GLsizei(cylinders.size()));
+    glDrawElementsInstanced(GL_TRIANGLES, r.cylinder_index_count, GL_UNSIGNED_SHORT, nullptr,
+                            GLsizei(cylinders.size()));
   }
   if (!spheres.empty()) {
     glBindVertexArray(r.sphere_vao);
     point_instances_at(cylinders.size());
     glUniform1i(r.u_cylinder, 0);
-    glDrawElementsInstanced(GL_TRIANGLES, r.sphere_index_count, GL_UNSIGNED_SHORT, nullptr, GLsizei(spheres.size()));
+    glDrawElementsInstanced(GL_TRIANGLES, r.sphere_index_count, GL_UNSIGNED_SHORT, nullptr,
+                            GLsizei(spheres.size()));
   }
   glBindVertexArray(0);
 }

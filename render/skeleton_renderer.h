@@ -7,7 +7,7 @@
 #include <glm/glm.hpp>
 #include <vector>
 
-#include "core/result.h"
+#include "core/base/result.h"
 #include "render/instances.h"
 
 namespace manimo::render {
@@ -27,6 +27,7 @@ void skeleton_renderer_destroy(SkeletonRenderer& r);
 
 // Draws one batch with the current depth/blend state (the caller sets translucency).
 void skeleton_renderer_draw(SkeletonRenderer& r, const glm::mat4& view_proj, const glm::vec3& eye,
-                            const std::vector<MeshInstance>& cylinders, const std::vector<MeshInstance>& spheres);
+                            const std::vector<MeshInstance>& cylinders,
+                            const std::vector<MeshInstance>& spheres);
 
 }  // namespace manimo::render

@@ -27,8 +27,8 @@ void main() { o_color = v_color; }
 int append_trail_vertices(const Trail& trail, std::vector<TrailVertex>& out) {
   if (trail.points.size() < 2) return 0;
   for (const Eigen::Vector3d& p : trail.points)
-    out.push_back({float(p.x()), float(p.y()), float(p.z()), trail.color.r, trail.color.g, trail.color.b,
-                   trail.color.a});
+    out.push_back({float(p.x()), float(p.y()), float(p.z()), trail.color.r, trail.color.g,
+                   trail.color.b, trail.color.a});
   return int(trail.points.size());
 }
 
@@ -57,14 +57,15 @@ void trail_renderer_destroy(TrailRenderer& t) {
   t = TrailRenderer{};
 }
 
-void trail_renderer_draw(TrailRenderer& t, const glm::mat4& view_proj, const std::vector<Trail>& trails) {
+void trail_renderer_draw(TrailRenderer& t, const glm::mat4& view_proj,
+                         const std::vector<Trail>& trails) {
   t.vertices.clear();
   t.counts.clear();
   for (const Trail& trail : trails) t.counts.push_back(append_trail_vertices(trail, t.vertices));
   if (t.vertices.empty()) return;
   glBindBuffer(GL_ARRAY_BUFFER, t.vbo);
-  glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(t.vertices.size() * sizeof(TrailVertex)), t.vertices.data(),
-               GL_STREAM_DRAW);
+  glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(t.vertices.size() * sizeof(TrailVertex)),
+               t.vertices.data(), GL_STREAM_DRAW);
   glUseProgram(t.program);
   glUniformMatrix4fv(t.u_view_proj, 1, GL_FALSE, glm::value_ptr(view_proj));
   glEnable(GL_BLEND);

@@ -7,8 +7,8 @@
 #include <glm/glm.hpp>
 #include <vector>
 
-#include "core/result.h"
-#include "render/scene.h"
+#include "core/base/result.h"
+#include "render/scene/scene.h"
 
 namespace manimo::render {
 
@@ -31,6 +31,7 @@ struct TrailRenderer {
 Status trail_renderer_create(TrailRenderer& t);
 void trail_renderer_destroy(TrailRenderer& t);
 // Draws with depth testing against the scene but without writing depth.
-void trail_renderer_draw(TrailRenderer& t, const glm::mat4& view_proj, const std::vector<Trail>& trails);
+void trail_renderer_draw(TrailRenderer& t, const glm::mat4& view_proj,
+                         const std::vector<Trail>& trails);
 
 }  // namespace manimo::render

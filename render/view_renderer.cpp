@@ -116,8 +116,8 @@ void view_renderer_draw(ViewRenderer& v, const ViewRequest& request) {
     glDisable(GL_CULL_FACE);  // the plane is visible from below too
     glDepthMask(GL_FALSE);    // nothing is drawn below the ground, so it needs no depth
     const float extent = std::max(12.0f * scale, v.camera.distance * 3.0f);
-    ground_draw_grid(v.ground, view_proj, {v.camera.target.x, v.camera.target.z}, extent, v.ground_y,
-                     grid_cell_for_scale(scale), v.style);
+    ground_draw_grid(v.ground, view_proj, {v.camera.target.x, v.camera.target.z}, extent,
+                     v.ground_y, grid_cell_for_scale(scale), v.style);
     glDepthMask(GL_TRUE);
   }
   if (!v.blobs.empty()) ground_draw_shadows(v.ground, view_proj, v.ground_y, v.blobs);

@@ -4,11 +4,11 @@
 #include <cstdint>
 #include <vector>
 
-#include "core/result.h"
+#include "core/base/result.h"
 #include "render/camera.h"
 #include "render/ground.h"
 #include "render/instances.h"
-#include "render/scene.h"
+#include "render/scene/scene.h"
 #include "render/skeleton_renderer.h"
 #include "render/trail.h"
 #include "render/viewport.h"
@@ -33,7 +33,8 @@ struct ViewRenderer {
 
 // Identifies what a frame would draw (the scene, the camera after its input, the size);
 // equal keys mean an identical image.
-std::uint64_t view_request_key(const ViewRequest& request, const OrbitCamera& camera, const Viewport& viewport);
+std::uint64_t view_request_key(const ViewRequest& request, const OrbitCamera& camera,
+                               const Viewport& viewport);
 
 Status view_renderer_create(ViewRenderer& v, int width_px, int height_px);
 void view_renderer_destroy(ViewRenderer& v);

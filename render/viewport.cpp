@@ -8,7 +8,8 @@ namespace manimo::render {
 namespace {
 void allocate_storage(Viewport& vp) {
   glBindTexture(GL_TEXTURE_2D, vp.color_texture);
-  glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, vp.width_px, vp.height_px, 0, GL_RGBA, GL_UNSIGNED_BYTE, nullptr);
+  glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, vp.width_px, vp.height_px, 0, GL_RGBA, GL_UNSIGNED_BYTE,
+               nullptr);
   glBindRenderbuffer(GL_RENDERBUFFER, vp.depth_buffer);
   glRenderbufferStorage(GL_RENDERBUFFER, GL_DEPTH_COMPONENT24, vp.width_px, vp.height_px);
 }
@@ -34,7 +35,8 @@ Status viewport_create(Viewport& vp, int width_px, int height_px) {
   glBindFramebuffer(GL_FRAMEBUFFER, 0);
   if (status != GL_FRAMEBUFFER_COMPLETE) {
     viewport_destroy(vp);
-    return Error{"the 3D view's offscreen framebuffer is incomplete (GL status " + std::to_string(status) + ")"};
+    return Error{"the 3D view's offscreen framebuffer is incomplete (GL status " +
+                 std::to_string(status) + ")"};
   }
   return ok_status();
 }

@@ -4,8 +4,8 @@
 #pragma once
 #include <glad/gl.h>
 
-#include "core/result.h"
-#include "render/scene.h"
+#include "core/base/result.h"
+#include "render/scene/scene.h"
 
 namespace manimo::render {
 

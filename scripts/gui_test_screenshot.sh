@@ -23,7 +23,7 @@ n_open=$(grep -c "^open path=.*/demo/spaces/.*\.space\$" "$out/screenshot.log" |
 [ "$n_open" = 3 ] || { echo "expected 3 prebuilt spaces opened, got $n_open"; cat "$out/screenshot.log"; exit 1; }
 ! grep -q "^build " "$out/screenshot.log" || { echo "a demo space was built"; cat "$out/screenshot.log"; exit 1; }
 grep "^ready spaces=3 seconds=" "$out/screenshot.log" || { echo "no 'ready spaces=3' log line"; cat "$out/screenshot.log"; exit 1; }
-# Regions as fractions of the window; see ui/editor.cpp's default layout (plot left, view right).
+# Regions as fractions of the window; see ui/panels/editor.cpp's default layout (plot left, view right).
 "$check" "$png" size 1280 720 \
   busy plot 0.03 0.15 0.42 0.55 0.02 \
   busy view 0.48 0.10 0.97 0.70 0.10 \

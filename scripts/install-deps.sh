@@ -3,7 +3,7 @@
 # Idempotent: does nothing (and prints nothing) when everything is present.
 set -euo pipefail
 packages=(
-  cmake g++ make pkg-config ccache
+  cmake g++ make pkg-config ccache clang-format python3
   libglfw3-dev libimgui-dev libglm-dev libeigen3-dev python3-glad doctest-dev
   libspectra-dev libnanoflann-dev libcli11-dev nlohmann-json3-dev libstb-dev
   libbenchmark-dev

@@ -10,7 +10,7 @@ sample itself, symmetrised as an undirected graph, as manimo does.
 
 With --holdout NAME --projected P.csv it checks the out-of-sample projection instead: D.csv
 holds all clips, Y.csv the coordinates of every clip but NAME, P.csv manimo's projection of
-NAME (core/projection.h). scikit-learn fits on D without NAME and transforms NAME's row
+NAME (core/embed/projection.h). scikit-learn fits on D without NAME and transforms NAME's row
 (Isomap.transform); manimo's projection, moved by the rotation that aligns Y.csv with the
 fit, must land on scikit-learn's: "projection_error" = distance / |fit|_F * sqrt(n).
 

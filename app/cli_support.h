@@ -1,0 +1,30 @@
+// What the subcommands share: one-line failures, reading clips with their warnings, and the
+// small JSON and number helpers of their output.
+#pragma once
+#include <Eigen/Core>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "core/base/result.h"
+#include "core/motion/source_clip.h"
+#include "core/space/space.h"
+
+namespace manimo::app {
+
+// Prints `message` as one line on stderr and returns exit code 1.
+int fail(const std::string& message);
+
+// Reads clips through core (core/bvh/clip_inputs.h), printing reader warnings on stderr.
+Result<std::vector<SourceClip>> read_clips(const std::vector<std::string>& files);
+
+// Row `row` of `m` as a JSON array.
+nlohmann::json coords_json(const Eigen::MatrixXd& m, int row);
+
+// A sample's display name: the clip's name, or sample_N for a dense sample.
+std::string sample_name(const Space& s, int i);
+
+// "X,Y[,...]" as a point; the error names the option (--at) and the bad part.
+Result<Eigen::VectorXd> parse_point(const std::string& text);
+
+}  // namespace manimo::app

@@ -1,0 +1,58 @@
+// `manimo project SPACE CLIP...`: one JSON line per clip (file, coordinates, nearest, distance).
+#include <cstdio>
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "app/cli_support.h"
+#include "app/commands.h"
+#include "app/json_numbers.h"
+#include "core/space/space_file.h"
+#include "core/space/space_projection.h"
+
+namespace manimo::app {
+namespace {
+
+using nlohmann::json;
+
+struct ProjectArgs {
+  std::string space;
+  std::vector<std::string> clips;
+};
+
+int run_project(const ProjectArgs& a) {
+  auto space = load_space(a.space);
+  if (!space) return fail(space.error());
+  auto clips = read_clips(a.clips);
+  if (!clips) return fail(clips.error());
+  auto projector = make_space_projector(*space);
+  if (!projector) return fail(projector.error());
+  for (const SourceClip& c : *clips) {
+    auto p = project_clip(*space, *projector, c);
+    if (!p) return fail(p.error());
+    std::vector<double> coords(p->coordinates.data(),
+                               p->coordinates.data() + p->coordinates.size());
+    json line = {{"file", c.file},
+                 {"coordinates", coords},
+                 {"nearest", space->clips[p->nearest_clip].name},
+                 {"distance", p->nearest_distance}};
+    std::printf("%s\n", line.dump().c_str());
+  }
+  return 0;
+}
+
+}  // namespace
+
+void add_project_command(CLI::App& cli, Action& action) {
+  auto args = std::make_shared<ProjectArgs>();
+  CLI::App* c = cli.add_subcommand("project",
+                                   "Place clips in an existing space; one JSON line per clip: "
+                                   "file, coordinates, nearest source "
+                                   "clip and its feature distance");
+  c->add_option("SPACE", args->space, "The space file")->required();
+  c->add_option("CLIP", args->clips, "BVH clips of the space's motion type")->required();
+  c->callback([args, &action] { action = [args] { return run_project(*args); }; });
+}
+
+}  // namespace manimo::app

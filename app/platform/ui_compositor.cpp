@@ -1,0 +1,179 @@
+#include "app/platform/ui_compositor.h"
+
+#include <backends/imgui_impl_opengl3.h>
+#include <imgui.h>
+
+#include <algorithm>
+#include <cstdlib>
+#include <cstring>
+
+namespace manimo::app {
+
+namespace {
+std::uint64_t mix(std::uint64_t h, std::uint64_t v) {
+  h ^= v + 0x9e3779b97f4a7c15ull + (h << 6) + (h >> 2);
+  return h * 0xff51afd7ed558ccdull;
+}
+
+std::uint64_t hash_bytes(std::uint64_t h, const void* data, size_t n) {
+  const auto* p = static_cast<const unsigned char*>(data);
+  size_t i = 0;
+  for (; i + 8 <= n; i += 8) {
+    std::uint64_t w;
+    std::memcpy(&w, p + i, 8);
+    h = mix(h, w);
+  }
+  std::uint64_t tail = 0;
+  std::memcpy(&tail, p + i, n - i);
+  return mix(h, tail ^ n);
+}
+
+std::uint64_t hash_list(const ImDrawList* list) {
+  std::uint64_t h = 0x12345678;
+  h = hash_bytes(h, list->VtxBuffer.Data, size_t(list->VtxBuffer.Size) * sizeof(ImDrawVert));
+  h = hash_bytes(h, list->IdxBuffer.Data, size_t(list->IdxBuffer.Size) * sizeof(ImDrawIdx));
+  for (const ImDrawCmd& cmd : list->CmdBuffer) {
+    h = hash_bytes(h, &cmd.ClipRect, sizeof cmd.ClipRect);
+    h = mix(h, reinterpret_cast<std::uintptr_t>(cmd.TextureId));
+    h = mix(h, (std::uint64_t(cmd.VtxOffset) << 32) ^ cmd.IdxOffset ^
+                   (std::uint64_t(cmd.ElemCount) << 16));
+    h = mix(h, reinterpret_cast<std::uintptr_t>(cmd.UserCallback));
+  }
+  return h;
+}
+
+// What damage tracking needs of a list: its hash, owner, whether it shows the live
+// texture, and where it can have drawn (in framebuffer pixels).
+render::DrawListSummary summarize(const ImDrawList* list, const ImDrawData* dd,
+                                  std::uintptr_t live_texture, int w, int h) {
+  render::DrawListSummary s;
+  s.content_hash = hash_list(list);
+  s.owner = list->_OwnerName ? list->_OwnerName : "";
+  std::vector<render::DrawCommandExtent> extents;
+  extents.reserve(size_t(list->CmdBuffer.Size));
+  for (const ImDrawCmd& cmd : list->CmdBuffer) {
+    s.shows_live_texture |=
+        live_texture != 0 && reinterpret_cast<std::uintptr_t>(cmd.TextureId) == live_texture;
+    if (cmd.ElemCount == 0 || cmd.UserCallback) continue;
+    render::DirtyRect v{1e30f, 1e30f, -1e30f, -1e30f};
+    const ImDrawVert* vtx = list->VtxBuffer.Data + cmd.VtxOffset;
+    const ImDrawIdx* idx = list->IdxBuffer.Data + cmd.IdxOffset;
+    for (unsigned k = 0; k < cmd.ElemCount; ++k) {
+      const ImVec2 p = vtx[idx[k]].pos;
+      v.x0 = std::min(v.x0, p.x), v.y0 = std::min(v.y0, p.y), v.x1 = std::max(v.x1, p.x),
+      v.y1 = std::max(v.y1, p.y);
+    }
+    extents.push_back({v, {cmd.ClipRect.x, cmd.ClipRect.y, cmd.ClipRect.z, cmd.ClipRect.w}});
+  }
+  const ImVec2 o = dd->DisplayPos, size = dd->DisplaySize, scale = dd->FramebufferScale;
+  const render::DirtyRect bounds =
+      render::draw_list_bounds(extents, {o.x, o.y, o.x + size.x, o.y + size.y});
+  s.bounds_px = render::rect_display_to_pixels(bounds, o.x, o.y, scale.x, scale.y, w, h);
+  return s;
+}
+
+void ensure_canvas(UiCompositor& c, int w, int h) {
+  if (c.framebuffer && c.width_px == w && c.height_px == h) return;
+  if (!c.framebuffer) {
+    glGenFramebuffers(1, &c.framebuffer);
+    glGenTextures(1, &c.color_texture);
+  }
+  glBindTexture(GL_TEXTURE_2D, c.color_texture);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+  glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, w, h, 0, GL_RGBA, GL_UNSIGNED_BYTE, nullptr);
+  glBindFramebuffer(GL_FRAMEBUFFER, c.framebuffer);
+  glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, c.color_texture, 0);
+  glBindFramebuffer(GL_FRAMEBUFFER, 0);
+  c.width_px = w;
+  c.height_px = h;
+  c.history.force_full = true;  // the new texture's pixels are undefined
+}
+}  // namespace
+
+void ui_compositor_draw(UiCompositor& c, ImDrawData* dd, std::uintptr_t live_texture) {
+  const int w = int(dd->DisplaySize.x * dd->FramebufferScale.x),
+            h = int(dd->DisplaySize.y * dd->FramebufferScale.y);
+  if (w <= 0 || h <= 0) return;
+  if (!c.direct) ensure_canvas(c, w, h);
+  const float sx = dd->FramebufferScale.x, sy = dd->FramebufferScale.y;
+  const ImVec2 off = dd->DisplayPos;
+
+  std::vector<render::DrawListSummary> lists;
+  lists.reserve(size_t(dd->CmdListsCount));
+  for (int i = 0; i < dd->CmdListsCount; ++i)
+    lists.push_back(summarize(dd->CmdLists[i], dd, live_texture, w, h));
+  const render::FrameDamage damage = render::frame_damage_next(c.history, std::move(lists), w, h);
+  const std::vector<DirtyRect>& dirty = damage.dirty_px;
+  c.dirty = dirty;
+  ++c.frames;
+  c.full_frames += damage.full;
+  c.redrawn_fraction_sum += damage.redrawn_fraction;
+
+  glBindFramebuffer(GL_FRAMEBUFFER, c.direct ? 0 : c.framebuffer);
+  glViewport(0, 0, w, h);
+  if (!dirty.empty()) {
+    // Keep each command's own clip rectangle to intersect with every dirty rectangle.
+    std::vector<ImVec4> clips;
+    for (int i = 0; i < dd->CmdListsCount; ++i)
+      for (const ImDrawCmd& cmd : dd->CmdLists[i]->CmdBuffer) clips.push_back(cmd.ClipRect);
+    for (const DirtyRect& r : dirty) {
+      glEnable(GL_SCISSOR_TEST);
+      const render::ScissorBox box = render::scissor_box(r, h);
+      glScissor(box.x, box.y, box.width, box.height);
+      glClearColor(0.08f, 0.08f, 0.09f, 1.0f);
+      glClear(GL_COLOR_BUFFER_BIT);
+      glDisable(GL_SCISSOR_TEST);
+      // The dirty rectangle in ImGui's coordinates.
+      const DirtyRect d{r.x0 / sx + off.x, r.y0 / sy + off.y, r.x1 / sx + off.x, r.y1 / sy + off.y};
+      size_t k = 0;
+      for (int i = 0; i < dd->CmdListsCount; ++i)
+        for (ImDrawCmd& cmd : dd->CmdLists[i]->CmdBuffer) {
+          const ImVec4& o = clips[k++];
+          // An empty rectangle (all zero) makes the backend skip the command entirely.
+          const DirtyRect clip = render::rect_intersection({o.x, o.y, o.z, o.w}, d);
+          cmd.ClipRect = {clip.x0, clip.y0, clip.x1, clip.y1};
+        }
+      ImGui_ImplOpenGL3_RenderDrawData(dd);
+    }
+    size_t k = 0;
+    for (int i = 0; i < dd->CmdListsCount; ++i)
+      for (ImDrawCmd& cmd : dd->CmdLists[i]->CmdBuffer) cmd.ClipRect = clips[k++];
+  }
+  if (!c.direct) {
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, c.framebuffer);
+    glBindFramebuffer(GL_DRAW_FRAMEBUFFER, 0);
+    glBlitFramebuffer(0, 0, w, h, 0, 0, w, h, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+  }
+  glBindFramebuffer(GL_FRAMEBUFFER, 0);
+}
+
+bool back_buffer_is_preserved(const std::function<void()>& swap) {
+  // Marks one pixel with a different colour before each swap and reads it back after: if
+  // the back buffer still holds the colour just drawn, its contents survive a swap.
+  glBindFramebuffer(GL_FRAMEBUFFER, 0);
+  glEnable(GL_SCISSOR_TEST);
+  glScissor(0, 0, 1, 1);
+  glPixelStorei(GL_PACK_ALIGNMENT, 1);
+  glReadBuffer(GL_BACK);
+  bool preserved = true;
+  const unsigned char marks[3] = {40, 160, 250};
+  for (unsigned char m : marks) {
+    glClearColor(m / 255.0f, 0, 0, 1);
+    glClear(GL_COLOR_BUFFER_BIT);
+    swap();
+    unsigned char px[4] = {0, 0, 0, 0};
+    glReadPixels(0, 0, 1, 1, GL_RGBA, GL_UNSIGNED_BYTE, px);
+    preserved &= std::abs(int(px[0]) - int(m)) <= 1;
+  }
+  glDisable(GL_SCISSOR_TEST);
+  return preserved;
+}
+
+void ui_compositor_destroy(UiCompositor& c) {
+  if (c.framebuffer) glDeleteFramebuffers(1, &c.framebuffer);
+  if (c.color_texture) glDeleteTextures(1, &c.color_texture);
+  c = UiCompositor{};
+}
+
+}  // namespace manimo::app

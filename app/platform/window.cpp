@@ -1,0 +1,105 @@
+#include "app/platform/window.h"
+
+#include <glad/gl.h>
+// glad first: GLFW must not pull in the system GL header.
+#include <GLFW/glfw3.h>
+#include <backends/imgui_impl_glfw.h>
+#include <backends/imgui_impl_opengl3.h>
+#include <imgui.h>
+
+#include <cstdio>
+
+namespace manimo::app {
+
+namespace {
+std::string g_glfw_error;
+
+void on_glfw_error(int code, const char* description) {
+  g_glfw_error = "GLFW error " + std::to_string(code) + ": " + (description ? description : "?");
+}
+
+void on_drop(GLFWwindow* handle, int count, const char** paths) {
+  auto* w = static_cast<Window*>(glfwGetWindowUserPointer(handle));
+  if (!w) return;
+  for (int i = 0; i < count; ++i) w->dropped_paths.emplace_back(paths[i]);
+}
+}  // namespace
+
+Status window_create(Window& w, const WindowOptions& options) {
+  glfwSetErrorCallback(on_glfw_error);
+  if (!glfwInit())
+    return Error{"cannot open a window (" +
+                 (g_glfw_error.empty() ? std::string("no display?") : g_glfw_error) +
+                 "); is DISPLAY set? For a headless machine run under xvfb-run"};
+  glfwWindowHint(GLFW_CONTEXT_VERSION_MAJOR, 3);
+  glfwWindowHint(GLFW_CONTEXT_VERSION_MINOR, 3);
+  glfwWindowHint(GLFW_OPENGL_PROFILE, GLFW_OPENGL_CORE_PROFILE);
+  glfwWindowHint(GLFW_OPENGL_FORWARD_COMPAT, GLFW_TRUE);
+  w.handle = glfwCreateWindow(options.width_px, options.height_px, options.title.c_str(), nullptr,
+                              nullptr);
+  if (!w.handle) {
+    glfwTerminate();
+    return Error{"cannot create an OpenGL 3.3 core window (" + g_glfw_error + ")"};
+  }
+  glfwMakeContextCurrent(w.handle);
+  if (!gladLoadGL(reinterpret_cast<GLADloadfunc>(glfwGetProcAddress))) {
+    window_destroy(w);
+    return Error{"cannot load OpenGL 3.3 core functions through glad"};
+  }
+  glfwSwapInterval(options.vsync ? 1 : 0);
+  glfwSetWindowUserPointer(w.handle, &w);
+  glfwSetDropCallback(w.handle, on_drop);
+
+  IMGUI_CHECKVERSION();
+  ImGui::CreateContext();
+  ImGuiIO& io = ImGui::GetIO();
+  w.imgui_ini_path = options.imgui_ini_path;
+  io.IniFilename = w.imgui_ini_path.empty() ? nullptr : w.imgui_ini_path.c_str();
+  io.ConfigFlags |= ImGuiConfigFlags_NavEnableKeyboard;
+  ImGui::StyleColorsDark();
+  ImGui_ImplGlfw_InitForOpenGL(w.handle, true);
+  ImGui_ImplOpenGL3_Init("#version 330 core");
+  return ok_status();
+}
+
+void window_destroy(Window& w) {
+  if (ImGui::GetCurrentContext()) {
+    ImGui_ImplOpenGL3_Shutdown();
+    ImGui_ImplGlfw_Shutdown();
+    ImGui::DestroyContext();
+  }
+  if (w.handle) glfwDestroyWindow(w.handle);
+  glfwTerminate();
+  w.handle = nullptr;
+}
+
+bool window_should_close(const Window& w) { return glfwWindowShouldClose(w.handle); }
+
+void window_begin_frame(Window&) {
+  glfwPollEvents();
+  ImGui_ImplOpenGL3_NewFrame();
+  ImGui_ImplGlfw_NewFrame();
+  ImGui::NewFrame();
+}
+
+void window_render_imgui(Window& w) {
+  int fb_w = 0, fb_h = 0;
+  glfwGetFramebufferSize(w.handle, &fb_w, &fb_h);
+  glBindFramebuffer(GL_FRAMEBUFFER, 0);
+  glViewport(0, 0, fb_w, fb_h);
+  glClearColor(0.08f, 0.08f, 0.09f, 1.0f);
+  glClear(GL_COLOR_BUFFER_BIT);
+  ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+}
+
+void window_swap(Window& w) { glfwSwapBuffers(w.handle); }
+
+void window_framebuffer_size(const Window& w, int& width_px, int& height_px) {
+  glfwGetFramebufferSize(w.handle, &width_px, &height_px);
+}
+
+void window_size(const Window& w, int& width_px, int& height_px) {
+  glfwGetWindowSize(w.handle, &width_px, &height_px);
+}
+
+}  // namespace manimo::app

@@ -1,0 +1,97 @@
+#include "core/embed/neighbor_graph.h"
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+#include <utility>
+
+namespace manimo {
+
+namespace {
+// Builds the CSR form from per-node neighbour lists, adding the reverse of every edge.
+NeighborGraph from_lists(const Eigen::MatrixXd& distances,
+                         const std::vector<std::vector<int>>& lists) {
+  const int n = static_cast<int>(lists.size());
+  std::vector<std::vector<int>> adj(n);
+  for (int i = 0; i < n; ++i)
+    for (int j : lists[i]) {
+      adj[i].push_back(j);
+      adj[j].push_back(i);
+    }
+  NeighborGraph g;
+  g.node_count = n;
+  g.offsets.assign(1, 0);
+  for (int i = 0; i < n; ++i) {
+    auto& a = adj[i];
+    std::sort(a.begin(), a.end());
+    a.erase(std::unique(a.begin(), a.end()), a.end());
+    for (int j : a) {
+      g.targets.push_back(j);
+      // The smaller-index triangle, so both directions carry the very same number.
+      g.weights.push_back(i < j ? distances(i, j) : distances(j, i));
+    }
+    g.offsets.push_back(static_cast<int>(g.targets.size()));
+  }
+  return g;
+}
+}  // namespace
+
+NeighborGraph knn_graph(const Eigen::MatrixXd& distances, int k) {
+  const int n = static_cast<int>(distances.rows());
+  k = std::min(std::max(k, 1), n - 1);  // 0 for a single node: no edges
+  std::vector<std::vector<int>> lists(n);
+  std::vector<int> others;
+  for (int i = 0; i < n && k > 0; ++i) {
+    others.clear();
+    for (int j = 0; j < n; ++j)
+      if (j != i) others.push_back(j);
+    auto closer = [&](int a, int b) {
+      const double da = distances(i, a), db = distances(i, b);
+      return da < db || (da == db && a < b);
+    };
+    std::nth_element(others.begin(), others.begin() + (k - 1), others.end(), closer);
+    lists[i].assign(others.begin(), others.begin() + k);
+  }
+  return from_lists(distances, lists);
+}
+
+NeighborGraph epsilon_graph(const Eigen::MatrixXd& distances, double epsilon) {
+  const int n = static_cast<int>(distances.rows());
+  std::vector<std::vector<int>> lists(n);
+  for (int i = 0; i < n; ++i)
+    for (int j = i + 1; j < n; ++j)
+      if (distances(i, j) <= epsilon) lists[i].push_back(j);
+  return from_lists(distances, lists);
+}
+
+int connected_components(const NeighborGraph& graph, std::vector<int>* labels) {
+  const int n = graph.node_count;
+  std::vector<int> label(n, -1), stack;
+  int count = 0;
+  for (int s = 0; s < n; ++s) {
+    if (label[s] >= 0) continue;
+    label[s] = count;
+    stack.assign(1, s);
+    while (!stack.empty()) {
+      const int u = stack.back();
+      stack.pop_back();
+      for (int e = graph.offsets[u]; e < graph.offsets[u + 1]; ++e) {
+        const int v = graph.targets[e];
+        if (label[v] < 0) {
+          label[v] = count;
+          stack.push_back(v);
+        }
+      }
+    }
+    ++count;
+  }
+  if (labels) *labels = std::move(label);
+  return count;
+}
+
+int default_neighbor_count(int n) {
+  const int k = std::clamp(static_cast<int>(std::lround(std::sqrt(static_cast<double>(n)))), 4, 12);
+  return std::max(1, std::min(k, n - 1));
+}
+
+}  // namespace manimo

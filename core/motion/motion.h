@@ -1,0 +1,45 @@
+// A clip: a skeleton, a frame time and, per frame, every joint's local rotation
+// (unit quaternion) and local translation. Euler angles exist only at the BVH boundary.
+#pragma once
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+#include <vector>
+
+#include "core/motion/skeleton.h"
+
+namespace manimo {
+
+// Valid when rotations.size() == translations.size() == frame_count * joint_count(),
+// every quaternion has unit norm and frame_time_s > 0.
+struct Motion {
+  Skeleton skeleton;
+  double frame_time_s = 1.0 / 30.0;
+  int frame_count = 0;
+  // Frame-major: element [frame * joint_count + joint].
+  std::vector<Eigen::Quaterniond> rotations;
+  // Local translation of each joint: its position channels where it has them, otherwise
+  // its rest OFFSET (so forward kinematics needs no special cases).
+  std::vector<Eigen::Vector3d> translations;
+
+  int joint_count() const { return skeleton.joint_count(); }
+  double fps() const { return 1.0 / frame_time_s; }
+  double duration_s() const { return frame_count * frame_time_s; }
+
+  Eigen::Quaterniond& rotation(int frame, int joint) {
+    return rotations[static_cast<size_t>(frame) * joint_count() + joint];
+  }
+  const Eigen::Quaterniond& rotation(int frame, int joint) const {
+    return rotations[static_cast<size_t>(frame) * joint_count() + joint];
+  }
+  Eigen::Vector3d& translation(int frame, int joint) {
+    return translations[static_cast<size_t>(frame) * joint_count() + joint];
+  }
+  const Eigen::Vector3d& translation(int frame, int joint) const {
+    return translations[static_cast<size_t>(frame) * joint_count() + joint];
+  }
+};
+
+// A motion of `frames` frames in the rest pose (identity rotations, rest offsets).
+Motion make_rest_motion(const Skeleton& skeleton, int frames, double frame_time_s);
+
+}  // namespace manimo

@@ -1,0 +1,101 @@
+#include "core/motion/motion_blend.h"
+
+#include <cassert>
+#include <cmath>
+
+#include "core/motion/root_motion.h"
+
+namespace manimo {
+Eigen::Quaterniond average_quaternions(const Eigen::Quaterniond* q, const double* w, int n) {
+  int ref = 0;
+  for (int i = 1; i < n; ++i)
+    if (w[i] > w[ref]) ref = i;
+  Eigen::Vector4d sum = Eigen::Vector4d::Zero();
+  const Eigen::Vector4d r = q[ref].coeffs();
+  for (int i = 0; i < n; ++i) {
+    if (w[i] == 0.0) continue;
+    const Eigen::Vector4d c = q[i].coeffs();
+    sum += (c.dot(r) < 0.0 ? -w[i] : w[i]) * c;
+  }
+  const double norm = sum.norm();
+  if (!(norm > 1e-12)) return q[ref];
+  sum /= norm;
+  return Eigen::Quaterniond(sum.w(), sum.x(), sum.y(), sum.z());
+}
+
+void blend_motions(const std::vector<const Motion*>& motions, const std::vector<double>& weights_in,
+                   const BodyRoot& body, Motion& out) {
+  assert(!motions.empty() && motions.size() == weights_in.size());
+  const int k = static_cast<int>(motions.size());
+  const Motion& first = *motions[0];
+  double total = 0.0;
+  for (double w : weights_in) total += w;
+  assert(total > 0.0);
+  std::vector<double> w(k);
+  for (int i = 0; i < k; ++i) w[i] = weights_in[i] / total;
+  for (int i = 0; i < k; ++i) {
+    assert(motions[i]->frame_count == first.frame_count);
+    assert(motions[i]->joint_count() == first.joint_count());
+    if (w[i] == 1.0) {  // exact copy: synthesis on a sample returns that sample
+      if (&out != motions[i]) out = *motions[i];
+      return;
+    }
+  }
+  const int frames = first.frame_count, joints = first.joint_count();
+  if (out.joint_count() != joints) out.skeleton = first.skeleton;
+  out.frame_time_s = first.frame_time_s;
+  out.frame_count = frames;
+  out.rotations.resize(static_cast<size_t>(frames) * joints);
+  out.translations.resize(static_cast<size_t>(frames) * joints);
+
+  std::vector<Eigen::Quaterniond> q(k);
+  for (int f = 0; f < frames; ++f) {
+    for (int j = 0; j < joints; ++j) {
+      Eigen::Vector3d t = Eigen::Vector3d::Zero();
+      for (int i = 0; i < k; ++i) {
+        q[i] = motions[i]->rotation(f, j);
+        t += w[i] * motions[i]->translation(f, j);
+      }
+      out.rotation(f, j) = average_quaternions(q.data(), w.data(), k);
+      out.translation(f, j) = t;
+    }
+  }
+
+  // The body root: blend its track in the body frame, then integrate.
+  std::vector<RootMotion> tracks(k);
+  for (int i = 0; i < k; ++i)
+    tracks[i] = root_motion_of(*motions[i], body.joint, body.forward_local);
+  RootMotion blended;
+  blended.step_xz.assign(frames, Eigen::Vector2d::Zero());
+  blended.turn_rad.assign(frames, 0.0);
+  blended.height.assign(frames, 0.0);
+  blended.tilt.resize(frames);
+  // Start heading: circular mean, so headings near +-pi do not average to 0.
+  double s = 0.0, c = 0.0;
+  for (int i = 0; i < k; ++i) {
+    s += w[i] * std::sin(tracks[i].start_heading_rad);
+    c += w[i] * std::cos(tracks[i].start_heading_rad);
+    blended.start_xz += w[i] * tracks[i].start_xz;
+  }
+  blended.start_heading_rad =
+      (s * s + c * c > 1e-24) ? std::atan2(s, c) : tracks[0].start_heading_rad;
+  for (int f = 0; f < frames; ++f) {
+    for (int i = 0; i < k; ++i) {
+      blended.step_xz[f] += w[i] * tracks[i].step_xz[f];
+      blended.turn_rad[f] += w[i] * tracks[i].turn_rad[f];
+      blended.height[f] += w[i] * tracks[i].height[f];
+      q[i] = tracks[i].tilt[f];
+    }
+    blended.tilt[f] = average_quaternions(q.data(), w.data(), k);
+  }
+  integrate_root_motion(blended, body.joint, out);
+}
+
+Motion blend_motions(const std::vector<const Motion*>& motions, const std::vector<double>& weights,
+                     const BodyRoot& body) {
+  Motion out;
+  blend_motions(motions, weights, body, out);
+  return out;
+}
+
+}  // namespace manimo

@@ -1,0 +1,15 @@
+#pragma once
+#include <string>
+
+#include "core/motion/motion.h"
+
+namespace manimo {
+
+// One input clip as the engine sees it.
+struct SourceClip {
+  std::string name;  // file stem
+  std::string file;  // path it came from ("" for generated clips)
+  Motion motion;
+};
+
+}  // namespace manimo

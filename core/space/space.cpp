@@ -1,0 +1,97 @@
+#include "core/space/space.h"
+
+#include <algorithm>
+#include <cctype>
+#include <cmath>
+#include <limits>
+
+#include "core/embed/nearest_neighbors.h"
+#include "core/motion/motion_blend.h"
+
+namespace manimo {
+
+void rebuild_dense_samples(Space& space) {
+  const size_t n0 = space.clips.size();
+  space.samples.resize(n0 + space.recipes.size());
+  std::vector<const Motion*> sources;
+  for (size_t i = 0; i < space.recipes.size(); ++i) {
+    const SampleRecipe& r = space.recipes[i];
+    sources.clear();
+    for (int s : r.sources) sources.push_back(&space.samples[s]);
+    blend_motions(sources, r.weights, space.body(), space.samples[n0 + i]);
+  }
+}
+
+std::string space_problem(const Space& s) {
+  const size_t n0 = s.clips.size();
+  const size_t n = n0 + s.recipes.size();
+  if (n0 == 0) return "the space has no clips";
+  if (s.frames < 1) return "the space has no frames";
+  if (!(s.frame_time_s > 0.0) || !std::isfinite(s.frame_time_s)) return "bad frame time";
+  if (s.skeleton.joint_count() == 0) return "the space has no skeleton";
+  if (s.body_root < 0 || s.body_root >= s.skeleton.joint_count())
+    return "bad body root joint index";
+  if (!(std::abs(s.body_forward_local.norm() - 1.0) < 1e-6)) return "bad body forward axis";
+  if (s.reference < 0 || static_cast<size_t>(s.reference) >= n0) return "bad reference clip index";
+  if (s.samples.size() != n) return "sample count does not match clips + recipes";
+  if (static_cast<size_t>(s.coords.rows()) != n)
+    return "coordinate rows do not match the sample count";
+  if (s.coords.cols() < 1 || s.coords.cols() > 16) return "bad dimension count";
+  if (!s.coords.allFinite() || !s.clip_coords.allFinite() || !s.resample_coords.allFinite())
+    return "non-finite coordinates";
+  for (size_t i = 0; i < s.recipes.size(); ++i) {
+    const SampleRecipe& r = s.recipes[i];
+    if (r.sources.empty() || r.sources.size() != r.weights.size()) return "malformed recipe";
+    double sum = 0.0;
+    for (size_t k = 0; k < r.sources.size(); ++k) {
+      if (r.sources[k] < 0 || static_cast<size_t>(r.sources[k]) >= n0 + i)
+        return "recipe of sample " + std::to_string(n0 + i) + " refers to a later sample";
+      if (!(r.weights[k] >= 0.0) || !std::isfinite(r.weights[k])) return "bad recipe weight";
+      sum += r.weights[k];
+    }
+    if (!(std::abs(sum - 1.0) < 1e-6)) return "recipe weights do not sum to 1";
+  }
+  const int joints = s.skeleton.joint_count();
+  for (size_t i = 0; i < n0; ++i) {
+    const Motion& m = s.samples[i];
+    if (m.frame_count != s.frames || m.joint_count() != joints ||
+        m.rotations.size() != static_cast<size_t>(s.frames) * joints ||
+        m.translations.size() != m.rotations.size())
+      return "clip " + std::to_string(i) + " has the wrong size";
+    for (const auto& q : m.rotations)
+      if (!std::isfinite(q.squaredNorm()) || std::abs(q.norm() - 1.0) > 1e-6)
+        return "clip " + std::to_string(i) + " has a non-unit rotation";
+    for (const auto& t : m.translations)
+      if (!t.allFinite()) return "clip " + std::to_string(i) + " has a non-finite translation";
+  }
+  return "";
+}
+
+double max_nearest_spacing(const Eigen::MatrixXd& coords) {
+  const std::vector<double> d = nearest_neighbor_distances(coords);
+  return d.empty() ? 0.0 : *std::max_element(d.begin(), d.end());
+}
+
+std::vector<std::string> labels_from_names(const std::vector<std::string>& names) {
+  std::vector<std::string> stems;
+  for (std::string s : names) {
+    size_t end = s.size();
+    while (end > 0 && std::isdigit(static_cast<unsigned char>(s[end - 1]))) --end;
+    if (end < s.size() && end > 0 && (s[end - 1] == '_' || s[end - 1] == '-')) s.resize(end - 1);
+    stems.push_back(s);
+  }
+  if (stems.size() < 2) return stems;
+  // Longest common prefix, cut back to a separator so words stay whole.
+  size_t common = stems[0].size();
+  for (const std::string& s : stems) {
+    size_t k = 0;
+    while (k < common && k < s.size() && s[k] == stems[0][k]) ++k;
+    common = k;
+  }
+  while (common > 0 && stems[0][common - 1] != '_' && stems[0][common - 1] != '-') --common;
+  for (std::string& s : stems)
+    if (common < s.size()) s = s.substr(common);
+  return stems;
+}
+
+}  // namespace manimo

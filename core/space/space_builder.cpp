@@ -1,0 +1,216 @@
+#include "core/space/space_builder.h"
+
+#include <Eigen/SVD>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <string>
+
+#include "core/base/number_text.h"
+#include "core/embed/features.h"
+#include "core/embed/isomap.h"
+#include "core/space/resample.h"
+
+namespace manimo {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double since(Clock::time_point t) {
+  return std::chrono::duration<double>(Clock::now() - t).count();
+}
+
+// Rotates/reflects `coords` (centred) so its first rows best match `target` (orthogonal
+// Procrustes, no scaling): the final space keeps the clips where the clips-only
+// embedding put them, up to the change of shape, instead of an arbitrary MDS sign/rotation.
+Eigen::MatrixXd align_to(const Eigen::MatrixXd& coords, const Eigen::MatrixXd& target) {
+  const int n = static_cast<int>(target.rows());
+  const Eigen::RowVectorXd c_mean = coords.topRows(n).colwise().mean();
+  const Eigen::RowVectorXd t_mean = target.colwise().mean();
+  const Eigen::MatrixXd a = coords.topRows(n).rowwise() - c_mean;
+  const Eigen::MatrixXd b = target.rowwise() - t_mean;
+  Eigen::JacobiSVD<Eigen::MatrixXd> svd(a.transpose() * b,
+                                        Eigen::ComputeFullU | Eigen::ComputeFullV);
+  const Eigen::MatrixXd r = svd.matrixU() * svd.matrixV().transpose();
+  return ((coords.rowwise() - c_mean) * r).rowwise() + t_mean;
+}
+
+IsomapOptions isomap_options(const SpaceParameters& p) {
+  IsomapOptions o;
+  o.dims = p.dims;
+  o.neighbors = p.neighbors;
+  o.epsilon = p.epsilon;
+  return o;
+}
+
+Eigen::MatrixXd sample_features(const std::vector<Motion>& samples, const FeatureBasis& basis) {
+  std::vector<const Motion*> ptrs;
+  for (const Motion& m : samples) ptrs.push_back(&m);
+  return feature_matrix(ptrs, basis);
+}
+
+}  // namespace
+
+FeatureBasis space_feature_basis(const Space& space) {
+  std::vector<const Motion*> clips;
+  for (int i = 0; i < space.clip_count(); ++i) clips.push_back(&space.samples[i]);
+  return feature_basis(clips, joint_weights(space.skeleton, space.body_root));
+}
+
+Status validate_space_parameters(const SpaceParameters& p) {
+  if (p.dims < 1 || p.dims > 10)
+    return Error{"dims must be between 1 and 10 (got " + std::to_string(p.dims) + ")"};
+  if (p.neighbors < 0)
+    return Error{"neighbors must be positive (got " + std::to_string(p.neighbors) + ")"};
+  if (!(p.epsilon >= 0.0) || !std::isfinite(p.epsilon)) return Error{"epsilon must be positive"};
+  if (p.neighbors > 0 && p.epsilon > 0.0)
+    return Error{"give either neighbors or epsilon, not both"};
+  if (p.samples < 0 || p.samples > kMaxDenseSamples)
+    return Error{"samples must be between 0 and " + std::to_string(kMaxDenseSamples) +
+                 " (the dense set is re-embedded with n^2 memory) (got " +
+                 std::to_string(p.samples) + ")"};
+  if (!(p.lambda >= kMinLambda && p.lambda <= kMaxLambda))
+    return Error{"lambda must be between 0.5 and 3 (got " + number_text(p.lambda) + ")"};
+  if (!(p.time_limit_s >= 0.0) || !std::isfinite(p.time_limit_s))
+    return Error{"time-limit must not be negative"};
+  if (p.frames < 0 || p.frames == 1)
+    return Error{"frames must be at least 2 (got " + std::to_string(p.frames) + ")"};
+  if (p.passes < 1 || p.passes > 100) return Error{"passes must be between 1 and 100"};
+  return ok_status();
+}
+
+Result<Space> build_space(const std::vector<SourceClip>& clips, const SpaceParameters& p,
+                          const ProgressFn& progress, const std::atomic<bool>* cancel,
+                          BuildStats* stats_out) {
+  if (auto v = validate_space_parameters(p); !v) return Error{v.error()};
+  const auto t0 = Clock::now();
+  BuildStats stats;
+  auto report = [&](double lo, double hi) -> ProgressFn {
+    if (!progress) return {};
+    return [&progress, lo, hi](double f, const std::string& stage) {
+      progress(lo + (hi - lo) * f, stage);
+    };
+  };
+  auto cancelled = [&] { return cancel && cancel->load(); };
+  const bool resample = p.samples > static_cast<int>(clips.size());
+  // Progress: preprocessing 0-25 %, clips' ISOMAP to 35 %, then the passes share the rest
+  // (each: 40 % resampling, 60 % re-embedding).
+  const double pre_end = 0.25, embed_end = 0.35;
+
+  // 1. Preprocessing.
+  PreprocessOptions po;
+  po.cycle = p.cycle;
+  po.frames = p.frames;
+  auto prepared = preprocess(clips, po, report(0.0, pre_end));
+  if (!prepared) return Error{prepared.error()};
+  if (cancelled()) return Error{"build cancelled"};
+  PreparedSet& set = *prepared;
+  stats.preprocess_s = since(t0);
+
+  Space s;
+  s.parameters = p;
+  s.skeleton = set.skeleton;
+  s.frame_time_s = set.frame_time_s;
+  s.frames = set.frames;
+  s.body_root = set.body_root;
+  s.body_forward_local = set.body_forward_local;
+  s.reference = set.reference;
+  s.cyclic = set.cyclic;
+  std::vector<std::string> names;
+  for (const PreparedClip& c : set.clips) names.push_back(c.name);
+  const std::vector<std::string> labels = labels_from_names(names);
+  for (size_t i = 0; i < set.clips.size(); ++i) {
+    PreparedClip& c = set.clips[i];
+    SpaceClip sc;
+    sc.name = c.name;
+    sc.file = c.file;
+    sc.label = labels[i];
+    sc.source_frames = i < clips.size() ? clips[i].motion.frame_count : 0;
+    sc.cycle_begin = c.cycle_begin;
+    sc.cycle_end = c.cycle_end;
+    sc.warp = c.warp;
+    s.clips.push_back(std::move(sc));
+    s.samples.push_back(std::move(c.motion));
+  }
+  for (const std::string& n : set.notes) s.notes.push_back(n);
+
+  // 2. Features and ISOMAP of the clips.
+  const auto t_embed = Clock::now();
+  if (progress) progress(pre_end, "ISOMAP of the clips");
+  const FeatureBasis basis = space_feature_basis(s);
+  auto clip_space =
+      isomap(pairwise_distances(sample_features(s.samples, basis)), isomap_options(p));
+  if (!clip_space) return Error{clip_space.error()};
+  for (const std::string& n : clip_space->notes) s.notes.push_back(n);
+  s.clip_coords = clip_space->coords;
+  s.clip_residual_variance = clip_space->residual_variance;
+  s.coords = s.clip_coords;
+  s.resample_coords = s.clip_coords;
+  s.residual_variance = clip_space->residual_variance;
+  s.neighbors_used = clip_space->neighbors_used;
+  stats.embed_s = since(t_embed);
+  if (cancelled()) return Error{"build cancelled"};
+
+  // 3. Dense resampling, pass by pass; the set is re-embedded after each pass.
+  if (resample) {
+    const int n0 = s.clip_count();
+    Eigen::MatrixXd current = s.clip_coords;
+    Eigen::MatrixXd made = s.clip_coords;  // each sample's point when it was made
+    for (int pass = 1; pass <= p.passes; ++pass) {
+      const auto t_res = Clock::now();
+      ResampleOptions ro;
+      ro.target_samples =
+          n0 + static_cast<int>(static_cast<long>(p.samples - n0) * pass / p.passes);
+      ro.lambda = p.lambda;
+      ro.time_limit_s = std::max(0.0, p.time_limit_s - stats.resample_s);
+      ro.seed = p.seed + static_cast<std::uint64_t>(pass - 1);
+      const double span = (1.0 - embed_end) / p.passes;
+      const double lo = embed_end + span * (pass - 1);
+      const int before = static_cast<int>(current.rows());
+      auto rs = dense_resample(current, s.samples, s.recipes, s.body(), ro,
+                               report(lo, lo + span * 0.4), cancel);
+      if (!rs) return Error{rs.error()};
+      if (rs->cancelled) return Error{"build cancelled"};
+      stats.resample_s += since(t_res);
+      stats.candidates += rs->candidates;
+      stats.threshold = rs->threshold;
+      stats.initial_threshold = rs->initial_threshold;
+      stats.shrinks += rs->shrinks;
+      stats.hit_time_limit = stats.hit_time_limit || rs->hit_time_limit;
+      stats.stalled = stats.stalled || rs->stalled;
+      made.conservativeResize(current.rows(), current.cols());
+      made.bottomRows(current.rows() - before) = current.bottomRows(current.rows() - before);
+      if (rs->hit_time_limit)
+        s.notes.push_back("resampling pass " + std::to_string(pass) +
+                          " stopped at the time limit with " + std::to_string(current.rows()) +
+                          " samples");
+      if (rs->stalled)
+        s.notes.push_back("resampling pass " + std::to_string(pass) +
+                          " found no room for more samples at lambda " + number_text(p.lambda) +
+                          " and stopped with " + std::to_string(current.rows()) + " samples");
+
+      // 4. Re-embed the dense set.
+      const auto t_re = Clock::now();
+      if (progress) progress(lo + span * 0.4, "ISOMAP of the dense samples");
+      auto dense = isomap(pairwise_distances(sample_features(s.samples, basis)), isomap_options(p));
+      if (!dense) return Error{dense.error()};
+      if (cancelled()) return Error{"build cancelled"};
+      for (const std::string& n : dense->notes) s.notes.push_back("dense set: " + n);
+      current = align_to(dense->coords, s.clip_coords);
+      s.residual_variance = dense->residual_variance;
+      s.neighbors_used = dense->neighbors_used;
+      stats.reembed_s += since(t_re);
+      if (rs->stalled || rs->hit_time_limit) break;
+    }
+    s.coords = current;
+    s.resample_coords = made;
+  }
+  s.max_spacing = max_nearest_spacing(s.coords);
+  if (progress) progress(1.0, "done");
+  stats.seconds = since(t0);
+  if (stats_out) *stats_out = stats;
+  const std::string problem = space_problem(s);
+  if (!problem.empty()) return Error{"internal error: the built space is invalid: " + problem};
+  return s;
+}
+
+}  // namespace manimo

@@ -1,0 +1,48 @@
+// The whole space pipeline: clips -> preprocessing (paper section 1) -> features and
+// ISOMAP of the clips (section 2) -> dense resampling in that space (section 3.1) ->
+// ISOMAP re-embedding of all samples (the final space). Runs on the editor's worker
+// thread: reports progress and stops early, with the error "build cancelled", when
+// `cancel` becomes true.
+#pragma once
+#include <atomic>
+#include <string>
+#include <vector>
+
+#include "core/base/result.h"
+#include "core/embed/features.h"
+#include "core/prep/preprocess.h"
+#include "core/space/space.h"
+
+namespace manimo {
+
+// What happened, for the CLI summary and the editor's status line.
+struct BuildStats {
+  double seconds = 0;
+  double preprocess_s = 0, embed_s = 0, resample_s = 0, reembed_s = 0;
+  long candidates = 0;           // resampling candidates drawn
+  double threshold = 0;          // eq. (3) tau at the end of the last pass
+  double initial_threshold = 0;  // and at its start
+  int shrinks = 0;
+  bool hit_time_limit = false;
+  bool stalled = false;
+};
+
+// Bumped whenever build_space gives different output for the same clips and parameters,
+// so spaces cached under a key of those (the editor's demo spaces) are rebuilt.
+// 2: dense samples blend the starting samples over their Delaunay triangulation.
+constexpr int kSpaceBuilderRevision = 2;
+
+// Errors: bad parameters (validate_space_parameters), anything preprocessing or ISOMAP
+// reports (too few clips, mismatched skeletons, a disconnected epsilon graph...), cancel.
+Result<Space> build_space(const std::vector<SourceClip>& clips, const SpaceParameters& parameters,
+                          const ProgressFn& progress = {},
+                          const std::atomic<bool>* cancel = nullptr, BuildStats* stats = nullptr);
+
+// The feature basis of a space: joint weights and per-joint reference rotations of its
+// source clips (the same basis serves clips, dense samples and out-of-sample clips).
+FeatureBasis space_feature_basis(const Space& space);
+
+// One line naming the first bad parameter, or ok.
+Status validate_space_parameters(const SpaceParameters& parameters);
+
+}  // namespace manimo

@@ -1,0 +1,340 @@
+#include "core/space/space_file.h"
+
+#include <cmath>
+#include <cstdint>
+#include <cstring>
+#include <type_traits>
+
+#include "core/base/atomic_file.h"
+#include "core/base/fnv1a.h"
+
+namespace manimo {
+namespace {
+
+constexpr char kMagic[12] = {'M', 'A', 'N', 'I', 'M', 'O', '-', 'S', 'P', 'A', 'C', 'E'};
+constexpr size_t kHeaderBytes = 12 + 4 + 8 + 8;
+// The payload checksum is FNV-1a 64 seeded with this value (the standard offset basis with
+// its last digit lost when the format was written); it is part of the format, so it stays.
+constexpr std::uint64_t kChecksumSeed = 1469598103934665603ull;
+
+struct Writer {
+  std::string out;
+  template <class T>
+  void pod(T v) {
+    static_assert(std::is_trivially_copyable<T>::value, "pod only");
+    out.append(reinterpret_cast<const char*>(&v), sizeof(T));
+  }
+  void i32(int v) { pod<std::int32_t>(v); }
+  void u32(size_t v) { pod<std::uint32_t>(static_cast<std::uint32_t>(v)); }
+  void f64(double v) { pod<double>(v); }
+  void str(const std::string& s) {
+    u32(s.size());
+    out += s;
+  }
+  void vec3(const Eigen::Vector3d& v) { f64(v.x()), f64(v.y()), f64(v.z()); }
+  void doubles(const std::vector<double>& v) {
+    u32(v.size());
+    for (double d : v) f64(d);
+  }
+  void matrix(const Eigen::MatrixXd& m) {
+    u32(m.rows());
+    u32(m.cols());
+    for (int r = 0; r < m.rows(); ++r)
+      for (int c = 0; c < m.cols(); ++c) f64(m(r, c));
+  }
+};
+
+// Every read is bounds-checked; the first failure sticks and reads return zeros after it.
+struct Reader {
+  const char* p;
+  size_t left;
+  std::string problem;
+
+  bool ok() const { return problem.empty(); }
+  void fail(const std::string& why) {
+    if (problem.empty()) problem = why;
+  }
+  template <class T>
+  T pod() {
+    T v{};
+    if (!ok()) return v;
+    if (left < sizeof(T)) {
+      fail("payload ends early");
+      return v;
+    }
+    std::memcpy(&v, p, sizeof(T));
+    p += sizeof(T);
+    left -= sizeof(T);
+    return v;
+  }
+  int i32() { return pod<std::int32_t>(); }
+  // A count whose elements take at least `min_bytes` each, so it cannot exceed the data.
+  size_t count(size_t min_bytes) {
+    const std::uint32_t n = pod<std::uint32_t>();
+    if (ok() && static_cast<std::uint64_t>(n) * min_bytes > left) fail("a count exceeds the data");
+    return ok() ? n : 0;
+  }
+  double f64() {
+    const double d = pod<double>();
+    if (ok() && !std::isfinite(d)) fail("a non-finite number");
+    return d;
+  }
+  std::string str() {
+    const size_t n = count(1);
+    if (!ok()) return {};
+    std::string s(p, n);
+    p += n;
+    left -= n;
+    return s;
+  }
+  Eigen::Vector3d vec3() {
+    const double x = f64(), y = f64(), z = f64();
+    return {x, y, z};
+  }
+  std::vector<double> doubles() {
+    const size_t n = count(8);
+    std::vector<double> v(n);
+    for (auto& d : v) d = f64();
+    return v;
+  }
+  Eigen::MatrixXd matrix() {
+    const size_t rows = count(0);
+    const size_t cols = count(0);
+    if (ok() && static_cast<std::uint64_t>(rows) * cols * 8 > left)
+      fail("a matrix exceeds the data");
+    if (!ok()) return {};
+    Eigen::MatrixXd m(rows, cols);
+    for (size_t r = 0; r < rows; ++r)
+      for (size_t c = 0; c < cols; ++c) m(r, c) = f64();
+    return m;
+  }
+};
+
+void write_skeleton(Writer& w, const Skeleton& s) {
+  w.u32(s.joints.size());
+  for (const Joint& j : s.joints) {
+    w.str(j.name);
+    w.i32(j.parent);
+    w.vec3(j.offset);
+    w.u32(j.channels.size());
+    for (Channel c : j.channels) w.pod<std::uint8_t>(static_cast<std::uint8_t>(c));
+    w.pod<std::uint8_t>(j.has_end_site ? 1 : 0);
+    w.str(j.end_site_name);
+    w.vec3(j.end_site_offset);
+  }
+}
+
+Skeleton read_skeleton(Reader& r) {
+  Skeleton s;
+  const size_t n = r.count(40);
+  s.joints.resize(n);
+  for (size_t i = 0; i < n && r.ok(); ++i) {
+    Joint& j = s.joints[i];
+    j.name = r.str();
+    j.parent = r.i32();
+    if (r.ok() && (j.parent < -1 || j.parent >= static_cast<int>(i) || (i > 0 && j.parent < 0) ||
+                   (i == 0 && j.parent != -1)))
+      r.fail("joint '" + j.name + "' has a bad parent index");
+    j.offset = r.vec3();
+    const size_t channels = r.count(1);
+    if (channels > 6) r.fail("joint '" + j.name + "' has more than 6 channels");
+    for (size_t c = 0; c < channels && r.ok(); ++c) {
+      const auto v = r.pod<std::uint8_t>();
+      if (v > static_cast<std::uint8_t>(Channel::Zrotation)) r.fail("bad channel code");
+      j.channels.push_back(static_cast<Channel>(v));
+    }
+    const auto end = r.pod<std::uint8_t>();
+    if (end > 1) r.fail("bad end-site flag");
+    j.has_end_site = end == 1;
+    j.end_site_name = r.str();
+    j.end_site_offset = r.vec3();
+  }
+  return s;
+}
+
+void write_motion_frames(Writer& w, const Motion& m) {
+  for (const auto& q : m.rotations) w.f64(q.w()), w.f64(q.x()), w.f64(q.y()), w.f64(q.z());
+  for (const auto& t : m.translations) w.vec3(t);
+}
+
+}  // namespace
+
+std::string encode_space(const Space& s) {
+  Writer w;
+  const SpaceParameters& p = s.parameters;
+  w.i32(p.dims);
+  w.i32(p.neighbors);
+  w.f64(p.epsilon);
+  w.i32(p.samples);
+  w.f64(p.lambda);
+  w.f64(p.time_limit_s);
+  w.i32(p.frames);
+  w.pod<std::uint8_t>(p.cycle == CycleMode::Auto ? 0 : 1);
+  w.pod<std::uint64_t>(p.seed);
+  w.i32(p.passes);
+
+  w.f64(s.frame_time_s);
+  w.i32(s.frames);
+  w.i32(s.body_root);
+  w.vec3(s.body_forward_local);
+  w.i32(s.reference);
+  w.pod<std::uint8_t>(s.cyclic ? 1 : 0);
+  w.i32(s.neighbors_used);
+  write_skeleton(w, s.skeleton);
+
+  w.u32(s.clips.size());
+  for (size_t i = 0; i < s.clips.size(); ++i) {
+    const SpaceClip& c = s.clips[i];
+    w.str(c.name);
+    w.str(c.file);
+    w.str(c.label);
+    w.i32(c.source_frames);
+    w.i32(c.cycle_begin);
+    w.i32(c.cycle_end);
+    w.doubles(c.warp);
+    write_motion_frames(w, s.samples[i]);
+  }
+  w.u32(s.recipes.size());
+  for (const SampleRecipe& r : s.recipes) {
+    w.u32(r.sources.size());
+    for (size_t k = 0; k < r.sources.size(); ++k) w.i32(r.sources[k]), w.f64(r.weights[k]);
+  }
+  w.matrix(s.coords);
+  w.matrix(s.clip_coords);
+  w.matrix(s.resample_coords);
+  w.doubles(s.residual_variance);
+  w.doubles(s.clip_residual_variance);
+  w.u32(s.notes.size());
+  for (const auto& n : s.notes) w.str(n);
+
+  Writer file;
+  file.out.append(kMagic, sizeof(kMagic));
+  file.pod<std::uint32_t>(kSpaceFileVersion);
+  file.pod<std::uint64_t>(w.out.size());
+  file.pod<std::uint64_t>(fnv1a64(std::string_view(w.out.data(), w.out.size()), kChecksumSeed));
+  file.out += w.out;
+  return file.out;
+}
+
+Result<Space> decode_space(const std::string& bytes, const std::string& name) {
+  if (bytes.size() < sizeof(kMagic) || std::memcmp(bytes.data(), kMagic, sizeof(kMagic)) != 0)
+    return Error{name + ": not a Manimo space file (no MANIMO-SPACE header)"};
+  if (bytes.size() < kHeaderBytes)
+    return Error{name + ": truncated space file (the header is incomplete)"};
+  std::uint32_t version;
+  std::uint64_t size, checksum;
+  std::memcpy(&version, bytes.data() + 12, 4);
+  std::memcpy(&size, bytes.data() + 16, 8);
+  std::memcpy(&checksum, bytes.data() + 24, 8);
+  if (version != kSpaceFileVersion)
+    return Error{name + ": space file version " + std::to_string(version) +
+                 " is not supported (this build reads version " +
+                 std::to_string(kSpaceFileVersion) + ")"};
+  const std::uint64_t have = bytes.size() - kHeaderBytes;
+  if (have < size)
+    return Error{name + ": truncated space file (" + std::to_string(have) + " of " +
+                 std::to_string(size) + " payload bytes)"};
+  if (have > size)
+    return Error{name + ": corrupt space file (" + std::to_string(have - size) +
+                 " unexpected bytes after the payload)"};
+  const char* payload = bytes.data() + kHeaderBytes;
+  if (fnv1a64(std::string_view(payload, size), kChecksumSeed) != checksum)
+    return Error{name + ": corrupt space file (checksum mismatch; the file was damaged)"};
+
+  Reader r{payload, static_cast<size_t>(size), {}};
+  Space s;
+  SpaceParameters& p = s.parameters;
+  p.dims = r.i32();
+  p.neighbors = r.i32();
+  p.epsilon = r.f64();
+  p.samples = r.i32();
+  p.lambda = r.f64();
+  p.time_limit_s = r.f64();
+  p.frames = r.i32();
+  const auto cycle = r.pod<std::uint8_t>();
+  if (cycle > 1) r.fail("bad cycle mode");
+  p.cycle = cycle == 0 ? CycleMode::Auto : CycleMode::None;
+  p.seed = r.pod<std::uint64_t>();
+  p.passes = r.i32();
+  if (r.ok() && (p.dims < 1 || p.dims > 16 || p.neighbors < 0 || p.epsilon < 0 || p.samples < 0 ||
+                 p.lambda < 0 || p.time_limit_s < 0 || p.frames < 0 || p.passes < 1))
+    r.fail("bad build parameters");
+
+  s.frame_time_s = r.f64();
+  s.frames = r.i32();
+  s.body_root = r.i32();
+  s.body_forward_local = r.vec3();
+  s.reference = r.i32();
+  const auto cyclic = r.pod<std::uint8_t>();
+  if (cyclic > 1) r.fail("bad cyclic flag");
+  s.cyclic = cyclic == 1;
+  s.neighbors_used = r.i32();
+  s.skeleton = read_skeleton(r);
+  const int joints = s.skeleton.joint_count();
+  if (r.ok() && (s.frames < 1 || joints < 1)) r.fail("no frames or no joints");
+  const size_t per_clip = static_cast<size_t>(std::max(s.frames, 0)) * joints * 7 * 8;
+
+  const size_t clips = r.count(per_clip + 28);
+  for (size_t i = 0; i < clips && r.ok(); ++i) {
+    SpaceClip c;
+    c.name = r.str();
+    c.file = r.str();
+    c.label = r.str();
+    c.source_frames = r.i32();
+    c.cycle_begin = r.i32();
+    c.cycle_end = r.i32();
+    c.warp = r.doubles();
+    Motion m;
+    m.skeleton = s.skeleton;
+    m.frame_time_s = s.frame_time_s;
+    m.frame_count = s.frames;
+    m.rotations.resize(static_cast<size_t>(s.frames) * joints);
+    m.translations.resize(m.rotations.size());
+    for (auto& q : m.rotations) {
+      const double w = r.f64(), x = r.f64(), y = r.f64(), z = r.f64();
+      q = Eigen::Quaterniond(w, x, y, z);
+    }
+    for (auto& t : m.translations) t = r.vec3();
+    s.clips.push_back(std::move(c));
+    s.samples.push_back(std::move(m));
+  }
+  const size_t recipes = r.count(4);
+  for (size_t i = 0; i < recipes && r.ok(); ++i) {
+    SampleRecipe rec;
+    const size_t k = r.count(12);
+    for (size_t j = 0; j < k && r.ok(); ++j) {
+      rec.sources.push_back(r.i32());
+      rec.weights.push_back(r.f64());
+    }
+    s.recipes.push_back(std::move(rec));
+  }
+  s.coords = r.matrix();
+  s.clip_coords = r.matrix();
+  s.resample_coords = r.matrix();
+  s.residual_variance = r.doubles();
+  s.clip_residual_variance = r.doubles();
+  const size_t notes = r.count(4);
+  for (size_t i = 0; i < notes && r.ok(); ++i) s.notes.push_back(r.str());
+  if (r.ok() && r.left != 0) r.fail("unread bytes at the end of the payload");
+  if (!r.ok()) return Error{name + ": corrupt space file (" + r.problem + ")"};
+
+  // Validate before replaying recipes (they index samples); dense samples are still empty.
+  s.samples.resize(s.clips.size() + s.recipes.size());
+  const std::string problem = space_problem(s);
+  if (!problem.empty()) return Error{name + ": corrupt space file (" + problem + ")"};
+  rebuild_dense_samples(s);
+  s.max_spacing = max_nearest_spacing(s.coords);
+  return s;
+}
+
+Status save_space(const std::string& path, const Space& space) {
+  return write_file_atomically(path, encode_space(space));
+}
+
+Result<Space> load_space(const std::string& path) {
+  auto bytes = read_file(path);
+  if (!bytes) return Error{bytes.error()};
+  return decode_space(*bytes, path);
+}
+
+}  // namespace manimo

@@ -1,0 +1,103 @@
+#include "core/space/space_projection.h"
+
+#include <Eigen/SVD>
+#include <limits>
+
+#include "core/embed/features.h"
+#include "core/embed/isomap.h"
+#include "core/motion/pose_distance.h"
+#include "core/prep/common_frame.h"
+#include "core/prep/cycle.h"
+#include "core/prep/time_warp.h"
+#include "core/space/space_builder.h"
+
+namespace manimo {
+
+void procrustes_fit(const Eigen::MatrixXd& from, const Eigen::MatrixXd& to,
+                    Eigen::RowVectorXd& from_mean, Eigen::RowVectorXd& to_mean,
+                    Eigen::MatrixXd& rotation) {
+  from_mean = from.colwise().mean();
+  to_mean = to.colwise().mean();
+  const Eigen::MatrixXd a = from.rowwise() - from_mean;
+  const Eigen::MatrixXd b = to.rowwise() - to_mean;
+  Eigen::JacobiSVD<Eigen::MatrixXd> svd(a.transpose() * b,
+                                        Eigen::ComputeFullU | Eigen::ComputeFullV);
+  rotation = svd.matrixU() * svd.matrixV().transpose();
+}
+
+Result<Motion> prepare_clip_for_space(const Space& s, const SourceClip& clip) {
+  const std::string who = clip.file.empty() ? clip.name : clip.file;
+  const std::string diff = skeleton_difference(s.skeleton, clip.motion.skeleton);
+  if (!diff.empty()) return Error{who + ": its skeleton differs from the space's: " + diff};
+  const int n = clip.motion.frame_count;
+  if (n < 2)
+    return Error{who + ": a clip needs at least 2 frames (it has " + std::to_string(n) + ")"};
+
+  BodyLayout body = analyse_body({&clip.motion});
+  body.body_root = s.body_root;
+  body.forward_local = s.body_forward_local;
+  const Motion& ref = s.samples[s.reference];
+  const std::vector<double> weights = pose_joint_weights(s.skeleton, s.body_root);
+  const std::vector<Eigen::Quaterniond> refs = hemisphere_references(ref, 0);
+  const PoseTrack track = make_pose_track(clip.motion, weights, refs, 0, n);
+  int begin = 0, end = n;
+  bool cut = false;
+  if (s.cyclic) {
+    const CycleSearch c = find_cycle(clip.motion, body, track);
+    if (c.period_frames > 0 && c.end < n && c.end - c.begin >= 2)
+      begin = c.begin, end = c.end, cut = true;
+  }
+  PoseTrack seg;
+  seg.frames = track.frames.middleCols(begin, end - begin);
+  const PoseTrack ref_track = make_pose_track(ref, weights, refs, 0, s.frames);
+  const WarpPath path = dtw_align(pose_distance_matrix_sq(ref_track, seg).cwiseSqrt());
+  const std::vector<double> warp_ref = warp_from_path(path, s.frames);
+  std::vector<double> warp(s.frames);
+  for (int k = 0; k < s.frames; ++k) warp[k] = begin + warp_ref[k];
+  Motion m = resample_motion(clip.motion, warp, s.frame_time_s);
+  to_common_frame(m, body, cut);
+  make_hemisphere_consistent(m, refs);
+  return m;
+}
+
+Result<SpaceProjector> make_space_projector(const Space& s) {
+  SpaceProjector p;
+  p.basis = space_feature_basis(s);
+  std::vector<const Motion*> ptrs;
+  for (const Motion& m : s.samples) ptrs.push_back(&m);
+  p.features = feature_matrix(ptrs, p.basis);
+  IsomapOptions o;
+  o.dims = s.dims();
+  if (s.parameters.epsilon > 0) {
+    o.epsilon = s.parameters.epsilon;
+  } else {
+    o.neighbors = s.neighbors_used;
+  }
+  auto iso = isomap(pairwise_distances(p.features), o);
+  if (!iso) return Error{"cannot rebuild the space's ISOMAP for projection: " + iso.error()};
+  p.model = make_projection_model(*iso);
+  procrustes_fit(iso->coords, s.coords, p.from_mean, p.to_mean, p.rotation);
+  const Eigen::MatrixXd mapped =
+      ((iso->coords.rowwise() - p.from_mean) * p.rotation).rowwise() + p.to_mean;
+  p.fit_error = (mapped - s.coords).rowwise().norm().maxCoeff();
+  return p;
+}
+
+Result<ClipProjection> project_clip(const Space& s, const SpaceProjector& p,
+                                    const SourceClip& clip) {
+  auto prepared = prepare_clip_for_space(s, clip);
+  if (!prepared) return Error{prepared.error()};
+  const Eigen::VectorXd feature = motion_feature(*prepared, p.basis);
+  const Eigen::VectorXd d = distances_to_rows(p.features, feature);
+  auto point = project_out_of_sample(p.model, d);
+  if (!point) return Error{(clip.file.empty() ? clip.name : clip.file) + ": " + point.error()};
+  ClipProjection r;
+  r.coordinates =
+      (((point->coords.transpose() - p.from_mean) * p.rotation) + p.to_mean).transpose();
+  r.nearest_distance = std::numeric_limits<double>::infinity();
+  for (int i = 0; i < s.clip_count(); ++i)
+    if (d[i] < r.nearest_distance) r.nearest_distance = d[i], r.nearest_clip = i;
+  return r;
+}
+
+}  // namespace manimo

@@ -1,0 +1,83 @@
+#include "core/space/synthesis.h"
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+
+#include "core/motion/motion_blend.h"
+
+namespace manimo {
+
+std::vector<double> interpolation_weights(const std::vector<double>& d) {
+  const size_t k = d.size();
+  std::vector<double> w(k, 0.0);
+  if (k == 0) return w;
+  if (d[0] <= 0.0) {
+    w[0] = 1.0;
+    return w;
+  }
+  double total = 0.0;
+  for (size_t i = 0; i < k; ++i) {
+    w[i] = std::max(0.0, 1.0 / d[i] - 1.0 / d[k - 1]);
+    total += w[i];
+  }
+  if (!(total > 0.0)) {
+    std::fill(w.begin(), w.end(), 1.0 / static_cast<double>(k));
+    return w;
+  }
+  for (double& x : w) x /= total;
+  return w;
+}
+
+void nearest_samples(const Eigen::MatrixXd& coords, const Eigen::VectorXd& point, int k,
+                     std::vector<int>& indices, std::vector<double>& distances) {
+  const int n = static_cast<int>(coords.rows());
+  k = std::min(k, n);
+  std::vector<std::pair<double, int>> all(n);
+  for (int i = 0; i < n; ++i) all[i] = {(coords.row(i).transpose() - point).squaredNorm(), i};
+  std::partial_sort(all.begin(), all.begin() + k, all.end());
+  indices.resize(k);
+  distances.resize(k);
+  for (int i = 0; i < k; ++i) {
+    indices[i] = all[i].second;
+    distances[i] = std::sqrt(all[i].first);
+  }
+}
+
+Result<SynthesisResult> synthesize(const Eigen::MatrixXd& coords,
+                                   const std::vector<Motion>& samples, const BodyRoot& body_root,
+                                   const Eigen::VectorXd& point, const SynthesisOptions& options,
+                                   double outside_spacing) {
+  if (point.size() != coords.cols())
+    return Error{"the point has " + std::to_string(point.size()) +
+                 " coordinates but the space has " + std::to_string(coords.cols()) + " dimensions"};
+  if (!point.allFinite()) return Error{"the point has a non-finite coordinate"};
+  if (options.neighbors < 1)
+    return Error{"the neighbour count must be at least 1 (got " +
+                 std::to_string(options.neighbors) + ")"};
+  if (coords.rows() == 0 || samples.size() != static_cast<size_t>(coords.rows()))
+    return Error{"the space has no samples"};
+  SynthesisResult r;
+  std::vector<double> distances;
+  nearest_samples(coords, point, options.neighbors, r.neighbors, distances);
+  r.weights = interpolation_weights(distances);
+  r.nearest_distance = distances[0];
+  r.outside_data = outside_spacing > 0.0 && r.nearest_distance > outside_spacing;
+  // Only the neighbours with weight take part (the k-th has weight 0 by eq. 4).
+  std::vector<const Motion*> used;
+  std::vector<double> used_w;
+  for (size_t i = 0; i < r.neighbors.size(); ++i)
+    if (r.weights[i] > 0.0) {
+      used.push_back(&samples[r.neighbors[i]]);
+      used_w.push_back(r.weights[i]);
+    }
+  blend_motions(used, used_w, body_root, r.motion);
+  return r;
+}
+
+Result<SynthesisResult> synthesize(const Space& space, const Eigen::VectorXd& point,
+                                   const SynthesisOptions& options) {
+  return synthesize(space.coords, space.samples, space.body(), point, options, space.max_spacing);
+}
+
+}  // namespace manimo

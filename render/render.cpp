@@ -1,2 +1,0 @@
-// Placeholder so the render library has a translation unit until the skeleton view lands.
-namespace manimo::render {}

@@ -1,0 +1,341 @@
+// ISOMAP pieces on synthetic data whose answers are known independently: polylines whose
+// geodesics are their arc lengths, planar point sets MDS must recover up to rigid motion,
+// a Swiss roll that ISOMAP must unroll, and the error cases.
+#include <doctest/doctest.h>
+
+#include <chrono>
+#include <cmath>
+#include <random>
+
+#include "core/embed/features.h"
+#include "core/embed/geodesic.h"
+#include "core/embed/isomap.h"
+#include "core/embed/mds.h"
+#include "core/embed/neighbor_graph.h"
+#include "procrustes.h"
+
+using namespace manimo;
+using manimo::test::procrustes_error;
+
+namespace {
+constexpr double kPi = 3.14159265358979323846;
+
+Eigen::MatrixXd euclidean(const Eigen::MatrixXd& pts) {
+  const Eigen::Index n = pts.rows();
+  Eigen::MatrixXd d(n, n);
+  for (Eigen::Index i = 0; i < n; ++i)
+    for (Eigen::Index j = 0; j < n; ++j) d(i, j) = (pts.row(i) - pts.row(j)).norm();
+  return d;
+}
+
+Eigen::MatrixXd random_points(int n, int dims, unsigned seed) {
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> u(-1, 1);
+  Eigen::MatrixXd p(n, dims);
+  for (int i = 0; i < n; ++i)
+    for (int k = 0; k < dims; ++k) p(i, k) = u(rng);
+  return p;
+}
+
+// Swiss roll: (t, h) on a sheet, rolled as (t cos t, h, t sin t); the unrolled coordinates
+// are (arc length of the spiral at t, h).
+struct SwissRoll {
+  Eigen::MatrixXd points, unrolled;
+};
+SwissRoll swiss_roll(int n, unsigned seed) {
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> ut(1.5 * kPi, 4.5 * kPi), uh(0, 20);
+  SwissRoll s{Eigen::MatrixXd(n, 3), Eigen::MatrixXd(n, 2)};
+  auto arc = [](double t) { return 0.5 * (t * std::sqrt(1 + t * t) + std::asinh(t)); };
+  for (int i = 0; i < n; ++i) {
+    const double t = ut(rng), h = uh(rng);
+    s.points.row(i) << t * std::cos(t), h, t * std::sin(t);
+    s.unrolled.row(i) << arc(t), h;
+  }
+  return s;
+}
+}  // namespace
+
+TEST_CASE("pairwise_distances matches direct differences, symmetric, exact zero diagonal") {
+  const Eigen::MatrixXd x = random_points(300, 40, 1) * 3.0;  // > one 256-row tile
+  const Eigen::MatrixXd d = pairwise_distances(x);
+  const Eigen::MatrixXd ref = euclidean(x);
+  CHECK((d - ref).cwiseAbs().maxCoeff() < 1e-12);
+  CHECK((d - d.transpose()).cwiseAbs().maxCoeff() == 0.0);
+  CHECK(d.diagonal().cwiseAbs().maxCoeff() == 0.0);
+  CHECK(d.minCoeff() >= 0.0);
+}
+
+TEST_CASE("pairwise_distances keeps small distances between near-duplicate rows accurate") {
+  Eigen::MatrixXd x = random_points(4, 500, 2) * 100.0;
+  x.row(1) = x.row(0);
+  x(1, 7) += 1e-7;  // |x| ~ 1300: the Gram formula alone would lose these digits
+  const Eigen::MatrixXd d = pairwise_distances(x);
+  CHECK(d(0, 1) == doctest::Approx(1e-7).epsilon(1e-6));
+  CHECK(d(1, 0) == d(0, 1));
+}
+
+TEST_CASE("k-NN graph: k nearest others, symmetrised by union; components counted") {
+  // Points on a line at 0, 1, 3, 10, 11: with k = 1 the edges are 0-1, 1-0, 2-1, 3-4, 4-3.
+  Eigen::MatrixXd p(5, 1);
+  p << 0, 1, 3, 10, 11;
+  const NeighborGraph g = knn_graph(euclidean(p), 1);
+  CHECK(g.edge_count() == 3);  // 0-1, 1-2, 3-4
+  CHECK(g.degree(1) == 2);
+  std::vector<int> labels;
+  CHECK(connected_components(g, &labels) == 2);
+  CHECK(labels == std::vector<int>{0, 0, 0, 1, 1});
+  CHECK(connected_components(knn_graph(euclidean(p), 3)) == 1);
+  const NeighborGraph e = epsilon_graph(euclidean(p), 2.0);
+  CHECK(e.edge_count() == 3);  // 0-1, 1-2 (2.0 <= eps), 3-4
+}
+
+TEST_CASE("default neighbour count follows round(sqrt(n)) clamped to [4, 12]") {
+  CHECK(default_neighbor_count(3) == 2);
+  CHECK(default_neighbor_count(10) == 4);
+  CHECK(default_neighbor_count(35) == 6);
+  CHECK(default_neighbor_count(100) == 10);
+  CHECK(default_neighbor_count(2000) == 12);
+}
+
+TEST_CASE("geodesic distances along a polyline are its arc lengths") {
+  // Points on a half circle with growing steps, k = 1: every point's nearest is the one
+  // before it, so the graph is the polyline and geodesics are sums of its chords.
+  const int n = 40;
+  Eigen::MatrixXd p(n, 2);
+  std::vector<double> arc(n, 0.0);
+  for (int i = 0; i < n; ++i) {
+    const double a = kPi * std::pow(i / (n - 1.0), 1.3);
+    p.row(i) << std::cos(a), std::sin(a);
+    if (i > 0) arc[i] = arc[i - 1] + (p.row(i) - p.row(i - 1)).norm();
+  }
+  const Eigen::MatrixXd g = geodesic_distances(knn_graph(euclidean(p), 1));
+  for (int i = 0; i < n; ++i)
+    for (int j = 0; j < n; ++j)
+      CHECK(g(i, j) == doctest::Approx(std::abs(arc[i] - arc[j])).epsilon(1e-12));
+}
+
+TEST_CASE("geodesics between components are infinite") {
+  Eigen::MatrixXd p(4, 1);
+  p << 0, 1, 10, 11;
+  const Eigen::MatrixXd g = geodesic_distances(knn_graph(euclidean(p), 1));
+  CHECK(g(0, 1) == 1.0);
+  CHECK(std::isinf(g(0, 2)));
+}
+
+TEST_CASE("classical MDS recovers a planar configuration up to rigid motion") {
+  const Eigen::MatrixXd p = random_points(30, 2, 3) * 5.0;
+  auto r = classical_mds(euclidean(p), 2);
+  REQUIRE(r.ok());
+  CHECK(procrustes_error(p, r->coords) < 1e-10);
+  CHECK(r->eigenvalues.size() == 2);
+  // The eigenvalues of B are the variances of the centred configuration along its axes
+  // times n: their sum is the total sum of squares.
+  const Eigen::MatrixXd c = p.rowwise() - p.colwise().mean();
+  CHECK(r->eigenvalues.sum() == doctest::Approx(c.squaredNorm()).epsilon(1e-10));
+}
+
+TEST_CASE("classical MDS with more dimensions than the data has gives zero, not NaN") {
+  const Eigen::MatrixXd p = random_points(10, 2, 4);
+  auto r = classical_mds(euclidean(p), 4);
+  REQUIRE(r.ok());
+  CHECK(r->coords.allFinite());
+  CHECK(r->coords.col(2).norm() < 1e-6);
+  CHECK(r->coords.col(3).norm() < 1e-6);
+}
+
+TEST_CASE("ISOMAP of exactly embeddable data: complete graph, residual variance 0 at d = 2") {
+  const Eigen::MatrixXd p = random_points(25, 2, 5);
+  IsomapOptions o;
+  o.neighbors = 24;  // complete graph: geodesics are the Euclidean distances
+  auto r = isomap(euclidean(p), o);
+  REQUIRE(r.ok());
+  CHECK(procrustes_error(p, r->coords) < 1e-10);
+  REQUIRE(r->residual_variance.size() == 5);
+  CHECK(r->residual_variance[1] < 1e-12);
+  CHECK(r->residual_variance[0] > 0.01);  // one axis cannot hold a 2-D cloud
+  CHECK(r->neighbors_used == 24);
+  CHECK(r->components_at_start == 1);
+  CHECK(r->notes.empty());
+}
+
+TEST_CASE("ISOMAP unrolls a Swiss roll") {
+  const SwissRoll s = swiss_roll(800, 6);
+  IsomapOptions o;
+  o.neighbors = 10;
+  auto r = isomap(euclidean(s.points), o);
+  REQUIRE(r.ok());
+  const double err = procrustes_error(s.unrolled, r->coords);
+  MESSAGE("Swiss roll (800 points, k = 10): Procrustes error ", err, ", residual variance d=1..3 ",
+          r->residual_variance[0], " ", r->residual_variance[1], " ", r->residual_variance[2]);
+  CHECK(err < 0.05);
+  CHECK(r->residual_variance[1] < 0.01);
+  CHECK(r->residual_variance[0] > 10 * r->residual_variance[1]);  // the roll is 2-D
+  // Classical MDS of the same points (no graph) cannot unroll it.
+  auto flat = classical_mds(euclidean(s.points), 2);
+  REQUIRE(flat.ok());
+  CHECK(procrustes_error(s.unrolled, flat->coords) > 0.3);
+}
+
+TEST_CASE("ISOMAP raises k until the graph connects and says so") {
+  Eigen::MatrixXd p(8, 1);
+  p << 0, 1, 2, 3, 50, 51, 52, 53;
+  IsomapOptions o;
+  o.dims = 1;
+  o.neighbors = 2;
+  auto r = isomap(euclidean(p), o);
+  REQUIRE(r.ok());
+  CHECK(r->components_at_start == 2);
+  CHECK(r->neighbors_used == 4);
+  REQUIRE(r->notes.size() == 1);
+  CHECK(r->notes[0] == "graph had 2 components at k=2; raised k to 4");
+  CHECK(r->coords.allFinite());
+
+  o.raise_k_until_connected = false;
+  auto e = isomap(euclidean(p), o);
+  REQUIRE_FALSE(e.ok());
+  CHECK(e.error() ==
+        "ISOMAP: the 2-nearest-neighbour graph has 2 connected components; use a larger k");
+}
+
+TEST_CASE("ISOMAP finds the smallest k that connects the graph") {
+  // Two clusters of 10 points: a point's 10th nearest neighbour is the first in the other
+  // cluster, so k = 10 is the smallest connecting k, whatever k the search starts from.
+  Eigen::MatrixXd p(20, 1);
+  for (int i = 0; i < 10; ++i) {
+    p(i, 0) = i * (1.0 + 0.01 * i);
+    p(10 + i, 0) = 1000 + i * (1.0 + 0.02 * i);
+  }
+  for (int start : {1, 2, 3, 5, 9}) {
+    IsomapOptions o;
+    o.dims = 1;
+    o.neighbors = start;
+    auto r = isomap(euclidean(p), o);
+    REQUIRE(r.ok());
+    CHECK(r->neighbors_used == 10);
+    CHECK(r->components_at_start == 2);
+    CHECK(r->notes.back() ==
+          "graph had 2 components at k=" + std::to_string(start) + "; raised k to 10");
+  }
+}
+
+TEST_CASE("ISOMAP on an epsilon graph; a disconnected one is an error naming the components") {
+  Eigen::MatrixXd p(9, 1);
+  p << 0, 1, 2, 10, 11, 12, 20, 21, 22;
+  IsomapOptions o;
+  o.dims = 1;
+  o.epsilon = 1.5;
+  auto e = isomap(euclidean(p), o);
+  REQUIRE_FALSE(e.ok());
+  CHECK(e.error() ==
+        "ISOMAP: the epsilon graph (epsilon 1.5) has 3 connected components; use a larger epsilon "
+        "or --neighbors");
+  o.epsilon = 8.5;
+  auto r = isomap(euclidean(p), o);
+  REQUIRE(r.ok());
+  CHECK(r->epsilon_used == 8.5);
+  CHECK(r->neighbors_used == 0);
+  // Along a line the geodesic is the distance itself: a perfect 1-D embedding.
+  CHECK(procrustes_error(p, r->coords) < 1e-10);
+}
+
+TEST_CASE("ISOMAP of a non-Euclidean metric: negative eigenvalues give zero coordinates, no NaN") {
+  // The hop metric of a 6-cycle has no Euclidean embedding: B's eigenvalues are
+  // 6, 6, 1.5, 0, -2, -2 (computed independently with numpy).
+  Eigen::MatrixXd d(6, 6);
+  for (int i = 0; i < 6; ++i)
+    for (int j = 0; j < 6; ++j) d(i, j) = std::min(std::abs(i - j), 6 - std::abs(i - j));
+  IsomapOptions o;
+  o.dims = 5;
+  o.neighbors = 5;
+  auto r = isomap(d, o);
+  REQUIRE(r.ok());
+  CHECK(r->coords.allFinite());
+  REQUIRE(r->eigenvalues.size() == 5);
+  CHECK(r->eigenvalues[0] == doctest::Approx(6));
+  CHECK(r->eigenvalues[1] == doctest::Approx(6));
+  CHECK(r->eigenvalues[2] == doctest::Approx(1.5));
+  CHECK(std::abs(r->eigenvalues[3]) < 1e-9);
+  CHECK(r->eigenvalues[4] == doctest::Approx(-2));
+  CHECK(r->coords.col(4).norm() == 0.0);
+  bool noted = false;
+  for (const auto& n : r->notes)
+    noted |= n == "eigenvalue 5 is -2 (not positive): coordinate 5 is zero";
+  CHECK(noted);
+  for (double v : r->residual_variance) CHECK(std::isfinite(v));
+}
+
+TEST_CASE("ISOMAP input errors are one clear line") {
+  IsomapOptions o;
+  CHECK(isomap(Eigen::MatrixXd::Zero(2, 2), o).error() ==
+        "ISOMAP in 2 dimensions needs at least 3 clips, got 2");
+  o.dims = 4;
+  CHECK(isomap(Eigen::MatrixXd::Zero(4, 4), o).error() ==
+        "ISOMAP in 4 dimensions needs at least 5 clips, got 4");
+  o.dims = 2;
+  Eigen::MatrixXd d = euclidean(random_points(5, 2, 7));
+  CHECK(isomap(d.leftCols(4), o).error() == "ISOMAP needs a square distance matrix, got 5 x 4");
+  Eigen::MatrixXd bad = d;
+  bad(1, 2) = std::nan("");
+  CHECK(isomap(bad, o).error() == "ISOMAP: distance (1, 2) is not finite");
+  bad = d;
+  bad(3, 0) += 1.0;
+  CHECK(isomap(bad, o).error() == "ISOMAP: the distance matrix is not symmetric at (3, 0)");
+  bad = d;
+  bad(2, 4) = bad(4, 2) = -1.0;
+  CHECK(isomap(bad, o).error() == "ISOMAP: distance (4, 2) is negative (-1)");
+  CHECK(isomap(Eigen::MatrixXd::Zero(5, 5), o).error() ==
+        "ISOMAP: all 5 clips have identical features; nothing to embed");
+  o.dims = 0;
+  CHECK(isomap(d, o).error() == "ISOMAP needs at least 1 dimension, got 0");
+}
+
+TEST_CASE("ISOMAP with the smallest sets Spectra allows") {
+  // n = dims + 1 points: every pair is an edge with k = n - 1 and MDS needs n - 1 eigenpairs.
+  const Eigen::MatrixXd p = random_points(3, 2, 8);
+  auto r = isomap(euclidean(p), IsomapOptions{});
+  REQUIRE(r.ok());
+  CHECK(r->neighbors_used == 2);
+  CHECK(procrustes_error(p, r->coords) < 1e-10);
+  CHECK(r->residual_variance.size() == 2);
+}
+
+TEST_CASE("timing: pairwise distances and ISOMAP of 2000 samples of dimension 2100") {
+  // The size of a dense-resampled walk space (20 joints x 3 x 35 frames).
+  std::mt19937 rng(9);
+  std::normal_distribution<double> nd(0, 1);
+  // Samples on a smooth 2-D family in feature space, with a little noise.
+  const int n = 2000, dim = 2100;
+  Eigen::MatrixXd basis(4, dim);
+  for (int k = 0; k < 4; ++k)
+    for (int j = 0; j < dim; ++j) basis(k, j) = nd(rng);
+  Eigen::MatrixXd x(n, dim);
+  std::uniform_real_distribution<double> u(0, 1);
+  for (int i = 0; i < n; ++i) {
+    const double a = u(rng), b = u(rng);
+    x.row(i) = std::cos(2 * a) * basis.row(0) + std::sin(2 * a) * basis.row(1) + b * basis.row(2);
+    for (int j = 0; j < dim; ++j) x(i, j) += 0.01 * nd(rng);
+  }
+  using clock = std::chrono::steady_clock;
+  const auto t0 = clock::now();
+  const Eigen::MatrixXd d = pairwise_distances(x);
+  const auto t1 = clock::now();
+  auto r = isomap(d, IsomapOptions{});
+  const auto t2 = clock::now();
+  REQUIRE(r.ok());
+  const double pd_s = std::chrono::duration<double>(t1 - t0).count();
+  const double iso_s = std::chrono::duration<double>(t2 - t1).count();
+  MESSAGE("n = 2000, dim = 2100: pairwise_distances ", pd_s, " s, isomap (k = ", r->neighbors_used,
+          ") ", iso_s, " s; residual variance d=2: ", r->residual_variance[1]);
+  CHECK(r->coords.allFinite());
+  CHECK(r->residual_variance[1] < 0.05);
+}
+
+TEST_CASE("graphs of one node have no edges") {
+  const Eigen::MatrixXd d = Eigen::MatrixXd::Zero(1, 1);
+  CHECK(knn_graph(d, 5).edge_count() == 0);
+  CHECK(epsilon_graph(d, 1.0).edge_count() == 0);
+  CHECK(connected_components(knn_graph(d, 5)) == 1);
+  CHECK(geodesic_distances(knn_graph(d, 5))(0, 0) == 0.0);
+  CHECK(pairwise_distances(Eigen::MatrixXd::Ones(1, 3))(0, 0) == 0.0);
+}

@@ -1,0 +1,232 @@
+// The orbit camera's math, checked against independent projections of known points.
+#include <doctest/doctest.h>
+
+#include <cmath>
+#include <glm/gtc/matrix_transform.hpp>
+
+#include "render/camera.h"
+#include "render/ground.h"
+#include "render/view_renderer.h"
+
+using namespace manimo::render;
+
+namespace {
+// Window pixels (x right, y down) of a world point seen by `cam` in a w x h viewport.
+glm::vec2 to_pixels(const OrbitCamera& cam, glm::vec3 p, float w, float h) {
+  const glm::vec4 clip = camera_projection(cam, w / h) * camera_view(cam) * glm::vec4(p, 1);
+  const glm::vec3 ndc = glm::vec3(clip) / clip.w;
+  return {(ndc.x * 0.5f + 0.5f) * w, (0.5f - ndc.y * 0.5f) * h};
+}
+
+SkeletonPose two_joint_pose(Eigen::Vector3d a, Eigen::Vector3d b) {
+  SkeletonPose s;
+  s.joint_positions = {a, b};
+  s.parents = {-1, 0};
+  return s;
+}
+}  // namespace
+
+TEST_CASE("the eye sits at distance along the yaw/pitch direction") {
+  OrbitCamera cam;
+  cam.target = {1, 2, 3};
+  cam.distance = 10;
+  cam.yaw_rad = 0;
+  cam.pitch_rad = 0;
+  glm::vec3 eye = camera_eye(cam);
+  CHECK(eye.x == doctest::Approx(1));
+  CHECK(eye.y == doctest::Approx(2));
+  CHECK(eye.z == doctest::Approx(13));
+  cam.yaw_rad = 3.14159265f / 2;    // a quarter turn puts the camera on +X
+  cam.pitch_rad = 3.14159265f / 6;  // 30 degrees up: height = d/2
+  eye = camera_eye(cam);
+  CHECK(eye.x == doctest::Approx(1 + 10 * std::cos(3.14159265 / 6)).epsilon(1e-5));
+  CHECK(eye.y == doctest::Approx(2 + 5).epsilon(1e-5));
+  CHECK(eye.z == doctest::Approx(3).epsilon(1e-5));
+  // The view matrix puts the target straight ahead at the camera's distance.
+  const glm::vec4 t = camera_view(cam) * glm::vec4(cam.target, 1);
+  CHECK(t.x == doctest::Approx(0).epsilon(1e-4));
+  CHECK(t.y == doctest::Approx(0).epsilon(1e-4));
+  CHECK(t.z == doctest::Approx(-10).epsilon(1e-4));
+}
+
+TEST_CASE("orbit turns by the sensitivity and clamps the pitch short of the poles") {
+  OrbitCamera cam;
+  cam.yaw_rad = 0.5f;
+  cam.pitch_rad = 0.2f;
+  camera_orbit(cam, 10, -5);
+  CHECK(cam.yaw_rad == doctest::Approx(0.5 - 10 * cam.orbit_rad_per_px));
+  CHECK(cam.pitch_rad == doctest::Approx(0.2 - 5 * cam.orbit_rad_per_px));
+  camera_orbit(cam, 0, 100000);
+  CHECK(cam.pitch_rad == doctest::Approx(1.5));
+  camera_orbit(cam, 0, -100000);
+  CHECK(cam.pitch_rad == doctest::Approx(-1.5));
+  // Yaw stays bounded however far the user drags.
+  camera_orbit(cam, 1e6f, 0);
+  CHECK(std::abs(cam.yaw_rad) <= 3.1416f);
+}
+
+TEST_CASE("pan moves the point at the target by exactly the dragged pixels") {
+  OrbitCamera cam;
+  cam.target = {10, 90, -20};
+  cam.distance = 400;
+  const float w = 800, h = 600;
+  const glm::vec3 p = cam.target;
+  const glm::vec2 before = to_pixels(cam, p, w, h);
+  CHECK(before.x == doctest::Approx(400));
+  CHECK(before.y == doctest::Approx(300));
+  camera_pan(cam, 37, -22, h);
+  const glm::vec2 after = to_pixels(cam, p, w, h);
+  CHECK(after.x - before.x == doctest::Approx(37).epsilon(1e-3));
+  CHECK(after.y - before.y == doctest::Approx(-22).epsilon(1e-3));
+  CHECK(cam.distance == doctest::Approx(400));  // pan does not zoom
+}
+
+TEST_CASE("zoom scales the distance per wheel step and stays in range") {
+  OrbitCamera cam;
+  cam.distance = 100;
+  camera_zoom(cam, 2);
+  CHECK(cam.distance == doctest::Approx(100 * 0.88 * 0.88));
+  camera_zoom(cam, -2);
+  CHECK(cam.distance == doctest::Approx(100));
+  camera_zoom(cam, 1000);
+  CHECK(cam.distance == doctest::Approx(1.0));
+  camera_zoom(cam, -100000);
+  CHECK(cam.distance == doctest::Approx(15000));
+}
+
+TEST_CASE("framing a box keeps all its corners inside the view, wide or tall") {
+  Bounds box;
+  bounds_add(box, {-30, 0, -10});
+  bounds_add(box, {50, 175, 25});
+  for (float aspect : {0.5f, 1.0f, 16.0f / 9.0f}) {
+    OrbitCamera cam;
+    camera_frame(cam, box, aspect);
+    CHECK(cam.target.x == doctest::Approx(10));
+    CHECK(cam.target.y == doctest::Approx(87.5));
+    CHECK(cam.target.z == doctest::Approx(7.5));
+    const float h = 600, w = h * aspect;
+    float max_extent_px = 0;
+    for (int c = 0; c < 8; ++c) {
+      const glm::vec3 corner{c & 1 ? box.max.x : box.min.x, c & 2 ? box.max.y : box.min.y,
+                             c & 4 ? box.max.z : box.min.z};
+      const glm::vec2 px = to_pixels(cam, corner, w, h);
+      CHECK(px.x >= 0);
+      CHECK(px.x <= w);
+      CHECK(px.y >= 0);
+      CHECK(px.y <= h);
+      max_extent_px =
+          std::max({max_extent_px, std::abs(px.x - w / 2) / w, std::abs(px.y - h / 2) / h});
+    }
+    CHECK(max_extent_px > 0.2f);  // framed, not lost in the distance
+  }
+  OrbitCamera untouched;
+  const float d = untouched.distance;
+  camera_frame(untouched, Bounds{}, 1.0f);  // an empty box changes nothing
+  CHECK(untouched.distance == d);
+}
+
+TEST_CASE("follow moves the target over the root, keeping height and view") {
+  OrbitCamera cam;
+  cam.target = {0, 90, 0};
+  const float yaw = cam.yaw_rad, dist = cam.distance;
+  camera_follow(cam, {120, 40, -300});
+  CHECK(cam.target.x == doctest::Approx(120));
+  CHECK(cam.target.y == doctest::Approx(90));
+  CHECK(cam.target.z == doctest::Approx(-300));
+  CHECK(cam.yaw_rad == yaw);
+  CHECK(cam.distance == dist);
+}
+
+TEST_CASE(
+    "camera_apply: reset frames the skeletons, gestures act in order, follow tracks the root") {
+  ViewRequest req;
+  req.width_px = 640;
+  req.height_px = 480;
+  req.skeletons.push_back(two_joint_pose({200, 0, 0}, {200, 180, 0}));
+  req.camera.reset_requested = true;
+  OrbitCamera cam;
+  cam.yaw_rad = 2.0f;
+  camera_apply(cam, req);
+  CHECK(cam.yaw_rad == doctest::Approx(OrbitCamera{}.yaw_rad));
+  CHECK(cam.target.x == doctest::Approx(200));
+  CHECK(cam.target.y == doctest::Approx(90));
+
+  ViewRequest drag;
+  drag.width_px = 640;
+  drag.height_px = 480;
+  drag.camera.zoom_steps = 1;
+  const float d = cam.distance;
+  camera_apply(cam, drag);
+  CHECK(cam.distance == doctest::Approx(d * cam.zoom_factor_per_step));
+
+  ViewRequest follow = req;
+  follow.camera = CameraInput{};
+  follow.camera_mode = CameraMode::FollowRoot;
+  follow.skeletons[0].joint_positions[0] = {-50, 0, 75};
+  camera_apply(cam, follow);
+  CHECK(cam.target.x == doctest::Approx(-50));
+  CHECK(cam.target.z == doctest::Approx(75));
+  // The followed joint is the pose's follow_joint (the walking hips under a static root);
+  // an index out of range leaves the target where it was.
+  follow.skeletons[0].joint_positions[1] = {30, 90, -20};
+  follow.skeletons[0].follow_joint = 1;
+  camera_apply(cam, follow);
+  CHECK(cam.target.x == doctest::Approx(30));
+  CHECK(cam.target.z == doctest::Approx(-20));
+  follow.skeletons[0].follow_joint = 7;
+  camera_apply(cam, follow);
+  CHECK(cam.target.x == doctest::Approx(30));
+}
+
+TEST_CASE("skeleton bounds cover joints and end sites of every pose") {
+  std::vector<SkeletonPose> poses{two_joint_pose({0, 0, 0}, {0, 10, 0}),
+                                  two_joint_pose({5, 1, -3}, {6, 2, 4})};
+  poses[0].end_sites = {{0, 0, 0}, {0, 12, 0}};
+  const Bounds b = skeleton_bounds(poses);
+  CHECK(b.min.x == 0);
+  CHECK(b.min.y == 0);
+  CHECK(b.min.z == -3);
+  CHECK(b.max.x == 6);
+  CHECK(b.max.y == 12);
+  CHECK(b.max.z == 4);
+  CHECK(skeleton_bounds({}).empty());
+}
+
+TEST_CASE("grid spacing is a 1-2-5 number near a quarter of the character") {
+  CHECK(grid_cell_for_scale(170) == doctest::Approx(50));
+  CHECK(grid_cell_for_scale(1.7f) == doctest::Approx(0.5));
+  CHECK(grid_cell_for_scale(80) == doctest::Approx(20));
+  CHECK(grid_cell_for_scale(4000) == doctest::Approx(1000));
+}
+
+TEST_CASE("the view is redrawn exactly when the scene, camera or size changes") {
+  ViewRequest req;
+  req.width_px = 320;
+  req.height_px = 200;
+  req.skeletons.push_back(two_joint_pose({0, 0, 0}, {0, 100, 0}));
+  req.trails.push_back(Trail{{{0, 0, 0}, {1, 0, 1}}, {}});
+  OrbitCamera cam;
+  Viewport vp;
+  vp.width_px = 320;
+  vp.height_px = 200;
+  const std::uint64_t key = view_request_key(req, cam, vp);
+  CHECK(view_request_key(req, cam, vp) == key);
+  ViewRequest moved = req;
+  moved.skeletons[0].joint_positions[1].x() += 1e-3;
+  CHECK(view_request_key(moved, cam, vp) != key);
+  ViewRequest recoloured = req;
+  recoloured.skeletons[0].color = kPreviewColor;
+  CHECK(view_request_key(recoloured, cam, vp) != key);
+  ViewRequest longer_trail = req;
+  longer_trail.trails[0].points.push_back({2, 0, 2});
+  CHECK(view_request_key(longer_trail, cam, vp) != key);
+  ViewRequest no_ground = req;
+  no_ground.show_ground = false;
+  CHECK(view_request_key(no_ground, cam, vp) != key);
+  OrbitCamera turned = cam;
+  camera_orbit(turned, 3, 0);
+  CHECK(view_request_key(req, turned, vp) != key);
+  Viewport wider = vp;
+  wider.width_px = 321;
+  CHECK(view_request_key(req, cam, wider) != key);
+}

@@ -1,0 +1,104 @@
+// The editor's decisions as plain functions on EditorState: what a click, a preview, a pin,
+// an export, an open or a build does. Panels and shortcuts call these; tests call them
+// directly too. Every failure becomes a message in the window and an `error` log line;
+// the state stays as it was.
+#pragma once
+#include <string>
+#include <vector>
+
+#include "ui/actions/editor_state.h"
+#include "ui/model/engine.h"
+
+namespace manimo::ui {
+
+void editor_status(EditorState& state, const std::string& message);
+void editor_error(EditorState& state, const std::string& message);
+
+// Synthesises at plot position `at` (space coordinates on the plotted axes) with the
+// current k: at the full point space_point_at gives (ui/model/plot_axes.h: for d >= 3 the hidden
+// coordinates are the nearest-in-projection sample's). `keep_phase`: keep the playback
+// phase (drag, nudge); otherwise playback restarts from the beginning and plays.
+bool editor_synthesize_at(EditorState& state, const Engine& engine, Vec2d at, bool keep_phase);
+// Synthesises at a full space point (one coordinate per dimension: typed, pinned).
+bool editor_synthesize_point(EditorState& state, const Engine& engine,
+                             const std::vector<double>& point, bool keep_phase);
+// Synthesises at a pin (its full point when it has one).
+bool editor_synthesize_pin(EditorState& state, const Engine& engine, const PinnedPoint& pin);
+// The engine call for a full point: synthesize_point, or the (x, y) hook for d <= 2
+// (`at` is the plot position, whose y a 1-D space ignores).
+Result<SynthesisOutput> engine_synthesize(const Engine& engine, const SpaceView& space,
+                                          const std::vector<double>& point, Vec2d at, int k);
+// Shows other axes on the active space's plot (d >= 3): refits the plot and moves the
+// marker to the synthesis point's place in the new projection.
+void editor_set_plot_axes(EditorState& state, PlotAxes axes);
+// Previews the sample (dense or source) at `point` of the active space.
+// `user_action`: log it (`preview sample=NAME`); false for the editor's own default preview.
+bool editor_preview_sample(EditorState& state, const Engine& engine, int point,
+                           bool user_action = true);
+void editor_clear_preview(EditorState& state);
+
+void editor_set_active_space(EditorState& state, const Engine& engine, int index);
+
+// Pins the current synthesis point under a generated name ("pin 1", ...).
+void editor_pin_current(EditorState& state);
+// Writes the current synthesised motion to `path` (atomic).
+bool editor_export_current(EditorState& state, const Engine& engine, const std::string& path);
+// Writes each selected pin to DIR/NAME.bvh; returns the number written.
+int editor_export_pinned(EditorState& state, const Engine& engine, const std::string& dir);
+// An n x m grid across the bounding box of the source clips: DIR/grid_R_C.bvh.
+int editor_export_grid(EditorState& state, const Engine& engine, const std::string& dir, int n,
+                       int m);
+// The grid's plot positions, row-major (row = y from low to high), for tests and the panel:
+// over the source clips' box in the projection `axes` (each is synthesised at the full
+// point space_point_at gives).
+std::vector<Vec2d> export_grid_points(const SpaceView& space, int n, int m, PlotAxes axes = {});
+// Pins persist per space file when state.pins_path is set (ui/model/pin_store.h). Keys `space`
+// by the file at `path` (read now) and, if `restore`, replaces its pins with the ones
+// stored for exactly that file; returns how many were restored. A corrupt pins file is
+// one error message and no pins.
+int editor_attach_pins(EditorState& state, LoadedSpace& space, const std::string& path,
+                       bool restore);
+// Writes the pins of every keyed space whose pins changed since the last write. Each
+// editor frame calls this (except while a text field has the keyboard, e.g. a pin being
+// renamed), and the app once more at exit.
+void editor_save_pins(EditorState& state);
+// Turns a pin name into a safe file stem ("pin 1/a" -> "pin_1_a").
+std::string file_stem_for(const std::string& name);
+
+bool editor_save_space(EditorState& state, const Engine& engine, const std::string& path);
+bool editor_open_space(EditorState& state, const Engine& engine, const std::string& path);
+// True for a folder or a .bvh file (added as clips); anything else is opened as a space file.
+bool path_is_bvh_input(const std::string& path);
+// Opens one path the user gave: a demo library folder (with library.json: its spaces),
+// BVH files or folders (library clips), or a space file.
+void editor_open_path(EditorState& state, const Engine& engine, const std::string& path);
+// Adds BVH files (and the .bvh files of folders) to the library list.
+void editor_add_clips(EditorState& state, const Engine& engine, const std::string& path);
+
+// Starts a build on a worker thread (refused while one runs).
+bool editor_start_build(EditorState& state, const Engine& engine, BuildRequest request);
+// The request to rebuild the active space from its included clips with the panel's params.
+BuildRequest editor_rebuild_request(const EditorState& state);
+// The request to build a new space from the library's loaded clips.
+BuildRequest editor_library_build_request(const EditorState& state);
+// Queues a background build (demo start-up): up to BuildPanelState::background_limit run
+// at once beside the foreground build; their spaces appear in queue order.
+void editor_queue_build(EditorState& state, BuildRequest request);
+// Cancels the running build and drops the queue.
+void editor_cancel_build(EditorState& state);
+// Picks up a finished build: adds the space and makes it active (or shows the error);
+// then starts the next queued build.
+void editor_poll_build(EditorState& state, const Engine& engine);
+// True while any build is running, queued or waiting to be published.
+bool editor_builds_pending(const EditorState& state);
+
+// Starts preprocessing the active space's clip files (cycle and time warp per clip), and
+// picks the result up when ready, filling the space's ClipInfo (matched by file).
+bool editor_inspect_preprocessing(EditorState& state, const Engine& engine);
+void editor_poll_preprocessing(EditorState& state);
+
+// Applies typed coordinates (precise entry): typed_x, typed_y, or for d >= 3 typed_coords
+// (one per axis). Errors (not numbers) become messages.
+bool editor_synthesize_typed(EditorState& state, const Engine& engine);
+
+}  // namespace manimo::ui

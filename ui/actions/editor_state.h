@@ -1,0 +1,214 @@
+// The editor's whole state as plain data: loaded spaces, the plot view, the synthesised
+// and previewed motions, playback, pinned points, panel inputs, messages and the log.
+// Panels read and change it; tests build one, feed input, and inspect it.
+#pragma once
+#include <chrono>
+#include <cstdint>
+#include <future>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "core/motion/motion.h"
+#include "core/motion/root_motion.h"
+#include "ui/engine/build_job.h"
+#include "ui/model/action_log.h"
+#include "ui/model/engine.h"
+#include "ui/model/pin_store.h"
+#include "ui/model/playback.h"
+#include "ui/model/plot_axes.h"
+#include "ui/model/plot_view.h"
+#include "ui/model/settings.h"
+#include "ui/model/shortcuts.h"
+
+namespace manimo::ui {
+
+enum class ColorMode { Kind, Label, Quantity };
+
+// The plot of one space: its view and display options.
+struct PlotState {
+  PlotView view;
+  PlotAxes axes;            // the projection shown (d >= 3; always {0, 1} for d <= 2)
+  bool fitted = false;      // fit-to-data once the canvas size is known
+  bool configured = false;  // the colour mode has been chosen for this space's data
+  ColorMode color_mode = ColorMode::Label;
+  int quantity = 0;  // index into SpaceView::quantities
+  bool show_dense = true;
+  bool show_influence = false;        // each sample's region of influence (nearest-sample cells)
+  int hovered = -1;                   // point under the mouse, -1 for none
+  ScreenRect last_rect;               // the canvas rectangle of the last frame (for tests)
+  bool axis_selectors_shown = false;  // the point panel drew the axis selectors last frame
+};
+
+// A space the user can switch to, with what the user did in it (kept across switches).
+struct LoadedSpace {
+  SpaceView view;
+  PlotState plot;
+  std::vector<PinnedPoint> pins;
+  bool has_point = false;  // the last synthesis point, restored when switching back
+  Vec2d last_point;
+  std::vector<double> influence_radius;  // per point, half the distance to its nearest neighbour
+  bool default_preview_done = false;     // the first source clip was shown on opening
+  // The space file its pins persist under (ui/model/pin_store.h), valid while view.file is
+  // still pins_file; empty key: not persisted. saved_pins: as last written (pins_unsaved:
+  // write even if equal, e.g. after the space was saved to a new file).
+  SpaceFileKey pins_key{};
+  std::string pins_file{};
+  std::vector<PinnedPoint> saved_pins{};
+  bool pins_unsaved = false;
+  std::vector<double> last_coords{};  // last_point's full coordinates (SynthesisState::point)
+};
+
+// What the 3D view derives from one shown motion (the synthesised or the previewed one),
+// kept between frames: fill_scene (ui/actions/scene_builder.h) recomputes it only when the motion's
+// revision changes, instead of running forward kinematics over the whole clip every frame.
+// Valid when `valid` and it was made for revision `motion_revision` of a motion with
+// `frame_count` frames and `joint_count` joints.
+struct MotionSceneCache {
+  bool valid = false;
+  std::uint64_t motion_revision = 0;
+  // Also compared, so a motion replaced without a new revision is at least caught when its
+  // size changes.
+  int frame_count = 0, joint_count = 0;
+  int root_joint = 0;          // moving_root_joint (the camera follows it)
+  std::vector<bool> floating;  // translating_joints: drawn without a bone to their parent
+  int wrist_joint = -1;        // right_wrist_joint, -1 for none
+  Eigen::Vector3d cycle_displacement = Eigen::Vector3d::Zero();  // of root_joint, cm
+  double side_by_side_offset_cm = 1;
+  bool has_tracks = false;  // trails are sampled the first time they are shown
+  RootWristTracks tracks;   // world positions without the display offset
+  int refreshes = 0;        // times anything was recomputed (tests count them)
+};
+
+// The motion synthesised at the plot point.
+struct SynthesisState {
+  bool active = false;
+  Vec2d at;  // where the plot shows it: space coordinates on the plotted axes
+  // The full point the engine received: d coordinates ({x, y} for a view without coords).
+  std::vector<double> point;
+  SynthesisOutput output;
+  int calls = 0;  // synthesis calls so far (tests count them)
+  // Bumped whenever output.motion is replaced; `scene` caches what the view derives from it.
+  std::uint64_t motion_revision = 0;
+  MotionSceneCache scene;
+};
+
+// The sample previewed with right-click.
+struct PreviewState {
+  bool active = false;
+  int point = -1;
+  Motion motion;
+  bool is_default = false;  // the editor's opening preview: replaced by the first synthesis
+  // Bumped whenever `motion` is replaced; `scene` caches what the view derives from it.
+  std::uint64_t motion_revision = 0;
+  MotionSceneCache scene;
+};
+
+struct LibraryState {
+  std::string path_input;
+  std::vector<LoadedClip> clips;
+  std::vector<std::string> errors;  // load errors, one line each
+};
+
+// Background builds (the demo at start-up): queued, running, and finished but waiting for
+// an earlier one, so spaces are added in the order they were queued.
+struct QueuedBuild {
+  std::uint64_t sequence = 0;
+  BuildRequest request;
+};
+struct BackgroundBuild {
+  std::uint64_t sequence = 0;
+  std::unique_ptr<BuildJob> job;
+};
+struct ParkedBuild {
+  std::uint64_t sequence = 0;
+  BuildRequest request;
+  double seconds = 0;
+  Result<SpaceView> result;
+};
+
+struct BuildPanelState {
+  BuildParams params;
+  std::string name = "space";
+  std::unique_ptr<BuildJob> job;  // the build the user started (Build panel, Rebuild)
+  std::vector<QueuedBuild> queue;
+  std::vector<BackgroundBuild> background;
+  std::vector<ParkedBuild> parked;
+  std::uint64_t next_sequence = 0;  // queue order: results publish lowest outstanding first
+  int background_limit = 2;         // the machine has 2 cores
+  std::vector<double> last_residual_variance;
+  double last_seconds = 0;
+  // The demo library's start-up spaces still to come, and how many arrived (editor_open_demo).
+  int demo_waiting = 0, demo_ready = 0;
+  std::chrono::steady_clock::time_point demo_started;
+};
+
+// The per-clip panel's preprocessing inspection, computed off the UI thread.
+struct PreprocessView {
+  std::future<Result<std::vector<ClipInfo>>> pending;
+  std::string space_name;  // the space whose clips it describes
+};
+
+struct ExportState {
+  std::string path = "synth.bvh";
+  std::string pinned_dir = "pinned";
+  std::string grid_dir = "grid";
+  int grid_n = 3, grid_m = 3;
+  std::string space_path = "space.manimo";
+};
+
+// Messages shown in the window: the status bar (last success) and errors (dismissable).
+struct Messages {
+  std::string status;
+  std::vector<std::string> errors;
+};
+
+struct EditorOptions {
+  bool show_help = false;
+  bool show_trails = true;
+  bool show_ghost = false;  // draw the previewed sample as a ghost over the synthesis
+  bool follow_root = true;
+  bool side_by_side = true;  // preview beside the synthesis (offset along +X)
+  int neighbors_k = 4;
+  // On opening a space, show its first source clip (as a preview, not logged: it is not a
+  // user action) so the view is never empty.
+  bool preview_on_open = true;
+};
+
+struct EditorState {
+  std::vector<LoadedSpace> spaces;
+  int active_space = -1;
+  SynthesisState synth;
+  PreviewState preview;
+  Playback playback;
+  LibraryState library;
+  BuildPanelState build;
+  PreprocessView preprocessing;
+  ExportState exporting;
+  Messages messages;
+  EditorOptions options;
+  ActionLog log;
+  Settings settings;
+  std::string pins_path;         // pins.json (ui/model/pin_store.h); "" = pins are not persisted
+  std::string built_spaces_dir;  // ui/actions/space_cache.h: where builds are kept; "" = not kept
+  KeyCodes keys;
+  bool plot_focused = false;
+  std::string typed_x, typed_y;           // precise entry fields
+  std::vector<std::string> typed_coords;  // precise entry for d >= 3: one field per axis
+  // One-shot requests collected during the frame, handed to the app in the SceneRequest.
+  bool want_frame_character = false;
+  bool want_reset_view = false;
+  std::string want_screenshot_path;
+  bool want_quit = false;
+  bool want_open_field = false;  // Ctrl+O: show the Library tab and focus its path field
+  // The display size the panel layout was made for: when the window is resized, the
+  // default layout is applied again at the new size (otherwise the user's layout stays).
+  float layout_width = 0, layout_height = 0;
+  // Drag-synthesis bookkeeping: the plot point of the last synthesis in this drag.
+  bool dragging_synthesis = false;
+};
+
+LoadedSpace* active_space(EditorState& state);
+const LoadedSpace* active_space(const EditorState& state);
+
+}  // namespace manimo::ui

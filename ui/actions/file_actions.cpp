@@ -1,0 +1,123 @@
+// Opening and saving: space files, BVH clips and folders, demo library folders.
+#include <algorithm>
+#include <cctype>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <limits>
+
+#include "ui/actions/demo_library.h"
+#include "ui/actions/editor_actions.h"
+
+namespace manimo::ui {
+
+namespace fs = std::filesystem;
+
+bool editor_save_space(EditorState& state, const Engine& engine, const std::string& path) {
+  LoadedSpace* space = active_space(state);
+  if (!space) {
+    editor_error(state, "no space to save");
+    return false;
+  }
+  if (!engine.save_space) {
+    editor_error(state, "saving spaces is not available in this build of the editor");
+    return false;
+  }
+  const Status saved = engine.save_space(space->view, path);
+  if (!saved) {
+    editor_error(state, saved.error());
+    return false;
+  }
+  space->view.file = path;
+  editor_attach_pins(state, *space, path, /*restore=*/false);
+  settings_add_recent(state.settings, path);
+  log_export(state.log, path);
+  editor_status(state, "wrote " + path);
+  return true;
+}
+
+bool editor_open_space(EditorState& state, const Engine& engine, const std::string& path) {
+  log_open(state.log, path);
+  if (!engine.open_space) {
+    editor_error(state, "opening spaces is not available in this build of the editor");
+    return false;
+  }
+  Result<SpaceView> space = engine.open_space(path);
+  if (!space) {
+    editor_error(state, space.error());
+    return false;
+  }
+  if (space->file.empty()) space->file = path;
+  if (space->name.empty()) space->name = fs::path(path).stem().string();
+  state.spaces.push_back({std::move(space.value()), {}, {}, false, {}, {}});
+  const int restored = editor_attach_pins(state, state.spaces.back(), path, /*restore=*/true);
+  editor_set_active_space(state, engine, static_cast<int>(state.spaces.size()) - 1);
+  settings_add_recent(state.settings, path);
+  editor_status(state, "opened " + path +
+                           (restored == 0   ? ""
+                            : restored == 1 ? " (1 pin restored)"
+                                            : " (" + std::to_string(restored) + " pins restored)"));
+  return true;
+}
+
+bool path_is_bvh_input(const std::string& path) {
+  std::error_code ec;
+  if (fs::is_directory(path, ec)) return true;
+  std::string ext = fs::path(path).extension().string();
+  for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return ext == ".bvh";
+}
+
+void editor_open_path(EditorState& state, const Engine& engine, const std::string& path) {
+  std::error_code ec;
+  if (fs::is_directory(path, ec) && fs::exists(fs::path(path) / "library.json", ec))
+    editor_open_demo(state, engine, path);  // a demo library: one space per group
+  else if (path_is_bvh_input(path))
+    editor_add_clips(state, engine, path);
+  else
+    editor_open_space(state, engine, path);
+}
+
+void editor_add_clips(EditorState& state, const Engine& engine, const std::string& path) {
+  log_open(state.log, path);
+  std::vector<std::string> files;
+  std::error_code ec;
+  if (fs::is_directory(path, ec)) {
+    for (const auto& entry : fs::directory_iterator(path, ec)) {
+      std::string ext = entry.path().extension().string();
+      // Through unsigned char: ::tolower of a negative char (non-ASCII UTF-8) is undefined.
+      std::transform(ext.begin(), ext.end(), ext.begin(),
+                     [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+      if (entry.is_regular_file() && ext == ".bvh") files.push_back(entry.path().string());
+    }
+    std::sort(files.begin(), files.end());
+    if (files.empty()) {
+      editor_error(state, path + ": the folder has no .bvh files");
+      return;
+    }
+  } else {
+    files.push_back(path);
+  }
+  int added = 0;
+  for (const std::string& f : files) {
+    if (std::any_of(state.library.clips.begin(), state.library.clips.end(),
+                    [&](const LoadedClip& c) { return c.file == f; }))
+      continue;
+    if (!engine.inspect_clip) {
+      editor_error(state, "reading BVH files is not available in this build of the editor");
+      return;
+    }
+    Result<LoadedClip> clip = engine.inspect_clip(f);
+    if (!clip) {
+      state.library.errors.push_back(clip.error());
+      editor_error(state, clip.error());
+      continue;
+    }
+    state.library.clips.push_back(std::move(clip.value()));
+    ++added;
+  }
+  settings_add_recent(state.settings, path);
+  editor_status(state, "added " + std::to_string(added) + " clips from " + path);
+}
+
+}  // namespace manimo::ui

@@ -1,0 +1,277 @@
+#include "ui/engine/engine_core.h"
+
+#include <algorithm>
+#include <filesystem>
+#include <map>
+
+#include "core/bvh/bvh.h"
+#include "core/motion/body_joints.h"
+#include "core/motion/kinematics.h"
+#include "core/prep/preprocess.h"
+#include "core/space/space_builder.h"
+#include "core/space/space_file.h"
+#include "core/space/synthesis.h"
+
+namespace manimo::ui {
+
+namespace {
+const Space* core_space(const SpaceView& view) {
+  return static_cast<const Space*>(view.engine_data.get());
+}
+
+// The clip a dense sample mostly comes from (follow the heaviest source down to a clip).
+int dominant_clip(const Space& s, int sample) {
+  while (sample >= s.clip_count()) {
+    const SampleRecipe& r = s.recipes[sample - s.clip_count()];
+    if (r.sources.empty()) return -1;
+    sample = r.sources[std::max_element(r.weights.begin(), r.weights.end()) - r.weights.begin()];
+  }
+  return sample;
+}
+
+Result<SynthesisOutput> synthesize_on(const Space& s, const Eigen::VectorXd& p, int k) {
+  SynthesisOptions options;
+  options.neighbors = k;
+  Result<SynthesisResult> r = synthesize(s, p, options);
+  if (!r) return Error{r.error()};
+  SynthesisOutput out;
+  out.motion = std::move(r->motion);
+  out.neighbors = std::move(r->neighbors);
+  out.weights = std::move(r->weights);
+  out.nearest_distance = r->nearest_distance;
+  out.outside = r->outside_data;
+  return out;
+}
+}  // namespace
+
+BuildParams build_params_from(const SpaceParameters& p) {
+  BuildParams b;
+  b.dims = p.dims, b.neighbors = p.neighbors, b.samples = p.samples, b.lambda = p.lambda;
+  b.time_limit_s = p.time_limit_s, b.frames = p.frames, b.cycle_auto = p.cycle == CycleMode::Auto,
+  b.seed = p.seed;
+  return b;
+}
+
+SpaceParameters space_parameters_from(const BuildParams& b) {
+  SpaceParameters p;
+  p.dims = b.dims, p.neighbors = b.neighbors, p.samples = b.samples, p.lambda = b.lambda;
+  p.time_limit_s = b.time_limit_s, p.frames = b.frames,
+  p.cycle = b.cycle_auto ? CycleMode::Auto : CycleMode::None;
+  p.seed = b.seed;
+  return p;
+}
+
+SpaceView make_space_view(std::shared_ptr<const Space> space, const std::string& name) {
+  SpaceView v;
+  const Space& s = *space;
+  v.name = name;
+  v.frames = s.frames;
+  v.frame_time_s = s.frame_time_s;
+  v.params = build_params_from(s.parameters);
+  v.residual_variance = s.residual_variance;
+  std::map<std::string, int> label_index;
+  for (const SpaceClip& c : s.clips)
+    if (!c.label.empty() && !label_index.count(c.label)) {
+      label_index[c.label] = static_cast<int>(v.labels.size());
+      v.labels.push_back(c.label);
+    }
+  const int n = s.sample_count();
+  const int wrist = right_wrist_joint(s.skeleton);
+  QuantityColumn height{"right wrist end height (cm)", {}}, reach{"right wrist end reach (cm)", {}};
+  QuantityColumn travel{"root travel (cm)", {}};
+  WorldPose first, last;
+  v.dims = static_cast<int>(s.coords.cols());
+  v.coords.reserve(static_cast<size_t>(n) * v.dims);
+  for (int i = 0; i < n; ++i) {
+    for (int a = 0; a < v.dims; ++a) v.coords.push_back(s.coords(i, a));
+    PlotPoint p;
+    p.x = s.coords(i, 0);
+    p.y = s.coords.cols() > 1 ? s.coords(i, 1) : 0.0;
+    p.kind = i < s.clip_count() ? PointKind::SourceClip : PointKind::DenseSample;
+    const int clip = dominant_clip(s, i);
+    if (clip >= 0 && !s.clips[clip].label.empty()) p.label = label_index[s.clips[clip].label];
+    v.points.push_back(p);
+    v.point_names.push_back(i < s.clip_count() ? s.clips[i].name : "sample " + std::to_string(i));
+    const Motion& m = s.samples[i];
+    if (m.frame_count == 0) {
+      height.values.push_back(NAN), reach.values.push_back(NAN), travel.values.push_back(NAN);
+      continue;
+    }
+    forward_kinematics(m, 0, first);
+    forward_kinematics(m, m.frame_count - 1, last);
+    const int root = s.body_root < m.joint_count() ? s.body_root : 0;
+    Eigen::Vector3d d = last.positions[root] - first.positions[root];
+    d.y() = 0;
+    travel.values.push_back(d.norm());
+    if (wrist >= 0) {
+      const Eigen::Vector3d end =
+          m.skeleton.joints[wrist].has_end_site ? last.end_sites[wrist] : last.positions[wrist];
+      height.values.push_back(end.y());
+      reach.values.push_back(end.z());
+    }
+  }
+  if (wrist >= 0)
+    v.quantities.push_back(std::move(height)), v.quantities.push_back(std::move(reach));
+  v.quantities.push_back(std::move(travel));
+  for (const SpaceClip& c : s.clips) {
+    ClipInfo info;
+    info.name = c.name, info.file = c.file;
+    info.cycle_begin = c.cycle_begin, info.cycle_end = c.cycle_end;
+    // The space keeps the kept cycle, not the source length or the warp: those stay 0 / empty.
+    info.fps = s.frame_time_s > 0 ? 1.0 / s.frame_time_s : 0;
+    v.clips.push_back(std::move(info));
+    v.build_files.push_back(c.file);
+  }
+  v.engine_data = std::move(space);
+  return v;
+}
+
+namespace {
+// The editor must never crash on an engine failure: an exception that escapes core (for
+// example std::bad_alloc on a huge build) becomes an error value with its message.
+template <class R, class F>
+std::function<R> guarded(F f) {
+  return [f](auto&&... args) -> decltype(f(args...)) {
+    try {
+      return f(args...);
+    } catch (const std::exception& ex) {
+      return Error{std::string("internal error: ") + ex.what()};
+    }
+  };
+}
+}  // namespace
+
+Engine make_core_engine() {
+  Engine e = make_core_engine_unguarded();
+  Engine g;
+  g.open_space = guarded<Result<SpaceView>(const std::string&)>(e.open_space);
+  g.save_space = guarded<Status(const SpaceView&, const std::string&)>(e.save_space);
+  g.inspect_clip = guarded<Result<LoadedClip>(const std::string&)>(e.inspect_clip);
+  g.build_space = guarded<Result<SpaceView>(const BuildRequest&, const BuildProgressFn&,
+                                            const std::atomic<bool>&)>(e.build_space);
+  g.synthesize =
+      guarded<Result<SynthesisOutput>(const SpaceView&, double, double, int)>(e.synthesize);
+  g.synthesize_point =
+      guarded<Result<SynthesisOutput>(const SpaceView&, const std::vector<double>&, int)>(
+          e.synthesize_point);
+  g.sample_motion = guarded<Result<Motion>(const SpaceView&, int)>(e.sample_motion);
+  g.write_bvh = guarded<Status(const std::string&, const Motion&)>(e.write_bvh);
+  g.preprocess_clips =
+      guarded<Result<std::vector<ClipInfo>>(const std::vector<std::string>&, const BuildParams&)>(
+          e.preprocess_clips);
+  return g;
+}
+
+Engine make_core_engine_unguarded() {
+  Engine e;
+  e.open_space = [](const std::string& path) -> Result<SpaceView> {
+    Result<Space> s = load_space(path);
+    if (!s) return Error{s.error()};
+    return make_space_view(std::make_shared<const Space>(std::move(s.value())),
+                           std::filesystem::path(path).stem().string());
+  };
+  e.save_space = [](const SpaceView& view, const std::string& path) -> Status {
+    const Space* s = core_space(view);
+    if (!s)
+      return Error{
+          "this space has no engine data to save (it was not built or loaded by the engine)"};
+    // The view's clip files are the ones the editor resolved (a shipped demo space names
+    // its clips relative to its library): save those, so the file's clips can be found
+    // (the Clips tab, rebuilds) wherever it is opened from.
+    auto resolved = [&](size_t i) -> const std::string* {  // the view's file, when it differs
+      if (i >= view.clips.size() || view.clips[i].name != s->clips[i].name) return nullptr;
+      const std::string& f = view.clips[i].file;
+      return f.empty() || f == s->clips[i].file ? nullptr : &f;
+    };
+    bool any = false;
+    for (size_t i = 0; i < s->clips.size(); ++i) any = any || resolved(i);
+    if (!any) return save_space(path, *s);  // no copy of the samples when nothing changes
+    Space copy = *s;
+    for (size_t i = 0; i < copy.clips.size(); ++i)
+      if (const std::string* f = resolved(i)) copy.clips[i].file = *f;
+    return save_space(path, copy);
+  };
+  e.inspect_clip = [](const std::string& path) -> Result<LoadedClip> {
+    Result<BvhReadResult> r = read_bvh(path);
+    if (!r) return Error{r.error()};
+    const Motion& m = r->motion;
+    return LoadedClip{std::filesystem::path(path).stem().string(), path, m.frame_count, m.fps(),
+                      m.joint_count()};
+  };
+  e.build_space = [](const BuildRequest& req, const BuildProgressFn& progress,
+                     const std::atomic<bool>& cancel) -> Result<SpaceView> {
+    std::vector<SourceClip> clips;
+    for (size_t i = 0; i < req.files.size(); ++i) {
+      if (cancel) return Error{"build cancelled"};
+      if (progress) progress(0.05 * i / req.files.size(), "reading " + req.files[i]);
+      Result<BvhReadResult> r = read_bvh(req.files[i]);
+      if (!r) return Error{r.error()};
+      clips.push_back({std::filesystem::path(req.files[i]).stem().string(), req.files[i],
+                       std::move(r->motion)});
+    }
+    ProgressFn inner = [&progress](double f, const std::string& stage) {
+      if (progress) progress(0.05 + 0.95 * f, stage);
+    };
+    Result<Space> s = build_space(clips, space_parameters_from(req.params), inner, &cancel);
+    if (!s) return Error{s.error()};
+    return make_space_view(std::make_shared<const Space>(std::move(s.value())), req.name);
+  };
+  e.synthesize = [](const SpaceView& view, double x, double y, int k) -> Result<SynthesisOutput> {
+    const Space* s = core_space(view);
+    if (!s) return Error{"this space has no engine data (synthesis needs a built or loaded space)"};
+    Eigen::VectorXd p = Eigen::VectorXd::Zero(std::max(1, s->dims()));
+    p(0) = x;
+    // Further dims stay at 0 in this (x, y) form; the editor uses synthesize_point.
+    if (p.size() > 1) p(1) = y;
+    return synthesize_on(*s, p, k);
+  };
+  e.synthesize_point = [](const SpaceView& view, const std::vector<double>& point,
+                          int k) -> Result<SynthesisOutput> {
+    const Space* s = core_space(view);
+    if (!s) return Error{"this space has no engine data (synthesis needs a built or loaded space)"};
+    if (static_cast<int>(point.size()) != s->dims())
+      return Error{"the point has " + std::to_string(point.size()) +
+                   " coordinates; the space has " + std::to_string(s->dims()) + " dimensions"};
+    return synthesize_on(*s, Eigen::Map<const Eigen::VectorXd>(point.data(), s->dims()), k);
+  };
+  e.sample_motion = [](const SpaceView& view, int point) -> Result<Motion> {
+    const Space* s = core_space(view);
+    if (!s) return Error{"this space has no engine data"};
+    if (point < 0 || point >= s->sample_count()) return Error{"no sample " + std::to_string(point)};
+    return s->samples[point];
+  };
+  e.write_bvh = [](const std::string& path, const Motion& motion) -> Status {
+    return write_bvh(path, motion);
+  };
+  e.preprocess_clips = [](const std::vector<std::string>& files,
+                          const BuildParams& params) -> Result<std::vector<ClipInfo>> {
+    std::vector<SourceClip> clips;
+    for (const std::string& f : files) {
+      Result<BvhReadResult> r = read_bvh(f);
+      if (!r) return Error{r.error()};
+      clips.push_back({std::filesystem::path(f).stem().string(), f, std::move(r->motion)});
+    }
+    PreprocessOptions options;
+    options.cycle = params.cycle_auto ? CycleMode::Auto : CycleMode::None;
+    options.frames = params.frames;
+    Result<PreparedSet> set = preprocess(clips, options);
+    if (!set) return Error{set.error()};
+    std::vector<ClipInfo> out;
+    for (size_t i = 0; i < set->clips.size(); ++i) {
+      const PreparedClip& c = set->clips[i];
+      ClipInfo info;
+      info.name = c.name, info.file = c.file;
+      info.source_frames = clips[i].motion.frame_count;
+      info.fps = clips[i].motion.fps();
+      info.cycle_begin = c.cycle_begin, info.cycle_end = c.cycle_end;
+      info.warp = c.warp;
+      info.period_s = c.cut_cycle ? c.period_s : 0.0;
+      info.reference = static_cast<int>(i) == set->reference;
+      out.push_back(std::move(info));
+    }
+    return out;
+  };
+  return e;
+}
+
+}  // namespace manimo::ui

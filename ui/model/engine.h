@@ -1,0 +1,143 @@
+// The seam between the editor and the motion engine (core/). The panels never call core
+// directly: they call these hooks, so tests can drive every decision with a fake engine
+// and the real one (make_core_engine) is a thin adapter over core/space*.h, core/bvh/bvh.h.
+// Every hook returns errors as values; the editor shows them and keeps its state intact.
+#pragma once
+#include <atomic>
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "core/base/result.h"
+#include "core/motion/motion.h"
+
+namespace manimo::ui {
+
+// The engine's build parameters as the build panel edits them (mirrors `manimo build`).
+struct BuildParams {
+  int dims = 2;
+  int neighbors = 0;  // 0 = chosen from the set size
+  int samples = 1000;
+  double lambda = 1.0;  // valid 0.5 .. 3
+  double time_limit_s = 10.0;
+  int frames = 0;  // 0 = the reference clip's length
+  bool cycle_auto = true;
+  std::uint64_t seed = 1;
+};
+
+// What one plotted point is.
+enum class PointKind : std::uint8_t { SourceClip, DenseSample };
+
+// One point of the space's plot: its first two coordinates (y = 0 for a 1-D space; the
+// full coordinates are SpaceView::coords). `label` indexes SpaceView::labels, -1 for none.
+struct PlotPoint {
+  double x = 0, y = 0;
+  PointKind kind = PointKind::SourceClip;
+  int label = -1;
+};
+
+// A per-point measured quantity for colouring (e.g. the right wrist's end height).
+struct QuantityColumn {
+  std::string name;
+  std::vector<double> values;  // one per SpaceView::points
+};
+
+// A source clip as the library and per-clip panel show it.
+struct ClipInfo {
+  std::string name;  // file stem
+  std::string file;
+  int source_frames = 0;
+  double fps = 0;
+  int cycle_begin = 0, cycle_end = 0;  // the kept source frames [begin, end)
+  std::vector<double> warp;            // per output frame, the source frame it samples
+  bool included = true;
+  double period_s = 0;     // the cycle's period when one was cut (0: kept whole)
+  bool reference = false;  // the medoid clip the others were warped to
+};
+
+// What the editor knows of a loaded space. Valid when points.size() == point_names.size()
+// and every quantity column has one value per point. `coords` holds every point's full
+// coordinates (row-major, points.size() x dims); empty: the space is the points' (x, y)
+// (ui/model/plot_axes.h). `engine_data` is the engine's own space object (opaque here) that the
+// hooks receive back.
+struct SpaceView {
+  std::string name;  // shown in the space switcher ("grabs")
+  std::string file;  // the space file it came from, "" if built in this session
+  std::vector<PlotPoint> points;
+  int dims = 0;                // the space's dimension d, with coords
+  std::vector<double> coords;  // points.size() x dims, row-major
+  std::vector<std::string> point_names;
+  std::vector<std::string> labels;
+  std::vector<QuantityColumn> quantities;
+  std::vector<ClipInfo> clips;
+  std::vector<double> residual_variance;  // d = 1..5
+  BuildParams params;
+  std::vector<std::string> build_files;  // the inputs it was built from (for rebuild)
+  int frames = 0;
+  double frame_time_s = 1.0 / 30.0;
+  double build_seconds = 0;
+  std::shared_ptr<const void> engine_data;
+};
+
+// The result of synthesising at a point.
+struct SynthesisOutput {
+  Motion motion;
+  std::vector<int> neighbors;   // indices into SpaceView::points
+  std::vector<double> weights;  // same length, sum 1
+  double nearest_distance = 0;  // to the nearest sample, in space units
+  bool outside = false;         // far outside the data (flagged, still valid)
+};
+
+// A BVH file listed by the library panel.
+struct LoadedClip {
+  std::string name, file;
+  int frames = 0;
+  double fps = 0;
+  int joints = 0;
+};
+
+// What to build: BVH files (already expanded from folders) and parameters.
+struct BuildRequest {
+  std::string name;
+  std::vector<std::string> files;
+  BuildParams params;
+  bool activate = true;    // false: a background build (demo start-up) that becomes active
+                           // only if no space is active when it finishes
+  std::string cache_path;  // non-empty: the worker saves the built space there (a start-up cache)
+  std::string open_path;   // non-empty: open this space file on the worker instead of building
+                           // (a cached build; if it fails, the space is built after all)
+  bool demo = false;       // one of the demo library's start-up spaces (for the `ready` log line)
+};
+
+using BuildProgressFn = std::function<void(double fraction, const std::string& stage)>;
+
+// The engine hooks. Any hook may be empty; the editor then shows "not available".
+// build_space runs on a worker thread: it must not touch the editor state, and should
+// return early with an error when `cancel` becomes true.
+struct Engine {
+  std::function<Result<SpaceView>(const std::string& path)> open_space;
+  std::function<Status(const SpaceView& space, const std::string& path)> save_space;
+  std::function<Result<LoadedClip>(const std::string& bvh_path)> inspect_clip;
+  std::function<Result<SpaceView>(const BuildRequest& request, const BuildProgressFn& progress,
+                                  const std::atomic<bool>& cancel)>
+      build_space;
+  // Synthesis at a plot point (x, y) of a 1-D or 2-D space (y ignored for 1-D): the form
+  // the editor uses when synthesize_point is empty.
+  std::function<Result<SynthesisOutput>(const SpaceView& space, double x, double y, int k)>
+      synthesize;
+  // Synthesis at a full space point: one coordinate per dimension of the space.
+  std::function<Result<SynthesisOutput>(const SpaceView& space, const std::vector<double>& point,
+                                        int k)>
+      synthesize_point;
+  std::function<Result<Motion>(const SpaceView& space, int point)> sample_motion;
+  std::function<Status(const std::string& path, const Motion& motion)> write_bvh;
+  // Preprocessing alone (cycle cut and time warp per clip), for the per-clip panel. Runs
+  // off the UI thread like build_space.
+  std::function<Result<std::vector<ClipInfo>>(const std::vector<std::string>& files,
+                                              const BuildParams& params)>
+      preprocess_clips;
+};
+
+}  // namespace manimo::ui

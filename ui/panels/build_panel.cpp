@@ -1,0 +1,84 @@
+// Build: the engine's parameters, a build on a worker thread with progress and Cancel, and
+// the residual-variance plot (the paper's Fig. 2c) of the last build.
+#include <imgui.h>
+
+#include <algorithm>
+#include <cstdio>
+
+#include "core/space/resample.h"
+#include "ui/actions/editor_actions.h"
+#include "ui/panels/panels.h"
+
+namespace manimo::ui {
+
+void build_panel(EditorState& state, const Engine& engine) {
+  BuildParams& p = state.build.params;
+  const bool running = state.build.job && build_job_running(*state.build.job);
+  if (running) ImGui::BeginDisabled();
+  ImGui::PushItemWidth(120);
+  ImGui::InputInt("dims", &p.dims);
+  ImGui::InputInt("neighbours (0 = auto)", &p.neighbors);
+  ImGui::InputInt("samples N", &p.samples, 100, 1000);
+  ImGui::InputDouble("lambda", &p.lambda, 0.1, 0.5, "%.2f");
+  ImGui::InputDouble("time limit (s)", &p.time_limit_s, 1, 10, "%.1f");
+  ImGui::InputInt("frames L (0 = reference)", &p.frames);
+  int cycle = p.cycle_auto ? 0 : 1;
+  ImGui::Combo("cycle", &cycle, "auto\0none\0");
+  p.cycle_auto = cycle == 0;
+  int seed = static_cast<int>(p.seed);
+  ImGui::InputInt("seed", &seed);
+  p.seed = static_cast<std::uint64_t>(std::max(0, seed));
+  ImGui::PopItemWidth();
+  // Keep the values the engine accepts (its own checks still apply).
+  p.dims = std::clamp(p.dims, 1, 5);
+  p.neighbors = std::clamp(p.neighbors, 0, 200);
+  p.samples = std::clamp(p.samples, 0, kMaxDenseSamples);
+  p.lambda = std::clamp(p.lambda, 0.5, 3.0);
+  p.time_limit_s = std::clamp(p.time_limit_s, 0.1, 3600.0);
+  p.frames = std::clamp(p.frames, 0, 10000);
+  if (const LoadedSpace* space = active_space(state)) {
+    if (ImGui::Button("Use the active space's parameters")) p = space->view.params;
+    ImGui::SameLine();
+    if (ImGui::Button("Rebuild active space"))
+      editor_start_build(state, engine, editor_rebuild_request(state));
+  }
+  if (running) ImGui::EndDisabled();
+  if (running) {
+    BuildJob& job = *state.build.job;
+    const std::string stage = build_job_stage(job);
+    char overlay[96];
+    std::snprintf(overlay, sizeof overlay, "%.0f%%  %s", 100 * job.progress.load(), stage.c_str());
+    ImGui::ProgressBar(static_cast<float>(job.progress.load()), ImVec2(-80, 0), overlay);
+    ImGui::SameLine();
+    if (job.cancel)
+      ImGui::TextDisabled("cancelling");
+    else if (ImGui::Button("Cancel"))
+      editor_cancel_build(state);
+    ImGui::Text("building %s", job.request.name.c_str());
+    if (!state.build.queue.empty()) {
+      ImGui::SameLine();
+      ImGui::TextDisabled("(%zu more queued)", state.build.queue.size());
+    }
+  }
+  const std::vector<double>& rv = state.build.last_residual_variance.empty() && active_space(state)
+                                      ? active_space(state)->view.residual_variance
+                                      : state.build.last_residual_variance;
+  if (!rv.empty()) {
+    ImGui::Separator();
+    ImGui::TextUnformatted("Residual variance by dimension (Fig. 2c)");
+    std::vector<float> values(rv.begin(), rv.end());
+    const float top = std::max(0.05f, *std::max_element(values.begin(), values.end()) * 1.1f);
+    ImGui::PlotLines("##rv", values.data(), static_cast<int>(values.size()), 0, nullptr, 0.0f, top,
+                     ImVec2(-1, 80));
+    std::string line;
+    char buf[400];
+    for (size_t d = 0; d < rv.size(); ++d) {
+      std::snprintf(buf, sizeof buf, "d=%zu: %.4f  ", d + 1, rv[d]);
+      line += buf;
+    }
+    ImGui::TextWrapped("%s", line.c_str());
+    if (state.build.last_seconds > 0) ImGui::Text("last build: %.2f s", state.build.last_seconds);
+  }
+}
+
+}  // namespace manimo::ui

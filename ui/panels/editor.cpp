@@ -1,0 +1,367 @@
+#include "ui/panels/editor.h"
+
+#include <imgui.h>
+
+#include <ctime>
+#include <filesystem>
+#include <random>
+
+#include "ui/actions/editor_actions.h"
+#include "ui/actions/scene_builder.h"
+#include "ui/panels/panels.h"
+#include "ui/panels/plot_panel.h"
+#include "ui/panels/shortcut_input.h"
+
+namespace manimo::ui {
+
+LoadedSpace* active_space(EditorState& s) {
+  return s.active_space >= 0 && s.active_space < static_cast<int>(s.spaces.size())
+             ? &s.spaces[s.active_space]
+             : nullptr;
+}
+const LoadedSpace* active_space(const EditorState& s) {
+  return s.active_space >= 0 && s.active_space < static_cast<int>(s.spaces.size())
+             ? &s.spaces[s.active_space]
+             : nullptr;
+}
+
+void editor_init(EditorState& state, const Settings& settings, bool log_to_stdout) {
+  state.settings = settings;
+  state.log.echo_stdout = log_to_stdout;
+  state.options.neighbors_k = settings.neighbors_k;
+  state.options.show_trails = settings.show_trails;
+  state.options.show_ghost = settings.show_ghost;
+  ImGuiIO& io = ImGui::GetIO();
+  io.IniFilename = nullptr;  // the layout lives in settings.json, written atomically
+  if (!settings.imgui_layout.empty())
+    ImGui::LoadIniSettingsFromMemory(settings.imgui_layout.c_str(), settings.imgui_layout.size());
+}
+
+Settings editor_settings_for_save(EditorState& state, int window_width, int window_height) {
+  Settings s = state.settings;
+  if (window_width > 0 && window_height > 0)
+    s.window_width = window_width, s.window_height = window_height;
+  if (ImGui::GetCurrentContext()) {
+    size_t size = 0;
+    const char* ini = ImGui::SaveIniSettingsToMemory(&size);
+    s.imgui_layout.assign(ini, size);
+  }
+  s.neighbors_k = state.options.neighbors_k;
+  s.show_trails = state.options.show_trails;
+  s.show_ghost = state.options.show_ghost;
+  return s;
+}
+
+namespace {
+
+// The default layout (first run): plot top-left, skeleton view top-right, tools below the
+// plot, playback below the view, status bar at the bottom.
+struct Layout {
+  ImVec2 plot_pos, plot_size, view_pos, view_size, tools_pos, tools_size, time_pos, time_size,
+      status_pos, status_size;
+};
+
+Layout default_layout(ImVec2 display, float menu_h) {
+  Layout l;
+  const float status_h = 26, left_w = std::floor(display.x * 0.45f);
+  const float body_h = display.y - menu_h - status_h;
+  const float top_h = std::floor(body_h * 0.62f);
+  l.plot_pos = {0, menu_h}, l.plot_size = {left_w, top_h};
+  l.view_pos = {left_w, menu_h}, l.view_size = {display.x - left_w, top_h + body_h * 0.16f};
+  l.tools_pos = {0, menu_h + top_h}, l.tools_size = {left_w, body_h - top_h};
+  l.time_pos = {left_w, menu_h + l.view_size.y},
+  l.time_size = {display.x - left_w, body_h - l.view_size.y};
+  l.status_pos = {0, display.y - status_h}, l.status_size = {display.x, status_h};
+  return l;
+}
+
+void place(ImVec2 pos, ImVec2 size, bool relayout) {
+  const ImGuiCond cond = relayout ? ImGuiCond_Always : ImGuiCond_FirstUseEver;
+  ImGui::SetNextWindowPos(pos, cond);
+  ImGui::SetNextWindowSize(size, cond);
+}
+
+std::string screenshot_name(const EditorState& state) {
+  char stamp[32];
+  const std::time_t now = std::time(nullptr);
+  std::strftime(stamp, sizeof stamp, "%Y%m%d-%H%M%S", std::localtime(&now));
+  const std::string name = std::string("manimo-") + stamp + ".png";
+  return state.settings.export_dir.empty()
+             ? name
+             : (std::filesystem::path(state.settings.export_dir) / name).string();
+}
+
+// First sight of a space: colour by label when labels group the clips, by the first
+// measured quantity when every clip has its own label (the grabs: one per target); and
+// show its first source clip so the skeleton view is not empty.
+void on_space_shown(EditorState& state, const Engine& engine) {
+  LoadedSpace* space = active_space(state);
+  if (!space) return;
+  PlotState& plot = space->plot;
+  if (!plot.configured) {
+    plot.configured = true;
+    int clips = 0;
+    for (const PlotPoint& p : space->view.points) clips += p.kind == PointKind::SourceClip;
+    const bool labels_group =
+        !space->view.labels.empty() && static_cast<int>(space->view.labels.size()) < clips;
+    if (!labels_group)
+      plot.color_mode = space->view.quantities.empty() ? ColorMode::Kind : ColorMode::Quantity;
+  }
+  if (state.options.preview_on_open && !space->default_preview_done && !state.synth.active &&
+      !state.preview.active) {
+    space->default_preview_done = true;
+    for (size_t i = 0; i < space->view.points.size(); ++i)
+      if (space->view.points[i].kind == PointKind::SourceClip) {
+        if (engine.sample_motion)
+          editor_preview_sample(state, engine, static_cast<int>(i), /*user_action=*/false);
+        break;
+      }
+  }
+}
+
+void apply_shortcuts(EditorState& state, const Engine& engine) {
+  const ShortcutActions a = read_shortcuts(state.keys, state.plot_focused);
+  if (a.toggle_play) state.playback.playing = !state.playback.playing;
+  if (a.frame_step) playback_step(state.playback, a.frame_step);
+  if ((a.nudge_x != 0 || a.nudge_y != 0) && state.synth.active) {
+    if (const LoadedSpace* space = active_space(state)) {
+      const double unit = 1.0 / space->plot.view.pixels_per_unit;
+      editor_synthesize_at(
+          state, engine, {state.synth.at.x + a.nudge_x * unit, state.synth.at.y + a.nudge_y * unit},
+          true);
+    }
+  }
+  if (a.frame_character) state.want_frame_character = true;
+  if (a.toggle_help) state.options.show_help = !state.options.show_help;
+  if (a.pin_point) editor_pin_current(state);
+  if (a.export_bvh) editor_export_current(state, engine, state.exporting.path);
+  if (a.save_space) {
+    const LoadedSpace* space = active_space(state);
+    editor_save_space(
+        state, engine,
+        space && !space->view.file.empty() ? space->view.file : state.exporting.space_path);
+  }
+  if (a.open_space) state.want_open_field = true;
+  if (a.screenshot) state.want_screenshot_path = screenshot_name(state);
+}
+
+void menu_bar(EditorState& state, const Engine& engine) {
+  if (!ImGui::BeginMainMenuBar()) return;
+  if (ImGui::BeginMenu("File")) {
+    if (ImGui::MenuItem("Open...", "Ctrl+O")) state.want_open_field = true;
+    if (ImGui::MenuItem("Save space", "Ctrl+S", false, active_space(state) != nullptr))
+      editor_save_space(state, engine, state.exporting.space_path);
+    if (ImGui::MenuItem("Export BVH", "Ctrl+E", false, state.synth.active))
+      editor_export_current(state, engine, state.exporting.path);
+    if (ImGui::MenuItem("Screenshot", "F12")) state.want_screenshot_path = screenshot_name(state);
+    ImGui::Separator();
+    if (ImGui::MenuItem("Quit")) state.want_quit = true;
+    ImGui::EndMenu();
+  }
+  if (ImGui::BeginMenu("View")) {
+    ImGui::MenuItem("Trails", nullptr, &state.options.show_trails);
+    ImGui::MenuItem("Preview as ghost", nullptr, &state.options.show_ghost);
+    ImGui::MenuItem("Preview side by side", nullptr, &state.options.side_by_side);
+    ImGui::MenuItem("Follow root", nullptr, &state.options.follow_root);
+    if (ImGui::MenuItem("Frame character", "F")) state.want_frame_character = true;
+    if (LoadedSpace* s = active_space(state)) {
+      ImGui::MenuItem("Regions of influence", nullptr, &s->plot.show_influence);
+      if (ImGui::MenuItem("Fit plot to data")) s->plot.fitted = false;
+    }
+    ImGui::MenuItem("Shortcuts", "F1", &state.options.show_help);
+    ImGui::EndMenu();
+  }
+  // The space switcher, always visible.
+  for (size_t i = 0; i < state.spaces.size(); ++i) {
+    const bool selected = state.active_space == static_cast<int>(i);
+    ImGui::PushID(static_cast<int>(i));
+    if (ImGui::MenuItem(state.spaces[i].view.name.c_str(), nullptr, selected))
+      editor_set_active_space(state, engine, static_cast<int>(i));
+    ImGui::PopID();
+  }
+  ImGui::EndMainMenuBar();
+}
+
+void viewport_window(EditorState& state, const render::ViewportImage& viewport,
+                     render::ViewRequest& req) {
+  ImGui::PushStyleVar(ImGuiStyleVar_WindowPadding, ImVec2(0, 0));
+  const bool open = ImGui::Begin("Skeleton", nullptr,
+                                 ImGuiWindowFlags_NoScrollbar | ImGuiWindowFlags_NoScrollWithMouse);
+  ImGui::PopStyleVar();
+  if (open) {
+    const ImVec2 avail = ImGui::GetContentRegionAvail();
+    const ImVec2 size(std::max(avail.x, 16.0f), std::max(avail.y, 16.0f));
+    req.width_px = static_cast<int>(size.x), req.height_px = static_cast<int>(size.y);
+    const ImVec2 p0 = ImGui::GetCursorScreenPos();
+    ImGui::InvisibleButton("viewport", size,
+                           ImGuiButtonFlags_MouseButtonLeft | ImGuiButtonFlags_MouseButtonRight |
+                               ImGuiButtonFlags_MouseButtonMiddle);
+    const ImGuiIO& io = ImGui::GetIO();
+    render::CameraInput& cam = req.camera;
+    if (ImGui::IsItemActive()) {
+      const bool pan = ImGui::IsMouseDown(ImGuiMouseButton_Middle) ||
+                       ImGui::IsMouseDown(ImGuiMouseButton_Right) ||
+                       (ImGui::IsMouseDown(ImGuiMouseButton_Left) && io.KeyShift);
+      if (pan)
+        cam.pan_dx_px = io.MouseDelta.x, cam.pan_dy_px = io.MouseDelta.y;
+      else if (ImGui::IsMouseDown(ImGuiMouseButton_Left))
+        cam.orbit_dx_px = io.MouseDelta.x, cam.orbit_dy_px = io.MouseDelta.y;
+    }
+    if (ImGui::IsItemHovered()) cam.zoom_steps = io.MouseWheel;
+    ImDrawList* dl = ImGui::GetWindowDrawList();
+    if (viewport.texture_id) {
+      // Shown at the size render/ reports (the requested one from the frame it was resized).
+      const ImVec2 p1(p0.x + static_cast<float>(viewport.width_px),
+                      p0.y + static_cast<float>(viewport.height_px));
+      dl->AddImage(reinterpret_cast<ImTextureID>(viewport.texture_id), p0, p1,
+                   ImVec2(viewport.uv0[0], viewport.uv0[1]),
+                   ImVec2(viewport.uv1[0], viewport.uv1[1]));
+    } else {
+      dl->AddRectFilled(p0, ImVec2(p0.x + size.x, p0.y + size.y), IM_COL32(40, 42, 48, 255));
+    }
+    if (!state.synth.active && !state.preview.active)
+      dl->AddText(
+          ImVec2(p0.x + 10, p0.y + 10), IM_COL32(220, 220, 220, 200),
+          "Left-click in the plot to synthesise a motion; right-click a sample to preview it.");
+    if (state.preview.active)
+      if (const LoadedSpace* s = active_space(state))
+        if (state.preview.point >= 0 &&
+            state.preview.point < static_cast<int>(s->view.point_names.size()))
+          dl->AddText(ImVec2(p0.x + 10, p0.y + size.y - 20), IM_COL32(120, 255, 170, 230),
+                      ("preview: " + s->view.point_names[state.preview.point]).c_str());
+  }
+  ImGui::End();
+}
+
+}  // namespace
+
+SceneRequest editor_frame(EditorState& state, const Engine& engine,
+                          const render::ViewportImage& viewport, double dt_s) {
+  SceneRequest req;
+  editor_poll_build(state, engine);
+  editor_poll_preprocessing(state);
+  on_space_shown(state, engine);
+  playback_advance(state.playback, dt_s);
+
+  const ImVec2 display = ImGui::GetIO().DisplaySize;
+  menu_bar(state, engine);
+  const float menu_h = ImGui::GetFrameHeight();
+  const Layout l = default_layout(display, menu_h);
+  // First frame: the saved layout (or the default); after a window resize: the default again.
+  const bool relayout = state.layout_width > 0 &&
+                        (display.x != state.layout_width || display.y != state.layout_height);
+  state.layout_width = display.x, state.layout_height = display.y;
+
+  place(l.plot_pos, l.plot_size, relayout);
+  if (ImGui::Begin("Semantic space", nullptr,
+                   ImGuiWindowFlags_NoScrollbar | ImGuiWindowFlags_NoScrollWithMouse)) {
+    point_panel(state, engine);
+    plot_panel(state, engine);
+  }
+  ImGui::End();
+
+  place(l.view_pos, l.view_size, relayout);
+  viewport_window(state, viewport, req.view);
+
+  place(l.tools_pos, l.tools_size, relayout);
+  if (ImGui::Begin("Tools")) {
+    if (ImGui::BeginTabBar("tools_tabs")) {
+      if (ImGui::BeginTabItem("Library", nullptr,
+                              state.want_open_field ? ImGuiTabItemFlags_SetSelected : 0)) {
+        library_panel(state, engine);
+        ImGui::EndTabItem();
+      }
+      if (ImGui::BeginTabItem("Clips")) {
+        clips_panel(state, engine);
+        ImGui::EndTabItem();
+      }
+      if (ImGui::BeginTabItem("Build")) {
+        build_panel(state, engine);
+        ImGui::EndTabItem();
+      }
+      if (ImGui::BeginTabItem("Export")) {
+        export_panel(state, engine);
+        ImGui::EndTabItem();
+      }
+      ImGui::EndTabBar();
+    }
+  }
+  ImGui::End();
+
+  place(l.time_pos, l.time_size, relayout);
+  if (ImGui::Begin("Playback")) timeline_panel(state);
+  ImGui::End();
+
+  ImGui::SetNextWindowPos(l.status_pos, ImGuiCond_Always);
+  ImGui::SetNextWindowSize(l.status_size, ImGuiCond_Always);
+  if (ImGui::Begin("##status", nullptr,
+                   ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_NoMove |
+                       ImGuiWindowFlags_NoSavedSettings | ImGuiWindowFlags_NoBringToFrontOnFocus))
+    status_bar(state);
+  ImGui::End();
+
+  help_overlay(state);
+  apply_shortcuts(state, engine);
+
+  fill_scene(state, req.view);
+  req.view.camera_mode =
+      state.options.follow_root ? render::CameraMode::FollowRoot : render::CameraMode::Free;
+  req.view.camera.frame_requested = state.want_frame_character;
+  req.view.camera.reset_requested = state.want_reset_view;
+  req.screenshot_path = state.want_screenshot_path;
+  req.quit = state.want_quit;
+  state.want_frame_character = state.want_reset_view = false;
+  state.want_screenshot_path.clear();
+  // After every panel and shortcut had its say about pins; not while a text field is being
+  // typed in (a pin being renamed), so there is no fsync per keystroke.
+  if (!ImGui::GetIO().WantTextInput) editor_save_pins(state);
+  return req;
+}
+
+void editor_open_paths(EditorState& state, const Engine& engine,
+                       const std::vector<std::string>& paths) {
+  for (const std::string& p : paths) editor_open_path(state, engine, p);
+}
+
+void editor_add_space(EditorState& state, SpaceView space, bool activate) {
+  LoadedSpace loaded;
+  loaded.view = std::move(space);
+  state.spaces.push_back(std::move(loaded));
+  if (activate || state.active_space < 0) {
+    state.active_space = static_cast<int>(state.spaces.size()) - 1;
+    state.synth = SynthesisState{};
+    state.preview = PreviewState{};
+    state.want_reset_view = true;
+  }
+}
+
+void editor_report_screenshot(EditorState& state, const std::string& path, const Status& written) {
+  if (!written) {
+    editor_error(state, written.error());
+    return;
+  }
+  log_screenshot(state.log, path);
+  editor_status(state, "wrote " + path);
+}
+
+SpaceView make_benchmark_space(int points, std::uint64_t seed) {
+  SpaceView v;
+  v.name = "benchmark";
+  v.labels = {"a", "b", "c"};
+  std::mt19937_64 rng(seed);
+  std::normal_distribution<double> g(0, 1);
+  QuantityColumn q{"radius", {}};
+  for (int i = 0; i < points; ++i) {
+    PlotPoint p;
+    p.x = g(rng), p.y = g(rng);
+    p.kind = i < 12 ? PointKind::SourceClip : PointKind::DenseSample;
+    p.label = i % 3;
+    v.points.push_back(p);
+    v.point_names.push_back((i < 12 ? "clip" : "sample") + std::to_string(i));
+    q.values.push_back(std::hypot(p.x, p.y));
+  }
+  v.quantities.push_back(std::move(q));
+  return v;
+}
+
+}  // namespace manimo::ui

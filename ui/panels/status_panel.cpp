@@ -1,0 +1,64 @@
+// The status bar (what was written where, the last action) with the error messages, and
+// the F1 help overlay.
+#include <imgui.h>
+
+#include "ui/model/shortcuts.h"
+#include "ui/panels/panels.h"
+
+namespace manimo::ui {
+
+void status_bar(EditorState& state) {
+  Messages& m = state.messages;
+  if (!m.errors.empty()) {
+    ImGui::PushStyleColor(ImGuiCol_Text, ImVec4(1, 0.45f, 0.4f, 1));
+    ImGui::TextUnformatted(m.errors.back().c_str());
+    ImGui::PopStyleColor();
+    ImGui::SameLine();
+    if (m.errors.size() > 1) {
+      ImGui::TextDisabled("(+%zu more)", m.errors.size() - 1);
+      if (ImGui::IsItemHovered()) {
+        ImGui::BeginTooltip();
+        for (const std::string& e : m.errors) ImGui::TextUnformatted(e.c_str());
+        ImGui::EndTooltip();
+      }
+      ImGui::SameLine();
+    }
+    if (ImGui::SmallButton("dismiss")) m.errors.clear();
+    ImGui::SameLine();
+    ImGui::TextDisabled("|");
+    ImGui::SameLine();
+  }
+  auto show_job = [](BuildJob& job) {
+    ImGui::ProgressBar(static_cast<float>(job.progress.load()), ImVec2(100, 0));
+    ImGui::SameLine();
+    ImGui::Text("%s %s", job.request.open_path.empty() ? "building" : "opening",
+                job.request.name.c_str());
+    ImGui::SameLine();
+    ImGui::TextDisabled("|");
+    ImGui::SameLine();
+  };
+  if (state.build.job && build_job_running(*state.build.job)) show_job(*state.build.job);
+  for (BackgroundBuild& b : state.build.background)
+    if (build_job_running(*b.job)) show_job(*b.job);
+  ImGui::TextUnformatted(m.status.empty() ? "Ready. F1 shows the shortcuts." : m.status.c_str());
+}
+
+void help_overlay(EditorState& state) {
+  if (!state.options.show_help) return;
+  const ImGuiIO& io = ImGui::GetIO();
+  ImGui::SetNextWindowPos(ImVec2(io.DisplaySize.x * 0.5f, io.DisplaySize.y * 0.5f),
+                          ImGuiCond_Always, ImVec2(0.5f, 0.5f));
+  ImGui::SetNextWindowBgAlpha(0.92f);
+  if (ImGui::Begin("Shortcuts (F1)", &state.options.show_help,
+                   ImGuiWindowFlags_AlwaysAutoResize | ImGuiWindowFlags_NoCollapse |
+                       ImGuiWindowFlags_NoSavedSettings)) {
+    int n = 0;
+    const char* const* lines = shortcut_help_lines(&n);
+    for (int i = 0; i < n; ++i) ImGui::TextUnformatted(lines[i]);
+    ImGui::Separator();
+    ImGui::TextDisabled("Drop BVH files, folders or a space file onto the window to open them.");
+  }
+  ImGui::End();
+}
+
+}  // namespace manimo::ui
