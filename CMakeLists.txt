@@ -26,6 +26,7 @@ find_package(doctest REQUIRED)
 find_package(Threads REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)
+pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
 
 add_compile_options(-Wall -Wextra)
 
@@ -71,8 +72,10 @@ manimo_library(manimo_prep core/prep DEPS manimo_motion)
 manimo_library(manimo_embed core/embed DEPS manimo_prep Spectra::Spectra nanoflann::nanoflann)
 manimo_library(manimo_space core/space DEPS manimo_embed manimo_bvh)
 manimo_library(manimo_demo core/demo DEPS manimo_space nlohmann_json::nlohmann_json)
+# core/eval/: `manimo eval`'s measurement, report and PNG chart (stb).
+manimo_library(manimo_eval core/eval DEPS manimo_space nlohmann_json::nlohmann_json PkgConfig::STB)
 add_library(manimo_core INTERFACE)  # all of core/, for the command line, tests and benchmarks
-target_link_libraries(manimo_core INTERFACE manimo_demo)
+target_link_libraries(manimo_core INTERFACE manimo_demo manimo_eval)
 
 # render/: OpenGL 3.3 drawing of the scene contract (render/scene/, header-only). No ImGui.
 manimo_library(manimo_scene render/scene DEPS manimo_motion)

@@ -7,7 +7,7 @@
 
 namespace {
 const char* const kSubcommands[] = {"info",  "convert", "generate-demo", "build",
-                                    "embed", "synth",   "project"};
+                                    "embed", "synth",   "project", "eval"};
 
 bool names_subcommand(int argc, char** argv) {
   if (argc < 2) return false;
@@ -34,6 +34,7 @@ int main(int argc, char** argv) {
   manimo::app::add_embed_command(cli, action);
   manimo::app::add_synth_command(cli, action);
   manimo::app::add_project_command(cli, action);
+  manimo::app::add_eval_command(cli, action);
   try {
     cli.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

@@ -43,7 +43,9 @@ void blend_motions(const std::vector<const Motion*>& motions, const std::vector<
   }
   const int frames = first.frame_count, joints = first.joint_count();
   if (out.joint_count() != joints) out.skeleton = first.skeleton;
-  out.frame_time_s = first.frame_time_s;
+  // Eq. (5) applied to time: the blend lasts the weighted mean of its sources' durations.
+  out.frame_time_s = 0.0;
+  for (int i = 0; i < k; ++i) out.frame_time_s += w[i] * motions[i]->frame_time_s;
   out.frame_count = frames;
   out.rotations.resize(static_cast<size_t>(frames) * joints);
   out.translations.resize(static_cast<size_t>(frames) * joints);

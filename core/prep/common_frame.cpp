@@ -1,5 +1,7 @@
 #include "core/prep/common_frame.h"
 
+#include "core/prep/body_root.h"
+
 #include <algorithm>
 #include <cctype>
 #include <cmath>
@@ -89,7 +91,7 @@ BodyLayout analyse_body(const std::vector<const Motion*>& motions) {
   if (motions.empty() || motions[0]->frame_count == 0) return body;
   const Motion& m0 = *motions[0];
   const Skeleton& s = m0.skeleton;
-  body.body_root = find_body_root(motions);
+  body.body_root = vote_body_root(motions).body_root;  // one odd clip cannot move it
   const int root = body.body_root;
   const int n = m0.frame_count;
   const int jc = s.joint_count();

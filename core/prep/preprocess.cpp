@@ -7,7 +7,9 @@
 #include "core/motion/pose_distance.h"
 #include "core/prep/common_frame.h"
 #include "core/prep/cycle.h"
+#include "core/prep/body_root.h"
 #include "core/prep/time_warp.h"
+#include "core/prep/warp_fit.h"
 
 namespace manimo {
 
@@ -75,10 +77,45 @@ bool usable_cycle(const CycleSearch& c, int frame_count) {
   return c.period_frames > 0 && c.end < frame_count && c.end - c.begin >= 2;
 }
 
+// The clips with the set's body root chosen by majority (body_root.h). A clip whose own
+// topmost moving joint lies above it is copied into `storage` with that motion folded into
+// the body root; every disagreeing clip gets a note. Returns `clips` when none needed it.
+const std::vector<SourceClip>& with_majority_body_root(const std::vector<SourceClip>& clips,
+                                                       std::vector<SourceClip>& storage,
+                                                       std::vector<std::string>& notes) {
+  if (clips.empty()) return clips;
+  std::vector<const Motion*> motions;
+  for (const SourceClip& c : clips) motions.push_back(&c.motion);
+  const BodyRootVote vote = vote_body_root(motions);
+  const Skeleton& s = clips[0].motion.skeleton;
+  const std::string root_name = s.joints[vote.body_root].name;
+  bool any = false;
+  for (size_t i = 0; i < clips.size(); ++i) {
+    const int own = vote.per_clip[i];
+    if (own == vote.body_root) continue;
+    bool above = false;
+    for (int p = s.joints[vote.body_root].parent; p >= 0; p = s.joints[p].parent) above |= p == own;
+    if (above) {
+      if (!any) storage = clips, any = true;
+      fold_into_body_root(storage[i].motion, vote.body_root);
+      notes.push_back(clips[i].name + ": moves '" + s.joints[own].name + "' above the body root '" +
+                      root_name + "' (most clips move only '" + root_name +
+                      "'); that motion was moved into '" + root_name + "'");
+    } else {
+      notes.push_back(clips[i].name + ": its topmost moving joint is '" + s.joints[own].name +
+                      "', not the body root '" + root_name + "' most clips share");
+    }
+  }
+  return any ? storage : clips;
+}
+
 }  // namespace
 
-Result<PreparedSet> preprocess(const std::vector<SourceClip>& clips,
+Result<PreparedSet> preprocess(const std::vector<SourceClip>& input_clips,
                                const PreprocessOptions& options, const ProgressFn& progress) {
+  std::vector<std::string> body_notes;
+  std::vector<SourceClip> folded;
+  const std::vector<SourceClip>& clips = with_majority_body_root(input_clips, folded, body_notes);
   auto report = [&](double fraction, const char* stage) {
     if (progress) progress(fraction, stage);
   };
@@ -96,6 +133,7 @@ Result<PreparedSet> preprocess(const std::vector<SourceClip>& clips,
     tracks[i] = make_pose_track(clips[i].motion, weights, refs, 0, clips[i].motion.frame_count);
 
   PreparedSet set;
+  set.notes = body_notes;
   set.skeleton = clips[0].motion.skeleton;
   set.body_root = body.body_root;
   set.body_forward_local = body.forward_local;
@@ -182,7 +220,10 @@ Result<PreparedSet> preprocess(const std::vector<SourceClip>& clips,
     const PoseTrack seg = segment(i);
     const Eigen::MatrixXd dist = pose_distance_matrix_sq(ref_seg, seg).cwiseSqrt();
     const WarpPath path = dtw_align(dist);
-    std::vector<double> warp_ref = warp_from_path(path, ref_seg.frame_count());
+    WarpFitOptions fit;
+    fit.loop = is_cut(i);
+    const std::vector<double> warp_ref =
+        fit_smooth_warp(warp_from_path(path, ref_seg.frame_count()), fit);
     PreparedClip& out = set.clips[i];
     out.name = clips[i].name;
     out.file = clips[i].file;
@@ -197,7 +238,11 @@ Result<PreparedSet> preprocess(const std::vector<SourceClip>& clips,
           ref_cut ? double(k) * ref_len / frames : double(k) * (ref_len - 1) / (frames - 1);
       out.warp[k] = begin[i] + sample_warp(warp_ref, u);
     }
-    out.motion = resample_motion(clips[i].motion, out.warp, set.frame_time_s);
+    // Each clip keeps its own duration: L frames over its cycle (or whole clip).
+    const double own_frame_time_s =
+        clips[i].motion.frame_time_s *
+        (out.cut_cycle ? double(end[i] - begin[i]) / frames : double(end[i] - begin[i] - 1) / (frames - 1));
+    out.motion = resample_motion(clips[i].motion, out.warp, own_frame_time_s);
     to_common_frame(out.motion, body, out.cut_cycle);
     if (hemisphere.empty()) hemisphere = hemisphere_references(out.motion, 0);
     make_hemisphere_consistent(out.motion, hemisphere);
@@ -217,25 +262,32 @@ Result<PreparedClip> prepare_like(const SourceClip& clip, const Motion& referenc
   if (!diff.empty()) return Error{label(clip) + ": its skeleton differs from the set's: " + diff};
   if (reference.frame_count < 2) return Error{"the set's reference motion has fewer than 2 frames"};
 
-  BodyLayout body = analyse_body({&src});  // feet and sides of this clip...
+  SourceClip folded;  // a clip that moves a joint above the set's body root (body_root.h)
+  const Motion* used = &clip.motion;
+  if (find_body_root({&clip.motion}) != body_root) {
+    folded = clip;
+    if (fold_into_body_root(folded.motion, body_root)) used = &folded.motion;
+  }
+  const Motion& own = *used;
+  BodyLayout body = analyse_body({&own});  // feet and sides of this clip...
   body.body_root = body_root;              // ...in the set's body frame
   body.forward_local = body_forward_local;
-  const std::vector<double> weights = pose_joint_weights(src.skeleton, body_root);
+  const std::vector<double> weights = pose_joint_weights(own.skeleton, body_root);
   const std::vector<Eigen::Quaterniond> refs = hemisphere_references(reference, 0);
-  const PoseTrack track = make_pose_track(src, weights, refs, 0, src.frame_count);
+  const PoseTrack track = make_pose_track(own, weights, refs, 0, own.frame_count);
 
   PreparedClip out;
   out.name = clip.name;
   out.file = clip.file;
-  out.cycle_end = src.frame_count;
+  out.cycle_end = own.frame_count;
   if (cyclic) {
-    const CycleSearch c = find_cycle(src, body, track);
+    const CycleSearch c = find_cycle(own, body, track);
     out.self_similarity = c.self_similarity;
-    if (usable_cycle(c, src.frame_count)) {
+    if (usable_cycle(c, own.frame_count)) {
       out.cut_cycle = true;
       out.cycle_begin = c.begin;
       out.cycle_end = c.end;
-      out.period_s = c.period_frames * src.frame_time_s;
+      out.period_s = c.period_frames * own.frame_time_s;
     }
   }
   // The prepared reference of a cyclic set is one loop: its frame 0 closes it.
@@ -248,11 +300,18 @@ Result<PreparedClip> prepare_like(const SourceClip& clip, const Motion& referenc
   PoseTrack seg;
   seg.frames = track.frames.middleCols(out.cycle_begin,
                                        out.cycle_end - out.cycle_begin + (out.cut_cycle ? 1 : 0));
-  const std::vector<double> warp_ref = warp_from_path(
-      dtw_align(pose_distance_matrix_sq(ref_seg, seg).cwiseSqrt()), ref_seg.frame_count());
+  WarpFitOptions fit;
+  fit.loop = out.cut_cycle;
+  const std::vector<double> warp_ref = fit_smooth_warp(
+      warp_from_path(dtw_align(pose_distance_matrix_sq(ref_seg, seg).cwiseSqrt()),
+                     ref_seg.frame_count()),
+      fit);
   out.warp.resize(frames);
   for (int k = 0; k < frames; ++k) out.warp[k] = out.cycle_begin + warp_ref[k];
-  out.motion = resample_motion(src, out.warp, reference.frame_time_s);
+  const double own_frame_time_s =
+      own.frame_time_s * (out.cut_cycle ? double(out.cycle_end - out.cycle_begin) / frames
+                                        : double(own.frame_count - 1) / std::max(1, frames - 1));
+  out.motion = resample_motion(own, out.warp, own_frame_time_s);
   to_common_frame(out.motion, body, out.cut_cycle);
   make_hemisphere_consistent(out.motion, refs);
   return out;

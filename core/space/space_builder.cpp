@@ -10,6 +10,7 @@
 #include "core/embed/features.h"
 #include "core/embed/isomap.h"
 #include "core/space/resample.h"
+#include "core/space/space_coverage.h"
 
 namespace manimo {
 namespace {
@@ -205,6 +206,16 @@ Result<Space> build_space(const std::vector<SourceClip>& clips, const SpaceParam
     s.resample_coords = made;
   }
   s.max_spacing = max_nearest_spacing(s.coords);
+  if (resample) {
+    const Coverage coverage = space_coverage(s);
+    if (coverage.uncovered > 0) {
+      char share[32];
+      std::snprintf(share, sizeof share, "%.1f", 100.0 * coverage.fraction());
+      s.notes.push_back("dense set: " + std::string(share) +
+                        " % of a 200 x 200 grid over the clips' hull is farther than the outside "
+                        "threshold from every sample (synthesis there is flagged outside)");
+    }
+  }
   if (progress) progress(1.0, "done");
   stats.seconds = since(t0);
   if (stats_out) *stats_out = stats;

@@ -30,7 +30,8 @@ struct BuildStats {
 // Bumped whenever build_space gives different output for the same clips and parameters,
 // so spaces cached under a key of those (the editor's demo spaces) are rebuilt.
 // 2: dense samples blend the starting samples over their Delaunay triangulation.
-constexpr int kSpaceBuilderRevision = 2;
+// 3: smooth time warp, each clip's own timing, body root by majority.
+constexpr int kSpaceBuilderRevision = 3;
 
 // Errors: bad parameters (validate_space_parameters), anything preprocessing or ISOMAP
 // reports (too few clips, mismatched skeletons, a disconnected epsilon graph...), cancel.

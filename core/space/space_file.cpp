@@ -192,6 +192,7 @@ std::string encode_space(const Space& s) {
     w.i32(c.cycle_begin);
     w.i32(c.cycle_end);
     w.doubles(c.warp);
+    w.f64(s.samples[i].frame_time_s);
     write_motion_frames(w, s.samples[i]);
   }
   w.u32(s.recipes.size());
@@ -274,7 +275,7 @@ Result<Space> decode_space(const std::string& bytes, const std::string& name) {
   if (r.ok() && (s.frames < 1 || joints < 1)) r.fail("no frames or no joints");
   const size_t per_clip = static_cast<size_t>(std::max(s.frames, 0)) * joints * 7 * 8;
 
-  const size_t clips = r.count(per_clip + 28);
+  const size_t clips = r.count(per_clip + 36);
   for (size_t i = 0; i < clips && r.ok(); ++i) {
     SpaceClip c;
     c.name = r.str();
@@ -284,9 +285,11 @@ Result<Space> decode_space(const std::string& bytes, const std::string& name) {
     c.cycle_begin = r.i32();
     c.cycle_end = r.i32();
     c.warp = r.doubles();
+    const double frame_time_s = r.f64();
+    if (r.ok() && !(frame_time_s > 0.0 && std::isfinite(frame_time_s))) r.fail("bad clip frame time");
     Motion m;
     m.skeleton = s.skeleton;
-    m.frame_time_s = s.frame_time_s;
+    m.frame_time_s = frame_time_s;
     m.frame_count = s.frames;
     m.rotations.resize(static_cast<size_t>(s.frames) * joints);
     m.translations.resize(m.rotations.size());

@@ -5,8 +5,8 @@
 //   u32 version     (kSpaceFileVersion)
 //   u64 payload size in bytes
 //   u64 FNV-1a 64 checksum of the payload
-//   payload: parameters, skeleton, clips (names, files, labels, cycles, the preprocessed
-//            motions as doubles), dense-sample recipes, coordinates (final, clips-only,
+//   payload: parameters, skeleton, clips (names, files, labels, cycles, frame times, the
+//            preprocessed motions as doubles), dense-sample recipes, coordinates (final, clips-only,
 //            resampling-time), residual variances, notes.
 // Dense samples are stored as recipes (indices of earlier samples + weights), not as
 // motions: a 2000-sample walk space is ~2 MB instead of ~80 MB, and replaying the recipes
@@ -22,7 +22,8 @@
 
 namespace manimo {
 
-constexpr unsigned kSpaceFileVersion = 1;
+// 2: each clip stores its own frame time (clips keep their cycle duration).
+constexpr unsigned kSpaceFileVersion = 2;
 
 std::string encode_space(const Space& space);
 // `name` is used in messages (normally the path).

@@ -9,6 +9,8 @@
 #include "core/prep/common_frame.h"
 #include "core/prep/cycle.h"
 #include "core/prep/time_warp.h"
+#include "core/prep/warp_fit.h"
+#include "core/prep/body_root.h"
 #include "core/space/space_builder.h"
 
 namespace manimo {
@@ -33,17 +35,24 @@ Result<Motion> prepare_clip_for_space(const Space& s, const SourceClip& clip) {
   if (n < 2)
     return Error{who + ": a clip needs at least 2 frames (it has " + std::to_string(n) + ")"};
 
-  BodyLayout body = analyse_body({&clip.motion});
+  SourceClip folded;  // a clip that moves a joint above the space's body root (body_root.h)
+  const Motion* used = &clip.motion;
+  if (find_body_root({&clip.motion}) != s.body_root) {
+    folded = clip;
+    if (fold_into_body_root(folded.motion, s.body_root)) used = &folded.motion;
+  }
+  const Motion& own = *used;
+  BodyLayout body = analyse_body({&own});
   body.body_root = s.body_root;
   body.forward_local = s.body_forward_local;
   const Motion& ref = s.samples[s.reference];
   const std::vector<double> weights = pose_joint_weights(s.skeleton, s.body_root);
   const std::vector<Eigen::Quaterniond> refs = hemisphere_references(ref, 0);
-  const PoseTrack track = make_pose_track(clip.motion, weights, refs, 0, n);
+  const PoseTrack track = make_pose_track(own, weights, refs, 0, n);
   int begin = 0, end = n;
   bool cut = false;
   if (s.cyclic) {
-    const CycleSearch c = find_cycle(clip.motion, body, track);
+    const CycleSearch c = find_cycle(own, body, track);
     if (c.period_frames > 0 && c.end < n && c.end - c.begin >= 2)
       begin = c.begin, end = c.end, cut = true;
   }
@@ -51,10 +60,13 @@ Result<Motion> prepare_clip_for_space(const Space& s, const SourceClip& clip) {
   seg.frames = track.frames.middleCols(begin, end - begin);
   const PoseTrack ref_track = make_pose_track(ref, weights, refs, 0, s.frames);
   const WarpPath path = dtw_align(pose_distance_matrix_sq(ref_track, seg).cwiseSqrt());
-  const std::vector<double> warp_ref = warp_from_path(path, s.frames);
+  const std::vector<double> warp_ref = fit_smooth_warp(warp_from_path(path, s.frames));
   std::vector<double> warp(s.frames);
   for (int k = 0; k < s.frames; ++k) warp[k] = begin + warp_ref[k];
-  Motion m = resample_motion(clip.motion, warp, s.frame_time_s);
+  // The clip keeps its own duration, as the space's clips do.
+  const double own_frame_time_s =
+      own.frame_time_s * (cut ? double(end - begin) / s.frames : double(n - 1) / std::max(1, s.frames - 1));
+  Motion m = resample_motion(own, warp, own_frame_time_s);
   to_common_frame(m, body, cut);
   make_hemisphere_consistent(m, refs);
   return m;
