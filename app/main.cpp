@@ -7,7 +7,7 @@
 
 namespace {
 const char* const kSubcommands[] = {"info",  "convert", "generate-demo", "build",
-                                    "embed", "synth",   "project", "eval"};
+                                    "embed", "synth",   "project",       "eval"};
 
 bool names_subcommand(int argc, char** argv) {
   if (argc < 2) return false;

@@ -1,12 +1,11 @@
 #include "core/prep/common_frame.h"
 
-#include "core/prep/body_root.h"
-
 #include <algorithm>
 #include <cctype>
 #include <cmath>
 
 #include "core/motion/kinematics.h"
+#include "core/prep/body_root.h"
 
 namespace manimo {
 

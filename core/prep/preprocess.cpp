@@ -5,9 +5,9 @@
 #include <limits>
 
 #include "core/motion/pose_distance.h"
+#include "core/prep/body_root.h"
 #include "core/prep/common_frame.h"
 #include "core/prep/cycle.h"
-#include "core/prep/body_root.h"
 #include "core/prep/time_warp.h"
 #include "core/prep/warp_fit.h"
 
@@ -239,9 +239,9 @@ Result<PreparedSet> preprocess(const std::vector<SourceClip>& input_clips,
       out.warp[k] = begin[i] + sample_warp(warp_ref, u);
     }
     // Each clip keeps its own duration: L frames over its cycle (or whole clip).
-    const double own_frame_time_s =
-        clips[i].motion.frame_time_s *
-        (out.cut_cycle ? double(end[i] - begin[i]) / frames : double(end[i] - begin[i] - 1) / (frames - 1));
+    const double own_frame_time_s = clips[i].motion.frame_time_s *
+                                    (out.cut_cycle ? double(end[i] - begin[i]) / frames
+                                                   : double(end[i] - begin[i] - 1) / (frames - 1));
     out.motion = resample_motion(clips[i].motion, out.warp, own_frame_time_s);
     to_common_frame(out.motion, body, out.cut_cycle);
     if (hemisphere.empty()) hemisphere = hemisphere_references(out.motion, 0);
@@ -302,10 +302,10 @@ Result<PreparedClip> prepare_like(const SourceClip& clip, const Motion& referenc
                                        out.cycle_end - out.cycle_begin + (out.cut_cycle ? 1 : 0));
   WarpFitOptions fit;
   fit.loop = out.cut_cycle;
-  const std::vector<double> warp_ref = fit_smooth_warp(
-      warp_from_path(dtw_align(pose_distance_matrix_sq(ref_seg, seg).cwiseSqrt()),
-                     ref_seg.frame_count()),
-      fit);
+  const std::vector<double> warp_ref =
+      fit_smooth_warp(warp_from_path(dtw_align(pose_distance_matrix_sq(ref_seg, seg).cwiseSqrt()),
+                                     ref_seg.frame_count()),
+                      fit);
   out.warp.resize(frames);
   for (int k = 0; k < frames; ++k) out.warp[k] = out.cycle_begin + warp_ref[k];
   const double own_frame_time_s =

@@ -286,7 +286,8 @@ Result<Space> decode_space(const std::string& bytes, const std::string& name) {
     c.cycle_end = r.i32();
     c.warp = r.doubles();
     const double frame_time_s = r.f64();
-    if (r.ok() && !(frame_time_s > 0.0 && std::isfinite(frame_time_s))) r.fail("bad clip frame time");
+    if (r.ok() && !(frame_time_s > 0.0 && std::isfinite(frame_time_s)))
+      r.fail("bad clip frame time");
     Motion m;
     m.skeleton = s.skeleton;
     m.frame_time_s = frame_time_s;

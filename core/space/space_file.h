@@ -6,8 +6,8 @@
 //   u64 payload size in bytes
 //   u64 FNV-1a 64 checksum of the payload
 //   payload: parameters, skeleton, clips (names, files, labels, cycles, frame times, the
-//            preprocessed motions as doubles), dense-sample recipes, coordinates (final, clips-only,
-//            resampling-time), residual variances, notes.
+//            preprocessed motions as doubles), dense-sample recipes, coordinates (final,
+//            clips-only, resampling-time), residual variances, notes.
 // Dense samples are stored as recipes (indices of earlier samples + weights), not as
 // motions: a 2000-sample walk space is ~2 MB instead of ~80 MB, and replaying the recipes
 // on load (the same blend code, in the same order) reproduces the built motions bit for

@@ -1,16 +1,17 @@
 #include "core/space/space_projection.h"
 
 #include <Eigen/SVD>
+#include <algorithm>
 #include <limits>
 
 #include "core/embed/features.h"
 #include "core/embed/isomap.h"
 #include "core/motion/pose_distance.h"
+#include "core/prep/body_root.h"
 #include "core/prep/common_frame.h"
 #include "core/prep/cycle.h"
 #include "core/prep/time_warp.h"
 #include "core/prep/warp_fit.h"
-#include "core/prep/body_root.h"
 #include "core/space/space_builder.h"
 
 namespace manimo {
@@ -65,7 +66,8 @@ Result<Motion> prepare_clip_for_space(const Space& s, const SourceClip& clip) {
   for (int k = 0; k < s.frames; ++k) warp[k] = begin + warp_ref[k];
   // The clip keeps its own duration, as the space's clips do.
   const double own_frame_time_s =
-      own.frame_time_s * (cut ? double(end - begin) / s.frames : double(n - 1) / std::max(1, s.frames - 1));
+      own.frame_time_s *
+      (cut ? double(end - begin) / s.frames : double(n - 1) / std::max(1, s.frames - 1));
   Motion m = resample_motion(own, warp, own_frame_time_s);
   to_common_frame(m, body, cut);
   make_hemisphere_consistent(m, refs);

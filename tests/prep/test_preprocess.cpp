@@ -148,7 +148,7 @@ TEST_CASE("synthetic walks: one cycle each, same phase, medoid reference, common
   }
 }
 
-TEST_CASE("--frames L resamples every clip to L frames keeping the cycle's duration") {
+TEST_CASE("--frames L resamples every clip to L frames keeping its own cycle's duration") {
   const std::vector<GaitParams> ps = walk_params();
   PreprocessOptions o;
   o.frames = 50;
@@ -159,7 +159,8 @@ TEST_CASE("--frames L resamples every clip to L frames keeping the cycle's durat
   CHECK(r->frame_time_s * 50 == doctest::Approx((ref.cycle_end - ref.cycle_begin) / 30.0));
   for (const PreparedClip& c : r->clips) {
     CHECK(c.motion.frame_count == 50);
-    CHECK(c.motion.frame_time_s == r->frame_time_s);
+    // Each clip keeps its own cycle duration (30 fps sources).
+    CHECK(c.motion.frame_time_s * 50 == doctest::Approx((c.cycle_end - c.cycle_begin) / 30.0));
     CHECK(c.warp.size() == 50u);
   }
 }
@@ -220,7 +221,7 @@ TEST_CASE("prepare_like brings a new clip into a set the way preprocess did") {
     CHECK(p->cycle_begin == a.cycle_begin);
     CHECK(p->cycle_end == a.cycle_end);
     REQUIRE(p->motion.frame_count == set.frames);
-    CHECK(p->motion.frame_time_s == set.frame_time_s);
+    CHECK(p->motion.frame_time_s == doctest::Approx(a.motion.frame_time_s));
     double worst_warp = 0, worst_angle = 0;
     for (int k = 0; k < set.frames; ++k) {
       worst_warp = std::max(worst_warp, std::abs(p->warp[k] - a.warp[k]));
