@@ -26,16 +26,16 @@ void bench_scene_fill(BenchScene& scene, double dt_s, render::ViewRequest& view)
   const int frame = int(std::fmod(scene.time_s / m.frame_time_s, double(n)));
   WorldPose pose;
   forward_kinematics(m, frame, pose);
-  view.skeletons.push_back(render::make_skeleton_pose(m.skeleton, pose, render::kSynthesisedColor,
+  view.skeletons.push_back(render::make_skeleton_pose(m.skeleton(), pose, render::kSynthesisedColor,
                                                       false, scene.floating));
   forward_kinematics(m, (frame + n / 2) % n, pose);
   render::SkeletonPose beside =
-      render::make_skeleton_pose(m.skeleton, pose, render::kPreviewColor, false, scene.floating);
+      render::make_skeleton_pose(m.skeleton(), pose, render::kPreviewColor, false, scene.floating);
   for (Eigen::Vector3d& p : beside.joint_positions) p.x() -= 80;
   for (Eigen::Vector3d& p : beside.end_sites) p.x() -= 80;
   view.skeletons.push_back(std::move(beside));
 
-  const int wrist = m.skeleton.find("RightHand");
+  const int wrist = m.skeleton().find("RightHand");
   render::Trail root{{}, {0.93f, 0.55f, 0.20f, 1.0f}}, hand{{}, {1.0f, 0.85f, 0.3f, 1.0f}};
   for (int f = 0; f <= frame; ++f) {
     forward_kinematics(m, f, pose);

@@ -79,7 +79,7 @@ int print_bvh_info(const std::string& path) {
                                        {"frames", m.frame_count},
                                        {"fps", display_fps(m.frame_time_s)},
                                        {"duration_s", round_decimals(m.duration_s(), 6)},
-                                       {"channels", m.skeleton.channel_count()}};
+                                       {"channels", m.skeleton().channel_count()}};
   std::printf("%s\n",
               info.dump(-1, ' ', false, nlohmann::ordered_json::error_handler_t::replace).c_str());
   std::fflush(stdout);

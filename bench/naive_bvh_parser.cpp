@@ -24,6 +24,7 @@ bool channel_from(const std::string& s, Channel& c) {
 Result<Motion> parse_bvh_naive(const std::string& text) {
   std::istringstream in(text);
   Motion m;
+  Skeleton sk;
   std::vector<int> stack;  // open blocks: joint indices, -2 for an End Site
   int opening = -1;        // what the next "{" opens
   std::string tok;
@@ -34,12 +35,12 @@ Result<Motion> parse_bvh_naive(const std::string& text) {
       Joint j;
       in >> j.name;
       j.parent = stack.empty() ? -1 : stack.back();
-      m.skeleton.joints.push_back(j);
-      opening = m.skeleton.joint_count() - 1;
+      sk.joints.push_back(j);
+      opening = sk.joint_count() - 1;
     } else if (tok == "End") {
       in >> tok;  // "Site"
       if (stack.empty() || stack.back() < 0) return Error{"naive: End Site outside a joint"};
-      m.skeleton.joints[stack.back()].has_end_site = true;
+      sk.joints[stack.back()].has_end_site = true;
       opening = -2;
     } else if (tok == "{") {
       stack.push_back(opening);
@@ -51,9 +52,9 @@ Result<Motion> parse_bvh_naive(const std::string& text) {
       Eigen::Vector3d o;
       in >> o.x() >> o.y() >> o.z();
       if (stack.back() == -2)
-        m.skeleton.joints[stack[stack.size() - 2]].end_site_offset = o;
+        sk.joints[stack[stack.size() - 2]].end_site_offset = o;
       else
-        m.skeleton.joints[stack.back()].offset = o;
+        sk.joints[stack.back()].offset = o;
     } else if (tok == "CHANNELS") {
       if (stack.empty() || stack.back() < 0) return Error{"naive: CHANNELS outside a joint"};
       int n = 0;
@@ -62,22 +63,23 @@ Result<Motion> parse_bvh_naive(const std::string& text) {
         in >> tok;
         Channel c;
         if (!channel_from(tok, c)) return Error{"naive: unknown channel " + tok};
-        m.skeleton.joints[stack.back()].channels.push_back(c);
+        sk.joints[stack.back()].channels.push_back(c);
       }
     } else {
       return Error{"naive: unexpected " + tok};
     }
   }
   if (!stack.empty()) return Error{"naive: unbalanced braces"};
+  m.set_skeleton(std::move(sk));
   in >> tok >> m.frame_count;          // Frames: N
   in >> tok >> tok >> m.frame_time_s;  // Frame Time: t
   if (!in || m.frame_count < 0 || m.frame_time_s <= 0) return Error{"naive: bad MOTION header"};
-  const int joints = m.skeleton.joint_count();
+  const int joints = m.skeleton().joint_count();
   m.rotations.resize(size_t(m.frame_count) * joints);
   m.translations.resize(size_t(m.frame_count) * joints);
   for (int f = 0; f < m.frame_count; ++f)
     for (int j = 0; j < joints; ++j) {
-      const Joint& joint = m.skeleton.joints[j];
+      const Joint& joint = m.skeleton().joints[j];
       Eigen::Vector3d t = joint.offset;
       std::array<int, 3> axes{};
       std::array<double, 3> degrees{};

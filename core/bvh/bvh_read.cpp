@@ -88,6 +88,7 @@ class BvhParser {
   Result<BvhReadResult> run() {
     if (!lex_.skip_to_content()) return fail(lex_.line, "empty file");
     if (!parse_hierarchy()) return Error{error_};
+    out_.motion.set_skeleton(std::move(skeleton_));
     if (!parse_motion_header()) return Error{error_};
     if (!parse_frames()) return Error{error_};
     return std::move(out_);
@@ -106,7 +107,9 @@ class BvhParser {
   long long declared_frames_ = 0;
   int frames_line_ = 0;
 
-  Skeleton& skeleton() { return out_.motion.skeleton; }
+  Skeleton skeleton_;  // built by the hierarchy, then shared by the motion
+
+  Skeleton& skeleton() { return skeleton_; }  // only while reading the hierarchy
 
   Error fail(int line, const std::string& what) {
     error_ = name_ + ":" + std::to_string(line) + ": " + what;
@@ -394,7 +397,7 @@ class BvhParser {
   // Appends one frame's rotations and translations from its channel values.
   void store_frame(const std::vector<double>& v) {
     Motion& m = out_.motion;
-    const Skeleton& sk = m.skeleton;
+    const Skeleton& sk = m.skeleton();
     for (int j = 0; j < sk.joint_count(); ++j) {
       const ChannelLayout& lay = layout_[j];
       if (lay.has_rot)

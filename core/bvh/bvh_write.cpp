@@ -108,7 +108,7 @@ void append_hierarchy(std::string& out, const Skeleton& sk) {
 }  // namespace
 
 std::string format_bvh(const Motion& motion) {
-  const Skeleton& sk = motion.skeleton;
+  const Skeleton& sk = motion.skeleton();
   std::string out;
   out.reserve(4096 + static_cast<size_t>(motion.frame_count) * sk.channel_count() * 12);
   append_hierarchy(out, sk);
@@ -151,7 +151,7 @@ std::string format_bvh(const Motion& motion) {
 }
 
 std::string bvh_write_problem(const Motion& m) {
-  const Skeleton& sk = m.skeleton;
+  const Skeleton& sk = m.skeleton();
   const int n = sk.joint_count();
   if (n == 0) return "the skeleton has no joints";
   for (int j = 0; j < n; ++j) {

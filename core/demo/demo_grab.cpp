@@ -36,7 +36,7 @@ void pose_torso(Motion& m, int f, const Vector3d& axis, double lean_deg, double 
   const double lean = lean_deg * kDeg, twist = twist_deg * kDeg;
   // The knees are slightly soft so that the legs can follow the hips' lean without lifting
   // the feet.
-  const Vector3d root = m.skeleton.joints[dj::hips].offset - Vector3d(0, kKneeSoftening_cm, 0);
+  const Vector3d root = m.skeleton().joints[dj::hips].offset - Vector3d(0, kKneeSoftening_cm, 0);
   set_root_pose(m, f, root, Quaterniond(AngleAxisd(kHipsShare * lean, axis)));
   m.rotation(f, dj::spine) =
       AngleAxisd(kSpineShare * lean, axis) * AngleAxisd(0.5 * twist, Vector3d::UnitY());

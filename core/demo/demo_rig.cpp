@@ -44,7 +44,7 @@ void set_root_pose(Motion& m, int frame, const Eigen::Vector3d& position_cm,
 Eigen::Vector3d hip_position(const Motion& m, int frame, Side side) {
   const Limb l = leg(side);
   return m.translation(frame, dj::hips) +
-         m.rotation(frame, dj::hips) * m.skeleton.joints[l.upper].offset;
+         m.rotation(frame, dj::hips) * m.skeleton().joints[l.upper].offset;
 }
 
 Eigen::Vector3d shoulder_position(const Motion& m, int frame, Side side) {

@@ -11,8 +11,8 @@ constexpr double kPi = 3.14159265358979323846;
 RigidTransform parent_world_transform(const Motion& motion, int body_root) {
   RigidTransform t;
   std::vector<int> chain;  // body_root's ancestors, root first
-  for (int j = motion.skeleton.joints[body_root].parent; j >= 0;
-       j = motion.skeleton.joints[j].parent)
+  for (int j = motion.skeleton().joints[body_root].parent; j >= 0;
+       j = motion.skeleton().joints[j].parent)
     chain.insert(chain.begin(), j);
   for (auto it = chain.begin(); it != chain.end(); ++it) {
     t.translation += t.rotation * motion.translation(0, *it);

@@ -16,7 +16,7 @@ std::string lower(std::string s) {
 int moving_root_joint(const Motion& m) {
   int r = 0;
   while (r < m.joint_count()) {
-    const std::vector<int> kids = m.skeleton.children(r);
+    const std::vector<int> kids = m.skeleton().children(r);
     if (kids.size() != 1) break;
     bool moves = false;
     for (int f = 1; f < m.frame_count && !moves; ++f)

@@ -8,7 +8,7 @@ void forward_kinematics(const Motion& motion, int frame, WorldPose& pose) {
   pose.orientations.resize(n);
   pose.end_sites.resize(n);
   for (int j = 0; j < n; ++j) {
-    const Joint& joint = motion.skeleton.joints[j];
+    const Joint& joint = motion.skeleton().joints[j];
     const Eigen::Quaterniond& local_r = motion.rotation(frame, j);
     const Eigen::Vector3d& local_t = motion.translation(frame, j);
     if (joint.parent < 0) {

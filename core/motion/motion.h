@@ -3,6 +3,7 @@
 #pragma once
 #include <Eigen/Core>
 #include <Eigen/Geometry>
+#include <memory>
 #include <vector>
 
 #include "core/motion/skeleton.h"
@@ -12,7 +13,14 @@ namespace manimo {
 // Valid when rotations.size() == translations.size() == frame_count * joint_count(),
 // every quaternion has unit norm and frame_time_s > 0.
 struct Motion {
-  Skeleton skeleton;
+  // The skeleton is immutable and shared: copies and blends of a motion (every sample of a
+  // space) point at one skeleton instead of copying its joint names. A default or moved-from
+  // motion has the empty skeleton.
+  const Skeleton& skeleton() const { return skeleton_ ? *skeleton_ : *empty_skeleton(); }
+  const SharedSkeleton& shared_skeleton() const { return skeleton_ ? skeleton_ : empty_skeleton(); }
+  void set_skeleton(SharedSkeleton skeleton) { skeleton_ = std::move(skeleton); }
+  void set_skeleton(Skeleton skeleton) { set_skeleton(share_skeleton(std::move(skeleton))); }
+
   double frame_time_s = 1.0 / 30.0;
   int frame_count = 0;
   // Frame-major: element [frame * joint_count + joint].
@@ -21,7 +29,7 @@ struct Motion {
   // its rest OFFSET (so forward kinematics needs no special cases).
   std::vector<Eigen::Vector3d> translations;
 
-  int joint_count() const { return skeleton.joint_count(); }
+  int joint_count() const { return skeleton().joint_count(); }
   double fps() const { return 1.0 / frame_time_s; }
   double duration_s() const { return frame_count * frame_time_s; }
 
@@ -37,9 +45,15 @@ struct Motion {
   const Eigen::Vector3d& translation(int frame, int joint) const {
     return translations[static_cast<size_t>(frame) * joint_count() + joint];
   }
+
+ private:
+  SharedSkeleton skeleton_;
 };
 
 // A motion of `frames` frames in the rest pose (identity rotations, rest offsets).
-Motion make_rest_motion(const Skeleton& skeleton, int frames, double frame_time_s);
+Motion make_rest_motion(SharedSkeleton skeleton, int frames, double frame_time_s);
+inline Motion make_rest_motion(const Skeleton& skeleton, int frames, double frame_time_s) {
+  return make_rest_motion(share_skeleton(skeleton), frames, frame_time_s);
+}
 
 }  // namespace manimo

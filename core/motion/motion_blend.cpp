@@ -42,7 +42,7 @@ void blend_motions(const std::vector<const Motion*>& motions, const std::vector<
     }
   }
   const int frames = first.frame_count, joints = first.joint_count();
-  if (out.joint_count() != joints) out.skeleton = first.skeleton;
+  out.set_skeleton(first.shared_skeleton());
   out.frame_time_s = first.frame_time_s;
   out.frame_count = frames;
   out.rotations.resize(static_cast<size_t>(frames) * joints);

@@ -87,7 +87,7 @@ RootWristTracks root_wrist_tracks(const Motion& m, int body_root, int wrist_join
   RootWristTracks t;
   if (body_root < 0 || body_root >= m.joint_count()) return t;
   const int wrist = wrist_joint < m.joint_count() ? wrist_joint : -1;
-  const bool end_site = wrist >= 0 && m.skeleton.joints[wrist].has_end_site;
+  const bool end_site = wrist >= 0 && m.skeleton().joints[wrist].has_end_site;
   t.root_ground.reserve(m.frame_count);
   if (wrist >= 0) t.wrist.reserve(m.frame_count);
   WorldPose pose;

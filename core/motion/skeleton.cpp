@@ -2,6 +2,15 @@
 
 namespace manimo {
 
+SharedSkeleton share_skeleton(Skeleton skeleton) {
+  return std::make_shared<const Skeleton>(std::move(skeleton));
+}
+
+const SharedSkeleton& empty_skeleton() {
+  static const SharedSkeleton empty = share_skeleton(Skeleton{});
+  return empty;
+}
+
 bool channel_is_position(Channel c) {
   return c == Channel::Xposition || c == Channel::Yposition || c == Channel::Zposition;
 }

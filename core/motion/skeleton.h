@@ -2,6 +2,7 @@
 // order), so a single forward pass visits every parent before its children.
 #pragma once
 #include <Eigen/Core>
+#include <memory>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -40,6 +41,12 @@ struct Skeleton {
   int depth(int joint) const;             // 0 for the root
   std::vector<int> children(int joint) const;
 };
+
+// Motions hold their skeleton through this (see motion.h).
+using SharedSkeleton = std::shared_ptr<const Skeleton>;
+SharedSkeleton share_skeleton(Skeleton skeleton);
+// One shared empty skeleton, the skeleton of a default-constructed motion.
+const SharedSkeleton& empty_skeleton();
 
 // "" when the two skeletons have the same joints, parents and channel layouts; otherwise a
 // short description of the first difference (names the joint). Offsets are not compared.

@@ -77,7 +77,7 @@ Eigen::Vector3d perpendicular_unit(const Eigen::Vector3d& v, const Eigen::Vector
 
 int find_body_root(const std::vector<const Motion*>& motions) {
   if (motions.empty() || motions[0]->frame_count == 0) return 0;
-  const Skeleton& s = motions[0]->skeleton;
+  const Skeleton& s = motions[0]->skeleton();
   int best = -1;
   for (int j = 0; j < s.joint_count(); ++j)
     if ((best < 0 || s.depth(j) < s.depth(best)) && joint_varies(motions, j)) best = j;
@@ -88,7 +88,7 @@ BodyLayout analyse_body(const std::vector<const Motion*>& motions) {
   BodyLayout body;
   if (motions.empty() || motions[0]->frame_count == 0) return body;
   const Motion& m0 = *motions[0];
-  const Skeleton& s = m0.skeleton;
+  const Skeleton& s = m0.skeleton();
   body.body_root = find_body_root(motions);
   const int root = body.body_root;
   const int n = m0.frame_count;

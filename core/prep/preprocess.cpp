@@ -31,7 +31,7 @@ Status validate(const std::vector<SourceClip>& clips, const PreprocessOptions& o
   }
   for (size_t i = 1; i < clips.size(); ++i) {
     const std::string diff =
-        skeleton_difference(clips[0].motion.skeleton, clips[i].motion.skeleton);
+        skeleton_difference(clips[0].motion.skeleton(), clips[i].motion.skeleton());
     if (!diff.empty())
       return Error{"skeletons differ between " + label(clips[0]) + " and " + label(clips[i]) +
                    ": " + diff};
@@ -89,14 +89,15 @@ Result<PreparedSet> preprocess(const std::vector<SourceClip>& clips,
   std::vector<const Motion*> motions;
   for (const SourceClip& c : clips) motions.push_back(&c.motion);
   const BodyLayout body = analyse_body(motions);
-  const std::vector<double> weights = pose_joint_weights(clips[0].motion.skeleton, body.body_root);
+  const std::vector<double> weights =
+      pose_joint_weights(clips[0].motion.skeleton(), body.body_root);
   const std::vector<Eigen::Quaterniond> refs = hemisphere_references(clips[0].motion, 0);
   std::vector<PoseTrack> tracks(count);
   for (int i = 0; i < count; ++i)
     tracks[i] = make_pose_track(clips[i].motion, weights, refs, 0, clips[i].motion.frame_count);
 
   PreparedSet set;
-  set.skeleton = clips[0].motion.skeleton;
+  set.skeleton = clips[0].motion.skeleton();
   set.body_root = body.body_root;
   set.body_forward_local = body.forward_local;
   set.notes.push_back("body root '" + set.skeleton.joints[body.body_root].name +
@@ -213,14 +214,14 @@ Result<PreparedClip> prepare_like(const SourceClip& clip, const Motion& referenc
     return Error{label(clip) + ": clip has " + std::to_string(src.frame_count) +
                  (src.frame_count == 1 ? " frame" : " frames") +
                  "; preprocessing needs at least 2"};
-  const std::string diff = skeleton_difference(reference.skeleton, src.skeleton);
+  const std::string diff = skeleton_difference(reference.skeleton(), src.skeleton());
   if (!diff.empty()) return Error{label(clip) + ": its skeleton differs from the set's: " + diff};
   if (reference.frame_count < 2) return Error{"the set's reference motion has fewer than 2 frames"};
 
   BodyLayout body = analyse_body({&src});  // feet and sides of this clip...
   body.body_root = body_root;              // ...in the set's body frame
   body.forward_local = body_forward_local;
-  const std::vector<double> weights = pose_joint_weights(src.skeleton, body_root);
+  const std::vector<double> weights = pose_joint_weights(src.skeleton(), body_root);
   const std::vector<Eigen::Quaterniond> refs = hemisphere_references(reference, 0);
   const PoseTrack track = make_pose_track(src, weights, refs, 0, src.frame_count);
 

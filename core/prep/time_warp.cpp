@@ -121,8 +121,8 @@ double sample_warp(const std::vector<double>& warp, double u) {
 
 Motion resample_motion(const Motion& motion, const std::vector<double>& source_frames,
                        double frame_time_s) {
-  Motion out =
-      make_rest_motion(motion.skeleton, static_cast<int>(source_frames.size()), frame_time_s);
+  Motion out = make_rest_motion(motion.shared_skeleton(), static_cast<int>(source_frames.size()),
+                                frame_time_s);
   const int jc = motion.joint_count();
   const int last = motion.frame_count - 1;
   for (int k = 0; k < out.frame_count; ++k) {

@@ -271,6 +271,7 @@ Result<Space> decode_space(const std::string& bytes, const std::string& name) {
   s.neighbors_used = r.i32();
   s.skeleton = read_skeleton(r);
   const int joints = s.skeleton.joint_count();
+  const SharedSkeleton skeleton = share_skeleton(s.skeleton);  // one for every sample
   if (r.ok() && (s.frames < 1 || joints < 1)) r.fail("no frames or no joints");
   const size_t per_clip = static_cast<size_t>(std::max(s.frames, 0)) * joints * 7 * 8;
 
@@ -285,7 +286,7 @@ Result<Space> decode_space(const std::string& bytes, const std::string& name) {
     c.cycle_end = r.i32();
     c.warp = r.doubles();
     Motion m;
-    m.skeleton = s.skeleton;
+    m.set_skeleton(skeleton);
     m.frame_time_s = s.frame_time_s;
     m.frame_count = s.frames;
     m.rotations.resize(static_cast<size_t>(s.frames) * joints);

@@ -27,7 +27,7 @@ void procrustes_fit(const Eigen::MatrixXd& from, const Eigen::MatrixXd& to,
 
 Result<Motion> prepare_clip_for_space(const Space& s, const SourceClip& clip) {
   const std::string who = clip.file.empty() ? clip.name : clip.file;
-  const std::string diff = skeleton_difference(s.skeleton, clip.motion.skeleton);
+  const std::string diff = skeleton_difference(s.skeleton, clip.motion.skeleton());
   if (!diff.empty()) return Error{who + ": its skeleton differs from the space's: " + diff};
   const int n = clip.motion.frame_count;
   if (n < 2)

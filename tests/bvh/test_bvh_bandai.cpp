@@ -79,9 +79,9 @@ TEST_CASE("all Bandai clips read fast: 22 joints, 6 channels each, 30 fps") {
     CHECK(r->warnings.empty());
     const Motion& m = r->motion;
     CHECK(m.joint_count() == 22);
-    CHECK(m.skeleton.channel_count() == 132);
-    CHECK(m.skeleton.joints[0].name == "joint_Root");
-    CHECK(m.skeleton.joints[1].name == "Hips");
+    CHECK(m.skeleton().channel_count() == 132);
+    CHECK(m.skeleton().joints[0].name == "joint_Root");
+    CHECK(m.skeleton().joints[1].name == "Hips");
     CHECK(m.fps() == doctest::Approx(30.0).epsilon(1e-5));
     CHECK(m.frame_count >= 46);
     frames += m.frame_count;
@@ -98,7 +98,7 @@ TEST_CASE("Bandai: the Hips position channels are absolute and replace the ~93 c
   const auto r = read_bvh(dir + "/dataset-2_walk_normal_001.bvh");
   REQUIRE_MESSAGE(r.ok(), r.error());
   const Motion& m = r->motion;
-  const Joint& hips = m.skeleton.joints[1];
+  const Joint& hips = m.skeleton().joints[1];
   CHECK(hips.offset.y() == doctest::Approx(93.3139));
   // First frame line: joint_Root's 6 zeros, then Hips 1.120560 93.148800 -543.347000 ...
   CHECK(m.translation(0, 1).x() == doctest::Approx(1.12056));
@@ -121,9 +121,9 @@ TEST_CASE("Bandai: bone lengths stay constant over all frames") {
     for (int j = 1; j < n; ++j) {
       // Every joint has position channels; only Hips (the body's path below the static
       // joint_Root) moves them, so every other joint is a rigid bone.
-      if (m.skeleton.joints[j].name == "Hips") continue;
+      if (m.skeleton().joints[j].name == "Hips") continue;
       ++bones;
-      const int parent = m.skeleton.joints[j].parent;
+      const int parent = m.skeleton().joints[j].parent;
       const double first = (p[j] - p[parent]).norm();
       CHECK(first == doctest::Approx(m.translation(0, j).norm()));
       for (int fr = 1; fr < m.frame_count; ++fr) {
@@ -155,13 +155,13 @@ TEST_CASE("Bandai: read -> write -> read is FK-equivalent on every file") {
     CHECK(b->warnings.empty());
     const Motion& ma = a->motion;
     const Motion& mb = b->motion;
-    CHECK(skeleton_difference(ma.skeleton, mb.skeleton) == "");
+    CHECK(skeleton_difference(ma.skeleton(), mb.skeleton()) == "");
     CHECK(mb.frame_time_s == ma.frame_time_s);
     REQUIRE(mb.frame_count == ma.frame_count);
     for (int j = 0; j < ma.joint_count(); ++j) {
-      CHECK(mb.skeleton.joints[j].offset == ma.skeleton.joints[j].offset);
-      CHECK(mb.skeleton.joints[j].end_site_offset == ma.skeleton.joints[j].end_site_offset);
-      CHECK(mb.skeleton.joints[j].has_end_site == ma.skeleton.joints[j].has_end_site);
+      CHECK(mb.skeleton().joints[j].offset == ma.skeleton().joints[j].offset);
+      CHECK(mb.skeleton().joints[j].end_site_offset == ma.skeleton().joints[j].end_site_offset);
+      CHECK(mb.skeleton().joints[j].has_end_site == ma.skeleton().joints[j].has_end_site);
     }
     const auto original = read_file(f);
     REQUIRE(original.ok());
@@ -169,7 +169,7 @@ TEST_CASE("Bandai: read -> write -> read is FK-equivalent on every file") {
     REQUIRE(rows_after.size() == static_cast<size_t>(ma.frame_count));
     // Position channels are copied, not recomputed: the very same numbers come back.
     int col = 0;
-    for (const Joint& j : ma.skeleton.joints)
+    for (const Joint& j : ma.skeleton().joints)
       for (Channel c : j.channels) {
         if (channel_is_position(c))
           for (size_t fr = 0; fr < rows_after.size(); ++fr)
@@ -178,8 +178,8 @@ TEST_CASE("Bandai: read -> write -> read is FK-equivalent on every file") {
       }
     // Converting again changes nothing: the angles chosen are stable.
     if (format_bvh(mb) != text) ++unstable;
-    jumps_before += euler_jumps(ma.skeleton, rows_before);
-    jumps_after += euler_jumps(ma.skeleton, rows_after);
+    jumps_before += euler_jumps(ma.skeleton(), rows_before);
+    jumps_after += euler_jumps(ma.skeleton(), rows_after);
     const double d = max_position_difference(ma, mb);
     if (d > worst) {
       worst = d;

@@ -41,12 +41,12 @@ void check_same_as_base(const std::string& text) {
   REQUIRE_MESSAGE(r.ok(), r.error());
   CHECK(r->warnings.empty());
   const Motion& m = r->motion;
-  CHECK(skeleton_difference(m.skeleton, base.skeleton) == "");
+  CHECK(skeleton_difference(m.skeleton(), base.skeleton()) == "");
   REQUIRE(m.joint_count() == base.joint_count());
   for (int j = 0; j < m.joint_count(); ++j) {
-    CHECK(m.skeleton.joints[j].offset == base.skeleton.joints[j].offset);
-    CHECK(m.skeleton.joints[j].has_end_site == base.skeleton.joints[j].has_end_site);
-    CHECK(m.skeleton.joints[j].end_site_offset == base.skeleton.joints[j].end_site_offset);
+    CHECK(m.skeleton().joints[j].offset == base.skeleton().joints[j].offset);
+    CHECK(m.skeleton().joints[j].has_end_site == base.skeleton().joints[j].has_end_site);
+    CHECK(m.skeleton().joints[j].end_site_offset == base.skeleton().joints[j].end_site_offset);
   }
   CHECK(m.frame_time_s == base.frame_time_s);
   REQUIRE(m.frame_count == base.frame_count);
@@ -69,7 +69,7 @@ TEST_CASE("chain.bvh: hierarchy, channels and FK positions computed by hand") {
   CHECK(r->warnings.empty());
   const Motion& m = r->motion;
   REQUIRE(m.joint_count() == 4);
-  const auto& j = m.skeleton.joints;
+  const auto& j = m.skeleton().joints;
   CHECK(j[0].name == "hips");
   CHECK(j[1].name == "spine");
   CHECK(j[2].name == "head");
@@ -88,7 +88,7 @@ TEST_CASE("chain.bvh: hierarchy, channels and FK positions computed by hand") {
   check_vec(j[3].end_site_offset, 0, -8, 0);
   CHECK(m.frame_time_s == 0.0333333);
   REQUIRE(m.frame_count == 2);
-  CHECK(m.skeleton.channel_count() == 15);
+  CHECK(m.skeleton().channel_count() == 15);
 
   // Joints without position channels keep their OFFSET as translation.
   check_vec(m.translation(1, 1), 0, 10, 0);
@@ -133,7 +133,7 @@ TEST_CASE("position channels in any order and after the rotations") {
       " End Site\n {\n  OFFSET 0 1 0\n }\n}\nMOTION\nFrames: 1\nFrame Time: 0.1\n"
       "0 3 0 1 0 2\n");
   check_vec(m.translation(0, 0), 1, 2, 3);  // replaces the OFFSET
-  check_vec(m.skeleton.joints[0].offset, 50, 60, 70);
+  check_vec(m.skeleton().joints[0].offset, 50, 60, 70);
 }
 
 TEST_CASE("Frames: 0 is a skeleton without motion") {
@@ -185,17 +185,17 @@ TEST_CASE("tolerance: keywords and channel names in any case") {
 
 TEST_CASE("tolerance: a named End Site keeps its name") {
   const Motion m = parse_ok(replace_all(kBase, "End Site\n", "End Site spine_end tip\n"));
-  CHECK(m.skeleton.joints[1].has_end_site);
-  CHECK(m.skeleton.joints[1].end_site_name == "spine_end tip");
+  CHECK(m.skeleton().joints[1].has_end_site);
+  CHECK(m.skeleton().joints[1].end_site_name == "spine_end tip");
   check_same_as_base(replace_all(kBase, "End Site\n", "End Site spine_end\n"));
 }
 
 TEST_CASE("tolerance: joint names with spaces, colons and dots are the rest of the line") {
   const Motion m = parse_ok(replace_all(replace_all(kBase, "ROOT hips", "ROOT mixamorig:Hips"),
                                         "JOINT spine", "JOINT  Spine Lower.001  \t"));
-  CHECK(m.skeleton.joints[0].name == "mixamorig:Hips");
-  CHECK(m.skeleton.joints[1].name == "Spine Lower.001");
-  CHECK(m.skeleton.find("Spine Lower.001") == 1);
+  CHECK(m.skeleton().joints[0].name == "mixamorig:Hips");
+  CHECK(m.skeleton().joints[1].name == "Spine Lower.001");
+  CHECK(m.skeleton().find("Spine Lower.001") == 1);
 }
 
 TEST_CASE("tolerance: an opening brace on the joint's line") {
@@ -263,7 +263,7 @@ TEST_CASE("read_bvh reads a file from disk") {
   const auto r = read_bvh(path);
   REQUIRE_MESSAGE(r.ok(), r.error());
   CHECK(r->motion.frame_count == 2);
-  CHECK(r->motion.skeleton.joints[1].name == "spine");
+  CHECK(r->motion.skeleton().joints[1].name == "spine");
 }
 
 TEST_CASE("tolerance: braces written against their neighbours, EndSite in one word") {
@@ -294,7 +294,7 @@ TEST_CASE("many joints read quickly (no quadratic name lookup)") {
   text += "}\nMOTION\nFrames: 0\nFrame Time: 0.1\n";
   const Motion m = parse_ok(text);
   CHECK(m.joint_count() == 20001);
-  CHECK(m.skeleton.joints[20000].name == "j19999");
+  CHECK(m.skeleton().joints[20000].name == "j19999");
   CHECK(format_bvh(parse_ok(format_bvh(m))) == format_bvh(m));
 }
 
@@ -331,14 +331,14 @@ TEST_CASE(
   CHECK(r->warnings.empty());
   const Motion& m = r->motion;
   REQUIRE(m.joint_count() == 2);
-  CHECK(m.skeleton.joints[0].name == "mixamorig:Hips");
-  CHECK(m.skeleton.joints[1].name == "Left Up.Leg 01");
-  CHECK(m.skeleton.joints[0].channels ==
+  CHECK(m.skeleton().joints[0].name == "mixamorig:Hips");
+  CHECK(m.skeleton().joints[1].name == "Left Up.Leg 01");
+  CHECK(m.skeleton().joints[0].channels ==
         std::vector<Channel>{Channel::Xposition, Channel::Yposition, Channel::Zposition,
                              Channel::Zrotation, Channel::Yrotation, Channel::Xrotation});
-  check_vec(m.skeleton.joints[1].offset, 10, -45, 0);
-  CHECK(m.skeleton.joints[1].end_site_name == "Left Toe End");
-  check_vec(m.skeleton.joints[1].end_site_offset, 0, -45, 5);
+  check_vec(m.skeleton().joints[1].offset, 10, -45, 0);
+  CHECK(m.skeleton().joints[1].end_site_name == "Left Toe End");
+  check_vec(m.skeleton().joints[1].end_site_offset, 0, -45, 5);
   CHECK(m.frame_time_s == 1.0 / 120.0);
   REQUIRE(m.frame_count == 3);
   // Frame 2: root turned 90 about Y, the leg -90 about Y.

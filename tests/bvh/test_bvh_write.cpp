@@ -16,6 +16,14 @@ using namespace manimo;
 
 namespace {
 
+// Motions share an immutable skeleton: edit a copy and give it back.
+template <class Edit>
+void edit_skeleton(Motion& m, Edit edit) {
+  Skeleton s = m.skeleton();
+  edit(s);
+  m.set_skeleton(std::move(s));
+}
+
 Motion read_ok(const std::string& text) {
   auto r = parse_bvh(text, "t.bvh");
   REQUIRE_MESSAGE(r.ok(), r.error());
@@ -90,9 +98,9 @@ TEST_CASE("names with spaces, named End Sites, channel order and offsets survive
   for (size_t i = 0; i < expected.size(); ++i)
     CHECK(rows[0][i] == doctest::Approx(expected[i]).epsilon(1e-12));
   const Motion b = read_ok(out);
-  CHECK(skeleton_difference(a.skeleton, b.skeleton) == "");
-  CHECK(b.skeleton.joints[1].end_site_name == "Left Toe End");
-  CHECK(b.skeleton.joints[2].offset == Eigen::Vector3d(1, 2, 3));
+  CHECK(skeleton_difference(a.skeleton(), b.skeleton()) == "");
+  CHECK(b.skeleton().joints[1].end_site_name == "Left Toe End");
+  CHECK(b.skeleton().joints[2].offset == Eigen::Vector3d(1, 2, 3));
 }
 
 TEST_CASE("frame times survive exactly (not %.6f)") {
@@ -229,7 +237,7 @@ TEST_CASE("write_bvh refuses, in one line, a motion the file cannot represent") 
             ": cannot write: the translation of joint 'leg' in frame 2 differs from its "
             "OFFSET but the joint has no position channels");
   m = good;
-  m.skeleton.joints[3].channels.clear();
+  edit_skeleton(m, [](Skeleton& s) { s.joints[3].channels.clear(); });
   CHECK(refused(m) ==
         path +
             ": cannot write: the rotation of joint 'leg' in frame 2 cannot be written: "
@@ -242,14 +250,14 @@ TEST_CASE("write_bvh refuses, in one line, a motion the file cannot represent") 
   CHECK(refused(m) ==
         path + ": cannot write: the motion's arrays do not match its frame and joint counts");
   m = good;
-  m.skeleton.joints[1].name = "spine\n";
+  edit_skeleton(m, [](Skeleton& s) { s.joints[1].name = "spine\n"; });
   CHECK(refused(m) == path + ": cannot write: joint 1 has a name that cannot be written: 'spine?'");
   m = good;
-  m.skeleton.joints[3].parent = 3;
+  edit_skeleton(m, [](Skeleton& s) { s.joints[3].parent = 3; });
   CHECK(refused(m) ==
         path + ": cannot write: joint 'leg' does not come after its parent (or is a second root)");
   m = good;
-  m.skeleton.joints[2].channels.pop_back();
+  edit_skeleton(m, [](Skeleton& s) { s.joints[2].channels.pop_back(); });
   CHECK(refused(m) == path + ": cannot write: joint 'head' has a channel layout BVH cannot hold");
   std::filesystem::remove_all(dir);
 }

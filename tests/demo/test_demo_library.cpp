@@ -101,7 +101,7 @@ TEST_CASE("the committed clips read back with the demo skeleton and FK-match the
   double worst_cm = 0;
   for (const DemoClip& c : clips) {
     const Motion m = read_motion(demo_dir() + "/" + c.group + "/" + c.name + ".bvh");
-    CHECK(skeleton_difference(m.skeleton, demo_skeleton()) == "");
+    CHECK(skeleton_difference(m.skeleton(), demo_skeleton()) == "");
     REQUIRE(m.frame_count == c.motion.frame_count);
     CHECK(m.frame_time_s == c.motion.frame_time_s);
     for (int f = 0; f < m.frame_count; ++f) {

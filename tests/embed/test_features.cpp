@@ -127,7 +127,7 @@ TEST_CASE("Bandai skeleton: weights by depth below Hips; features well away from
   }
   auto r = read_bvh(files.front());
   REQUIRE(r.ok());
-  const Skeleton& s = r->motion.skeleton;
+  const Skeleton& s = r->motion.skeleton();
   const std::vector<double> w = joint_weights(s, s.find("Hips"));
   CHECK(w[s.find("joint_Root")] == 0.0);
   CHECK(w[s.find("Hips")] == 0.0);
@@ -159,7 +159,7 @@ TEST_CASE("motion_pointers lists every motion in order") {
     motions.push_back(test::make_gait(p));
   }
   const std::vector<double> w =
-      joint_weights(motions[0].skeleton, motions[0].skeleton.find("Hips"));
+      joint_weights(motions[0].skeleton(), motions[0].skeleton().find("Hips"));
   const std::vector<const Motion*> ptrs = motion_pointers(motions);
   CHECK(ptrs == std::vector<const Motion*>{&motions[0], &motions[1], &motions[2]});
   const FeatureBasis basis = feature_basis(ptrs, w);

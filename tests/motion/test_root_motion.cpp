@@ -27,7 +27,7 @@ TEST_CASE("root motion round trip: deltas integrate back to the original root tr
   p.start_xz = {-300, 420};
   p.turn_per_frame_rad = 0.02;  // a curving walk: heading changes by ~270 degrees in all
   const Motion original = make_gait(p);
-  const int hips = original.skeleton.find("Hips");
+  const int hips = original.skeleton().find("Hips");
   const RootMotion root = root_motion_of(original, hips, kForward);
   REQUIRE(root.frame_count() == original.frame_count);
   CHECK(root.start_xz.x() == doctest::Approx(-300));

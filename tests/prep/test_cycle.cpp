@@ -17,7 +17,7 @@ struct Analysed {
 
 Analysed analyse(const Motion& m) {
   Analysed a{m, analyse_body({&m}), {}};
-  const auto w = pose_joint_weights(m.skeleton, a.body.body_root);
+  const auto w = pose_joint_weights(m.skeleton(), a.body.body_root);
   a.track = make_pose_track(m, w, hemisphere_references(m, 0), 0, m.frame_count);
   return a;
 }
@@ -25,7 +25,7 @@ Analysed analyse(const Motion& m) {
 
 TEST_CASE("body analysis finds Hips under the static root, the toes, and forward") {
   const Analysed a = analyse(make_gait({}));
-  const Skeleton& s = a.motion.skeleton;
+  const Skeleton& s = a.motion.skeleton();
   CHECK(a.body.body_root == s.find("Hips"));
   CHECK(a.body.left_foot == s.find("Toes_L"));
   CHECK(a.body.right_foot == s.find("Toes_R"));
@@ -49,7 +49,7 @@ TEST_CASE("without side names the forward axis comes from the travel direction")
   const Eigen::Vector3d expected = hips_base().conjugate() * Eigen::Vector3d::UnitZ();
   CHECK((a.body.forward_local - expected).norm() < 0.05);
   // Left is decided by geometry: "UpperLegA" is on the body's +X side.
-  CHECK(a.body.left_foot == a.motion.skeleton.find("ToesA"));
+  CHECK(a.body.left_foot == a.motion.skeleton().find("ToesA"));
 }
 
 TEST_CASE("period of a synthetic gait is found to a fraction of a frame") {

@@ -64,7 +64,7 @@ TEST_CASE("errors: too few clips, too short clips, different skeletons, bad leng
     const auto r = preprocess(c, {});
     REQUIRE_FALSE(r.ok());
     CHECK(r.error() == "walks/walk_2.bvh: clip has 1 frame; preprocessing needs at least 2");
-    c[2].motion = make_rest_motion(c[2].motion.skeleton, 0, 1.0 / 30);
+    c[2].motion = make_rest_motion(c[2].motion.skeleton(), 0, 1.0 / 30);
     c[2].file = "";
     const auto r0 = preprocess(c, {});
     REQUIRE_FALSE(r0.ok());
@@ -72,8 +72,9 @@ TEST_CASE("errors: too few clips, too short clips, different skeletons, bad leng
   }
   {
     auto c = clips;
-    Skeleton& s = c[3].motion.skeleton;
+    Skeleton s = c[3].motion.skeleton();
     s.joints[s.find("Toes_R")].name = "Toe_R";
+    c[3].motion.set_skeleton(s);
     const auto r = preprocess(c, {});
     REQUIRE_FALSE(r.ok());
     CHECK(r.error() == "skeletons differ between walks/walk_0.bvh and walks/walk_3.bvh: joint " +
@@ -82,8 +83,9 @@ TEST_CASE("errors: too few clips, too short clips, different skeletons, bad leng
   }
   {
     auto c = clips;
-    Skeleton& s = c[1].motion.skeleton;
+    Skeleton s = c[1].motion.skeleton();
     s.joints[s.find("Head")].parent = s.find("Hips");
+    c[1].motion.set_skeleton(s);
     const auto r = preprocess(c, {});
     REQUIRE_FALSE(r.ok());
     CHECK(r.error() ==
@@ -249,15 +251,17 @@ TEST_CASE("prepare_like brings a new clip into a set the way preprocess did") {
   CHECK(p->motion.translation(set.frames - 1, 1).z() > 50);
   // Errors.
   Motion other = make_gait({});
-  other.skeleton.joints[other.skeleton.find("Head")].name = "Skull";
+  Skeleton renamed = other.skeleton();
+  renamed.joints[renamed.find("Head")].name = "Skull";
+  other.set_skeleton(std::move(renamed));
   const auto bad =
       prepare_like({"odd", "odd.bvh", other}, ref, set.body_root, set.body_forward_local, true);
   REQUIRE_FALSE(bad.ok());
   CHECK(bad.error() ==
         "odd.bvh: its skeleton differs from the set's: joint 3 is 'Head' in one and 'Skull' in the "
         "other");
-  const auto empty = prepare_like({"e", "e.bvh", make_rest_motion(ref.skeleton, 1, 1.0 / 30)}, ref,
-                                  1, set.body_forward_local, true);
+  const auto empty = prepare_like({"e", "e.bvh", make_rest_motion(ref.skeleton(), 1, 1.0 / 30)},
+                                  ref, 1, set.body_forward_local, true);
   REQUIRE_FALSE(empty.ok());
   CHECK(empty.error() == "e.bvh: clip has 1 frame; preprocessing needs at least 2");
 }

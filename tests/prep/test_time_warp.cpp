@@ -11,7 +11,7 @@ using namespace manimo::test;
 
 namespace {
 PoseTrack track_of(const Motion& m) {
-  const auto w = pose_joint_weights(m.skeleton, 1);
+  const auto w = pose_joint_weights(m.skeleton(), 1);
   return make_pose_track(m, w, hemisphere_references(m, 0), 0, m.frame_count);
 }
 Eigen::MatrixXd distances(const PoseTrack& a, const PoseTrack& b) {
@@ -36,7 +36,7 @@ TEST_CASE(
   Motion m = make_gait({});
   Motion flipped = m;
   for (auto& q : flipped.rotations) q.coeffs() = -q.coeffs();
-  const auto w = pose_joint_weights(m.skeleton, 1);
+  const auto w = pose_joint_weights(m.skeleton(), 1);
   const auto refs = hemisphere_references(m, 0);
   const PoseTrack a = make_pose_track(m, w, refs, 0, m.frame_count);
   const PoseTrack b = make_pose_track(flipped, w, refs, 0, m.frame_count);
@@ -45,8 +45,8 @@ TEST_CASE(
   CHECK(d(10, 50) == doctest::Approx(pose_distance_sq(a, 10, a, 50)));
   CHECK(d(7, 7) < 1e-12);
   // One joint of weight 1 turned by a small angle theta: d^2 = 4 sin^2(theta/4) ~ theta^2 / 4.
-  Motion one = make_rest_motion(m.skeleton, 2, 1.0 / 30);
-  one.rotation(1, one.skeleton.find("Spine")) =
+  Motion one = make_rest_motion(m.skeleton(), 2, 1.0 / 30);
+  one.rotation(1, one.skeleton().find("Spine")) =
       Eigen::Quaterniond(Eigen::AngleAxisd(0.1, Eigen::Vector3d::UnitX()));
   const PoseTrack t = make_pose_track(one, w, hemisphere_references(one, 0), 0, 2);
   CHECK(pose_distance_sq(t, 0, t, 1) == doctest::Approx(4 * std::pow(std::sin(0.1 / 4), 2)));
@@ -128,7 +128,7 @@ TEST_CASE("resampling: integer frames are copied, half frames are slerp and lerp
   const Motion r = resample_motion(m, {0.0, 10.0, 10.5, 239.0}, 0.05);
   CHECK(r.frame_count == 4);
   CHECK(r.frame_time_s == 0.05);
-  const int leg = m.skeleton.find("UpperLeg_L");
+  const int leg = m.skeleton().find("UpperLeg_L");
   CHECK(r.rotation(1, leg).angularDistance(m.rotation(10, leg)) < 1e-12);
   CHECK(r.rotation(3, leg).angularDistance(m.rotation(239, leg)) < 1e-12);
   const double whole = m.rotation(10, leg).angularDistance(m.rotation(11, leg));

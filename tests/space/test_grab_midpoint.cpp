@@ -45,7 +45,7 @@ std::vector<SourceClip> demo_grabs() {
 }
 
 Eigen::Vector3d wrist_end(const Motion& m) {
-  const int j = m.skeleton.find("RightHand");
+  const int j = m.skeleton().find("RightHand");
   REQUIRE(j >= 0);
   return forward_kinematics(m, m.frame_count - 1).positions[j];
 }

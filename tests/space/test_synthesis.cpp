@@ -204,7 +204,7 @@ void check_space_synthesis(const Space& s, int random_points) {
     CHECK(problem == "");
     valid += problem.empty() ? 1 : 0;
     CHECK(r->motion.frame_count == s.frames);
-    CHECK(skeleton_difference(r->motion.skeleton, s.skeleton) == "");
+    CHECK(skeleton_difference(r->motion.skeleton(), s.skeleton) == "");
   }
   MESSAGE(valid << " of " << random_points << " random points gave valid motions (" << flagged
                 << " flagged outside the data)");

@@ -80,7 +80,7 @@ inline double gait_phase(const GaitParams& p, double t) {
 
 inline Motion make_gait(const GaitParams& p) {
   Motion m = make_rest_motion(gait_skeleton(p.side_names), p.frames, 1.0 / 30.0);
-  const Skeleton& s = m.skeleton;
+  const Skeleton& s = m.skeleton();
   const Eigen::Vector3d lateral =
       hips_base().conjugate() * Eigen::Vector3d::UnitX();  // body X, local
   const Eigen::Vector3d body_z = hips_base().conjugate() * Eigen::Vector3d::UnitZ();
@@ -124,7 +124,7 @@ inline Motion make_gait(const GaitParams& p) {
 inline Motion make_arm_raise(int frames, double height_rad, Eigen::Vector2d at = {0, 0},
                              double heading_rad = 0) {
   Motion m = make_rest_motion(gait_skeleton(), frames, 1.0 / 30.0);
-  const Skeleton& s = m.skeleton;
+  const Skeleton& s = m.skeleton();
   const Eigen::Vector3d body_z = hips_base().conjugate() * Eigen::Vector3d::UnitZ();
   for (int f = 0; f < frames; ++f) {
     const double u = double(f) / (frames - 1);

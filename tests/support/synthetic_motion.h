@@ -76,14 +76,14 @@ inline std::string motion_validity_problem(const Motion& m, int body_root) {
   const auto pos = joint_positions_all_frames(m);
   const int J = m.joint_count();
   for (int j = 0; j < J; ++j) {
-    const int parent = m.skeleton.joints[j].parent;
+    const int parent = m.skeleton().joints[j].parent;
     if (parent < 0 || j == body_root) continue;
     const double rest = (pos[j] - pos[parent]).norm();
     for (int f = 1; f < m.frame_count; ++f) {
       const double len =
           (pos[static_cast<size_t>(f) * J + j] - pos[static_cast<size_t>(f) * J + parent]).norm();
       if (std::abs(len - rest) > 1e-6 * std::max(1.0, rest))
-        return "bone length of " + m.skeleton.joints[j].name + " changes";
+        return "bone length of " + m.skeleton().joints[j].name + " changes";
     }
   }
   return "";

@@ -89,9 +89,9 @@ TEST_CASE("a real Bandai walk is drawn with its bones and followed at the hips")
   int bones = 0;
   for (int parent : pose.parents) bones += parent >= 0 ? 1 : 0;
   CHECK(bones == m.joint_count() - 2);  // all but joint_Root (a root) and Hips (floats)
-  CHECK(m.skeleton.joints[pose.follow_joint].name == "Hips");
-  REQUIRE(right_wrist_joint(m.skeleton) >= 0);  // its trail and the plot's wrist quantities
-  CHECK(m.skeleton.joints[right_wrist_joint(m.skeleton)].name == "Hand_R");
+  CHECK(m.skeleton().joints[pose.follow_joint].name == "Hips");
+  REQUIRE(right_wrist_joint(m.skeleton()) >= 0);  // its trail and the plot's wrist quantities
+  CHECK(m.skeleton().joints[right_wrist_joint(m.skeleton())].name == "Hand_R");
 }
 
 TEST_CASE("the preview stands beside the synthesis, or over it as a ghost") {

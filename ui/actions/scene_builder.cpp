@@ -28,7 +28,7 @@ void refresh_scene_cache(MotionSceneCache& c, const Motion& m, std::uint64_t rev
     c.frame_count = m.frame_count;
     c.joint_count = m.joint_count();
     c.root_joint = moving_root_joint(m);
-    c.wrist_joint = right_wrist_joint(m.skeleton);
+    c.wrist_joint = right_wrist_joint(m.skeleton());
     c.floating = translating_joints(m);
     c.cycle_displacement = cycle_displacement(m, c.root_joint);
     c.side_by_side_offset_cm = side_by_side_offset(m);
@@ -76,7 +76,7 @@ render::SkeletonPose pose_at(const Motion& motion, const Playback& playback, ren
     blended.positions[i] = carry + (1 - fp.t) * a.positions[i] + fp.t * (b.positions[i] + step);
     blended.end_sites[i] = carry + (1 - fp.t) * a.end_sites[i] + fp.t * (b.end_sites[i] + step);
   }
-  return render::make_skeleton_pose(motion.skeleton, blended, color, ghost, derived.floating,
+  return render::make_skeleton_pose(motion.skeleton(), blended, color, ghost, derived.floating,
                                     derived.root_joint);
 }
 

@@ -105,7 +105,7 @@ SpaceView make_space_view(std::shared_ptr<const Space> space, const std::string&
     travel.values.push_back(d.norm());
     if (wrist >= 0) {
       const Eigen::Vector3d end =
-          m.skeleton.joints[wrist].has_end_site ? last.end_sites[wrist] : last.positions[wrist];
+          m.skeleton().joints[wrist].has_end_site ? last.end_sites[wrist] : last.positions[wrist];
       height.values.push_back(end.y());
       reach.values.push_back(end.z());
     }
