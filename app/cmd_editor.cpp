@@ -1,4 +1,5 @@
-// `manimo [PATHS...] [--log] [--screenshot PATH] [--bench-frames N] [--width W --height H]`:
+// `manimo [PATHS...] [--log] [--screenshot PATH] [--bench-frames N [--bench-build]]
+//  [--width W --height H]`:
 // the editor's window and main loop. Each frame: poll events, let the ui draw its panels
 // and say what the 3D view shows, render that into the offscreen viewport, render ImGui,
 // write a screenshot if one was asked for (F12 or --screenshot), swap.
@@ -43,6 +44,7 @@ struct EditorOptions {
       10;  // frames after start-up builds finish: the layout settles, the plot fits
   int bench_frames = 0;
   int bench_points = 5000;
+  bool bench_build = false;  // keep a space building on the worker while frames are timed
   int width_px = 1280, height_px = 720;
   bool size_given = false;
   bool vsync = true;
@@ -76,6 +78,21 @@ void print_bench(const std::vector<double>& frame_ms, double cpu_ms_total) {
 }
 
 std::string demo_dir() { return std::string(MANIMO_ASSETS_DIR) + "/demo"; }
+
+// --bench-build's workload: the demo grabs built in the background (the editor's demo
+// parameters), started again whenever the last one finished.
+ui::BuildRequest bench_build_request() {
+  ui::BuildRequest r;
+  r.name = "bench grabs";
+  std::error_code ec;
+  for (const auto& e : std::filesystem::directory_iterator(demo_dir() + "/grab", ec))
+    if (e.path().extension() == ".bvh") r.files.push_back(e.path().string());
+  std::sort(r.files.begin(), r.files.end());
+  r.params.samples = 600;
+  r.params.cycle_auto = false;
+  r.activate = false;
+  return r;
+}
 
 int run(const EditorOptions& o) {
   const bool scripted = o.bench_frames > 0 || !o.screenshot_path.empty();
@@ -138,6 +155,7 @@ int run(const EditorOptions& o) {
   const Clock::time_point started = Clock::now();
   Clock::time_point last = started;
   int settled_frames = 0;
+  int bench_builds = 0;
   std::signal(SIGTERM, on_stop_signal);
   std::signal(SIGINT, on_stop_signal);
   for (int frame = 0; !window_should_close(window) && !g_stop_requested; ++frame) {
@@ -151,6 +169,10 @@ int run(const EditorOptions& o) {
     last = now;
     if (o.bench_frames > 0 && frame == kBenchWarmupFrames) cpu_at_start = process_cpu_ms();
     if (o.bench_frames > 0 && frame > kBenchWarmupFrames) frame_ms.push_back(dt_s * 1000.0);
+    if (o.bench_build && o.bench_frames > 0 && frame >= kBenchWarmupFrames &&
+        !ui::editor_builds_pending(state) &&
+        ui::editor_start_build(state, engine, bench_build_request()))
+      ++bench_builds;
 
     ui::SceneRequest request =
         ui::editor_frame(state, engine, render::view_renderer_image(view), dt_s);
@@ -188,6 +210,7 @@ int run(const EditorOptions& o) {
     if (auto_shot || request.quit) break;
     if (o.bench_frames > 0 && int(frame_ms.size()) >= o.bench_frames) {
       print_bench(frame_ms, process_cpu_ms() - cpu_at_start);
+      if (o.bench_build) std::printf("builds_started=%d\n", bench_builds);
       if (!o.full_redraw)
         std::printf("ui_redrawn_fraction=%.3f full_redraws=%ld direct_to_back_buffer=%d\n",
                     compositor.redrawn_fraction_sum / double(std::max(compositor.frames, 1L)),
@@ -229,6 +252,8 @@ int run_editor(int argc, char** argv) {
       ->check(CLI::Range(1, 10000000));
   cli.add_option("--bench-points", o.bench_points, "plot points for --bench-frames")
       ->check(CLI::Range(1, 1000000));
+  cli.add_flag("--bench-build", o.bench_build,
+               "with --bench-frames: keep a space building in the background while timing");
   auto* w = cli.add_option("--width", o.width_px, "window width in pixels")
                 ->check(CLI::Range(320, 16384));
   auto* h = cli.add_option("--height", o.height_px, "window height in pixels")

@@ -6,6 +6,7 @@ Inputs in DIR (any may be missing; its rows then say why):
   reference.json     bench/sklearn_reference.py (scikit-learn / SciPy / NumPy timings)
   cli_build.json     bench/time_command.py around `manimo build` (35 walks, --samples 2000)
   editor_frames.txt  `manimo --bench-frames N` output (frames=N mean_ms=... p95_ms=... fps=...)
+  editor_frames_build.txt  the same with --bench-build (a space building meanwhile)
   machine.json       date, CPU, cores, load averages, commit (written by scripts/bench.sh)
 Ratio column: how many times better Manimo is than the reference (> 1: faster than the
 reference, or inside the budget; < 1: slower / over budget), from wall time, with the
@@ -175,7 +176,7 @@ def rows_for(d):
         why = (cli or {}).get("skipped") or ("failed: " + " / ".join((cli or {}).get("stderr_tail", [])) if cli else "not run")
         skipped(what, why, "5 s budget")
 
-    # The editor's start-up: demo spaces built, or opened from their files (issue 4: < 2 s).
+    # The editor's start-up: demo spaces built, or opened from their files (budget: < 2 s).
     b, why = bench.get("BM_BuildDemoSpaces")
     what = "Demo spaces built at start-up (grab + walk + step-over, 600 samples each, sequential)"
     if b:
@@ -211,27 +212,32 @@ def rows_for(d):
         rows.append((what, mine, fmt_time(Bench.seconds(b, "cpu_time")), "16.7 ms frame (60 fps)",
                      f"{FRAME_BUDGET_MS:.1f} ms", fmt_ratio(FRAME_BUDGET_MS * 1e3 / b["p95_us"]) + " (p95)"))
 
-    # 5. Editor frame time.
-    what = "Editor frame (`manimo --bench-frames`), Xvfb 1280x800, Mesa software GL, 5000 plot points, 2 skeletons"
-    try:
-        with open(os.path.join(d, "editor_frames.txt")) as f:
-            text = f.read()
-    except OSError:
-        text = "skipped: not run"
-    runs = re.findall(r"frames=(\d+) mean_ms=([\d.]+) p95_ms=([\d.]+) fps=([\d.]+)(?: cpu_ms=([\d.]+))?", text)
+    # 5. Editor frame time, idle and while a space builds on the worker.
     machine = load_json(os.path.join(d, "machine.json")) or {}
-    if machine.get("editor"):
-        what += f" (binary {machine['editor']})"
-    if runs:
-        runs.sort(key=lambda r: float(r[1]))
-        frames, mean_ms, p95_ms, fps, cpu = runs[len(runs) // 2]  # the median run by mean frame time
-        of = f", median of {len(runs)} runs" if len(runs) > 1 else ""
-        rows.append((what, f"mean {float(mean_ms):.2f} ms, p95 {float(p95_ms):.2f} ms, {float(fps):.1f} fps "
-                           f"({frames} frames{of})",
-                     f"{float(cpu):.2f} ms/frame" if cpu else "", "60 fps", f"{FRAME_BUDGET_MS:.1f} ms",
-                     fmt_ratio(float(fps) / 60.0, FRAME_BUDGET_MS / float(cpu) if cpu else None)))
-    else:
-        skipped(what, text.strip().splitlines()[-1] if text.strip() else "no output", "60 fps")
+    for name, what in (("editor_frames.txt", "Editor frame (`manimo --bench-frames`), Xvfb 1280x800, "
+                                             "Mesa software GL, 5000 plot points, 2 skeletons"),
+                       ("editor_frames_build.txt", "Editor frame while a space builds "
+                                                   "(`manimo --bench-frames --bench-build`: demo grabs, "
+                                                   "600 samples, on the worker)")):
+        try:
+            with open(os.path.join(d, name)) as f:
+                text = f.read()
+        except OSError:
+            text = "skipped: not run"
+        runs = re.findall(r"frames=(\d+) mean_ms=([\d.]+) p95_ms=([\d.]+) fps=([\d.]+)(?: cpu_ms=([\d.]+))?",
+                          text)
+        if machine.get("editor"):
+            what += f" (binary {machine['editor']})"
+        if runs:
+            runs.sort(key=lambda r: float(r[1]))
+            frames, mean_ms, p95_ms, fps, cpu = runs[len(runs) // 2]  # the median run by mean frame time
+            of = f", median of {len(runs)} runs" if len(runs) > 1 else ""
+            rows.append((what, f"mean {float(mean_ms):.2f} ms, p95 {float(p95_ms):.2f} ms, {float(fps):.1f} fps "
+                               f"({frames} frames{of})",
+                         f"{float(cpu):.2f} ms/frame" if cpu else "", "60 fps", f"{FRAME_BUDGET_MS:.1f} ms",
+                         fmt_ratio(float(fps) / 60.0, FRAME_BUDGET_MS / float(cpu) if cpu else None)))
+        else:
+            skipped(what, text.strip().splitlines()[-1] if text.strip() else "no output", "60 fps")
     return rows
 
 

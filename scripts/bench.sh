@@ -55,14 +55,19 @@ echo "== editor frame time" >&2
 frames="${BENCH_FRAMES:-300}"
 editor="${MANIMO_EDITOR_EXE:-$build/manimo}"
 if ! grep -qa -- '--bench-frames' "$editor"; then
-  echo "skipped: $editor has no --bench-frames option (it comes with the editor, branch render)" >"$out/editor_frames.txt"
+  echo "skipped: $editor has no --bench-frames option (an editor built without it)" >"$out/editor_frames.txt"
 elif ! command -v xvfb-run >/dev/null; then
   echo "skipped: xvfb-run is not installed" >"$out/editor_frames.txt"
 else
   : >"$out/editor_frames.txt"
+  : >"$out/editor_frames_build.txt"
   for _ in $(seq "$reps"); do
     xvfb-run -a -s "-screen 0 1280x800x24" "$editor" --bench-frames "$frames" >>"$out/editor_frames.txt" 2>&1 ||
       echo "skipped: $editor --bench-frames failed" >>"$out/editor_frames.txt"
+    # The same frames while a space builds on the worker thread.
+    xvfb-run -a -s "-screen 0 1280x800x24" "$editor" --bench-frames "$frames" --bench-build \
+      >>"$out/editor_frames_build.txt" 2>&1 ||
+      echo "skipped: $editor --bench-frames --bench-build failed" >>"$out/editor_frames_build.txt"
   done
 fi
 

@@ -72,7 +72,6 @@ TEST_CASE("all Bandai clips read fast: 22 joints, 6 channels each, 30 fps") {
     texts.push_back(std::move(*t));
   }
   long long frames = 0;
-  const auto start = std::chrono::steady_clock::now();
   for (size_t i = 0; i < files.size(); ++i) {
     const auto r = parse_bvh(texts[i], files[i]);
     REQUIRE_MESSAGE(r.ok(), r.error());
@@ -86,11 +85,8 @@ TEST_CASE("all Bandai clips read fast: 22 joints, 6 channels each, 30 fps") {
     CHECK(m.frame_count >= 46);
     frames += m.frame_count;
   }
-  const double seconds =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  MESSAGE("parsed " << files.size() << " files, " << bytes / 1e6 << " MB, " << frames
-                    << " frames in " << seconds << " s");
-  CHECK(seconds < 2.0);
+  // Speed: bench/bench_bvh.cpp (BM_BvhParse_Manimo, BM_BvhRead_Manimo).
+  MESSAGE("parsed " << files.size() << " files, " << bytes / 1e6 << " MB, " << frames << " frames");
 }
 
 TEST_CASE("Bandai: the Hips position channels are absolute and replace the ~93 cm OFFSET") {

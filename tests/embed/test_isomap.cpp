@@ -1,6 +1,6 @@
-// ISOMAP pieces on synthetic data whose answers are known independently: polylines whose
-// geodesics are their arc lengths, planar point sets MDS must recover up to rigid motion,
-// a Swiss roll that ISOMAP must unroll, and the error cases.
+// ISOMAP (core/embed/isomap.h) and feature distances on synthetic data whose answers are
+// known independently: planar point sets it must recover up to rigid motion, a Swiss roll
+// it must unroll, and the error cases. Graph, geodesic and MDS pieces have their own tests.
 #include <doctest/doctest.h>
 
 #include <chrono>
@@ -8,34 +8,18 @@
 #include <random>
 
 #include "core/embed/features.h"
-#include "core/embed/geodesic.h"
 #include "core/embed/isomap.h"
 #include "core/embed/mds.h"
-#include "core/embed/neighbor_graph.h"
+#include "point_sets.h"
 #include "procrustes.h"
 
 using namespace manimo;
+using manimo::test::euclidean;
 using manimo::test::procrustes_error;
+using manimo::test::random_points;
 
 namespace {
 constexpr double kPi = 3.14159265358979323846;
-
-Eigen::MatrixXd euclidean(const Eigen::MatrixXd& pts) {
-  const Eigen::Index n = pts.rows();
-  Eigen::MatrixXd d(n, n);
-  for (Eigen::Index i = 0; i < n; ++i)
-    for (Eigen::Index j = 0; j < n; ++j) d(i, j) = (pts.row(i) - pts.row(j)).norm();
-  return d;
-}
-
-Eigen::MatrixXd random_points(int n, int dims, unsigned seed) {
-  std::mt19937 rng(seed);
-  std::uniform_real_distribution<double> u(-1, 1);
-  Eigen::MatrixXd p(n, dims);
-  for (int i = 0; i < n; ++i)
-    for (int k = 0; k < dims; ++k) p(i, k) = u(rng);
-  return p;
-}
 
 // Swiss roll: (t, h) on a sheet, rolled as (t cos t, h, t sin t); the unrolled coordinates
 // are (arc length of the spiral at t, h).
@@ -73,75 +57,6 @@ TEST_CASE("pairwise_distances keeps small distances between near-duplicate rows 
   const Eigen::MatrixXd d = pairwise_distances(x);
   CHECK(d(0, 1) == doctest::Approx(1e-7).epsilon(1e-6));
   CHECK(d(1, 0) == d(0, 1));
-}
-
-TEST_CASE("k-NN graph: k nearest others, symmetrised by union; components counted") {
-  // Points on a line at 0, 1, 3, 10, 11: with k = 1 the edges are 0-1, 1-0, 2-1, 3-4, 4-3.
-  Eigen::MatrixXd p(5, 1);
-  p << 0, 1, 3, 10, 11;
-  const NeighborGraph g = knn_graph(euclidean(p), 1);
-  CHECK(g.edge_count() == 3);  // 0-1, 1-2, 3-4
-  CHECK(g.degree(1) == 2);
-  std::vector<int> labels;
-  CHECK(connected_components(g, &labels) == 2);
-  CHECK(labels == std::vector<int>{0, 0, 0, 1, 1});
-  CHECK(connected_components(knn_graph(euclidean(p), 3)) == 1);
-  const NeighborGraph e = epsilon_graph(euclidean(p), 2.0);
-  CHECK(e.edge_count() == 3);  // 0-1, 1-2 (2.0 <= eps), 3-4
-}
-
-TEST_CASE("default neighbour count follows round(sqrt(n)) clamped to [4, 12]") {
-  CHECK(default_neighbor_count(3) == 2);
-  CHECK(default_neighbor_count(10) == 4);
-  CHECK(default_neighbor_count(35) == 6);
-  CHECK(default_neighbor_count(100) == 10);
-  CHECK(default_neighbor_count(2000) == 12);
-}
-
-TEST_CASE("geodesic distances along a polyline are its arc lengths") {
-  // Points on a half circle with growing steps, k = 1: every point's nearest is the one
-  // before it, so the graph is the polyline and geodesics are sums of its chords.
-  const int n = 40;
-  Eigen::MatrixXd p(n, 2);
-  std::vector<double> arc(n, 0.0);
-  for (int i = 0; i < n; ++i) {
-    const double a = kPi * std::pow(i / (n - 1.0), 1.3);
-    p.row(i) << std::cos(a), std::sin(a);
-    if (i > 0) arc[i] = arc[i - 1] + (p.row(i) - p.row(i - 1)).norm();
-  }
-  const Eigen::MatrixXd g = geodesic_distances(knn_graph(euclidean(p), 1));
-  for (int i = 0; i < n; ++i)
-    for (int j = 0; j < n; ++j)
-      CHECK(g(i, j) == doctest::Approx(std::abs(arc[i] - arc[j])).epsilon(1e-12));
-}
-
-TEST_CASE("geodesics between components are infinite") {
-  Eigen::MatrixXd p(4, 1);
-  p << 0, 1, 10, 11;
-  const Eigen::MatrixXd g = geodesic_distances(knn_graph(euclidean(p), 1));
-  CHECK(g(0, 1) == 1.0);
-  CHECK(std::isinf(g(0, 2)));
-}
-
-TEST_CASE("classical MDS recovers a planar configuration up to rigid motion") {
-  const Eigen::MatrixXd p = random_points(30, 2, 3) * 5.0;
-  auto r = classical_mds(euclidean(p), 2);
-  REQUIRE(r.ok());
-  CHECK(procrustes_error(p, r->coords) < 1e-10);
-  CHECK(r->eigenvalues.size() == 2);
-  // The eigenvalues of B are the variances of the centred configuration along its axes
-  // times n: their sum is the total sum of squares.
-  const Eigen::MatrixXd c = p.rowwise() - p.colwise().mean();
-  CHECK(r->eigenvalues.sum() == doctest::Approx(c.squaredNorm()).epsilon(1e-10));
-}
-
-TEST_CASE("classical MDS with more dimensions than the data has gives zero, not NaN") {
-  const Eigen::MatrixXd p = random_points(10, 2, 4);
-  auto r = classical_mds(euclidean(p), 4);
-  REQUIRE(r.ok());
-  CHECK(r->coords.allFinite());
-  CHECK(r->coords.col(2).norm() < 1e-6);
-  CHECK(r->coords.col(3).norm() < 1e-6);
 }
 
 TEST_CASE("ISOMAP of exactly embeddable data: complete graph, residual variance 0 at d = 2") {
@@ -331,11 +246,6 @@ TEST_CASE("timing: pairwise distances and ISOMAP of 2000 samples of dimension 21
   CHECK(r->residual_variance[1] < 0.05);
 }
 
-TEST_CASE("graphs of one node have no edges") {
-  const Eigen::MatrixXd d = Eigen::MatrixXd::Zero(1, 1);
-  CHECK(knn_graph(d, 5).edge_count() == 0);
-  CHECK(epsilon_graph(d, 1.0).edge_count() == 0);
-  CHECK(connected_components(knn_graph(d, 5)) == 1);
-  CHECK(geodesic_distances(knn_graph(d, 5))(0, 0) == 0.0);
+TEST_CASE("the distances of one row are a zero 1 x 1 matrix") {
   CHECK(pairwise_distances(Eigen::MatrixXd::Ones(1, 3))(0, 0) == 0.0);
 }

@@ -16,6 +16,7 @@
 #include "core/prep/preprocess.h"
 #include "procrustes.h"
 #include "python_reference.h"
+#include "read_clips.h"
 #include "test_support.h"
 
 using namespace manimo;
@@ -45,6 +46,27 @@ std::string style_of(const std::string& name) {
   const size_t at = name.find("walk_");
   const std::string rest = name.substr(at + 5);
   return rest.substr(0, rest.find('_'));
+}
+
+// Sample `out` held out of the distance matrix d: the others' indices, their distances to
+// each other and their distances to the held-out sample.
+struct HeldOut {
+  std::vector<int> keep;
+  Eigen::MatrixXd distances;
+  Eigen::VectorXd to_held_out;
+};
+HeldOut hold_out(const Eigen::MatrixXd& d, int out) {
+  const int n = static_cast<int>(d.rows());
+  HeldOut h;
+  for (int i = 0; i < n; ++i)
+    if (i != out) h.keep.push_back(i);
+  h.distances.resize(n - 1, n - 1);
+  h.to_held_out.resize(n - 1);
+  for (int a = 0; a < n - 1; ++a) {
+    h.to_held_out[a] = d(out, h.keep[a]);
+    for (int b = 0; b < n - 1; ++b) h.distances(a, b) = d(h.keep[a], h.keep[b]);
+  }
+  return h;
 }
 }  // namespace
 
@@ -120,12 +142,7 @@ TEST_CASE("Bandai walks: each held-out clip lands beside clips of its own style"
     MESSAGE("SKIPPED: ../shared/data/bandai is absent; this test needs the 35 real walks");
     return;
   }
-  std::vector<SourceClip> clips;
-  for (const auto& f : files) {
-    auto r = read_bvh(f);
-    REQUIRE(r.ok());
-    clips.push_back({std::filesystem::path(f).stem().string(), f, std::move(r->motion)});
-  }
+  const std::vector<SourceClip> clips = test::read_clips(files);
   auto set = preprocess(clips, PreprocessOptions{});
   REQUIRE(set.ok());
   const Eigen::MatrixXd features = feature_matrix(*set);
@@ -133,28 +150,20 @@ TEST_CASE("Bandai walks: each held-out clip lands beside clips of its own style"
   const int n = 35;
   int same_style = 0;
   for (int out = 0; out < n; ++out) {
-    std::vector<int> keep;
-    for (int i = 0; i < n; ++i)
-      if (i != out) keep.push_back(i);
-    Eigen::MatrixXd dk(n - 1, n - 1);
-    Eigen::VectorXd delta(n - 1);
-    for (int a = 0; a < n - 1; ++a) {
-      delta[a] = d(out, keep[a]);
-      for (int b = 0; b < n - 1; ++b) dk(a, b) = d(keep[a], keep[b]);
-    }
-    auto space = isomap(dk, IsomapOptions{});
+    const HeldOut h = hold_out(d, out);
+    auto space = isomap(h.distances, IsomapOptions{});
     REQUIRE(space.ok());
-    auto p = project_out_of_sample(make_projection_model(*space), delta);
+    auto p = project_out_of_sample(make_projection_model(*space), h.to_held_out);
     REQUIRE(p.ok());
     // The training clip nearest to the projected point in the 2-D space.
     Eigen::Index nearest = 0;
     (space->coords.rowwise() - p->coords.transpose()).rowwise().squaredNorm().minCoeff(&nearest);
     const std::string a = style_of(set->clips[out].name),
-                      b = style_of(set->clips[keep[nearest]].name);
+                      b = style_of(set->clips[h.keep[nearest]].name);
     same_style += a == b;
     if (a != b)
       MESSAGE("held out ", set->clips[out].name, ": nearest in 2-D is ",
-              set->clips[keep[nearest]].name);
+              set->clips[h.keep[nearest]].name);
   }
   MESSAGE("held-out walks whose 2-D nearest clip has their style: ", same_style, " / 35");
   CHECK(same_style >= 33);
@@ -172,24 +181,16 @@ TEST_CASE("Bandai walks: each held-out clip lands beside clips of its own style"
   }
   std::ofstream(dir + "/D.csv") << dcsv;
   for (const int out : {0, 17, 34}) {
-    std::vector<int> keep;
-    for (int i = 0; i < n; ++i)
-      if (i != out) keep.push_back(i);
-    Eigen::MatrixXd dk(n - 1, n - 1);
-    Eigen::VectorXd delta(n - 1);
-    for (int a = 0; a < n - 1; ++a) {
-      delta[a] = d(out, keep[a]);
-      for (int b = 0; b < n - 1; ++b) dk(a, b) = d(keep[a], keep[b]);
-    }
+    const HeldOut h = hold_out(d, out);
     IsomapOptions o;
     o.neighbors = 6;
-    auto space = isomap(dk, o);
+    auto space = isomap(h.distances, o);
     REQUIRE(space.ok());
-    auto p = project_out_of_sample(make_projection_model(*space), delta);
+    auto p = project_out_of_sample(make_projection_model(*space), h.to_held_out);
     REQUIRE(p.ok());
     std::string y = "name,x1,x2\n";
     for (int a = 0; a < n - 1; ++a)
-      y += set->clips[keep[a]].name + "," + test::csv_number(space->coords(a, 0)) + "," +
+      y += set->clips[h.keep[a]].name + "," + test::csv_number(space->coords(a, 0)) + "," +
            test::csv_number(space->coords(a, 1)) + "\n";
     std::ofstream(dir + "/Y.csv") << y;
     std::ofstream(dir + "/P.csv") << "name,x1,x2\n"

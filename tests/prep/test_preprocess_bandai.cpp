@@ -15,6 +15,7 @@
 #include "core/prep/common_frame.h"
 #include "core/prep/cycle.h"
 #include "core/prep/preprocess.h"
+#include "read_clips.h"
 #include "test_support.h"
 
 using namespace manimo;
@@ -23,13 +24,7 @@ namespace {
 using Clock = std::chrono::steady_clock;
 
 std::vector<SourceClip> load(const std::string& contains) {
-  std::vector<SourceClip> clips;
-  for (const std::string& f : test::bandai_files(contains)) {
-    auto r = read_bvh(f);
-    REQUIRE_MESSAGE(r.ok(), r.error());
-    clips.push_back({std::filesystem::path(f).stem().string(), f, std::move(r->motion)});
-  }
-  return clips;
+  return test::read_clips(test::bandai_files(contains));
 }
 
 struct Timed {

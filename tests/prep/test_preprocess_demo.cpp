@@ -10,6 +10,7 @@
 
 #include "core/bvh/bvh.h"
 #include "core/prep/preprocess.h"
+#include "read_clips.h"
 #include "test_support.h"
 
 using namespace manimo;
@@ -17,17 +18,7 @@ namespace fs = std::filesystem;
 
 namespace {
 std::vector<SourceClip> load_group(const std::string& group) {
-  std::vector<std::string> files;
-  for (const auto& e : fs::directory_iterator(test::source_dir() + "/assets/demo/" + group))
-    if (e.path().extension() == ".bvh") files.push_back(e.path().string());
-  std::sort(files.begin(), files.end());
-  std::vector<SourceClip> clips;
-  for (const std::string& f : files) {
-    auto r = read_bvh(f);
-    REQUIRE_MESSAGE(r.ok(), r.error());
-    clips.push_back({fs::path(f).stem().string(), f, std::move(r->motion)});
-  }
-  return clips;
+  return test::read_demo_clips(group);
 }
 
 nlohmann::json sidecar(const std::string& bvh_path) {

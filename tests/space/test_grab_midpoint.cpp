@@ -21,6 +21,7 @@
 #include "core/motion/motion_blend.h"
 #include "core/space/space_builder.h"
 #include "core/space/synthesis.h"
+#include "read_clips.h"
 #include "synthetic_motion.h"
 #include "test_support.h"
 
@@ -30,19 +31,7 @@ namespace fs = std::filesystem;
 
 namespace {
 
-std::vector<SourceClip> demo_grabs() {
-  std::vector<std::string> files;
-  for (const auto& e : fs::directory_iterator(source_dir() + "/assets/demo/grab"))
-    if (e.path().extension() == ".bvh") files.push_back(e.path().string());
-  std::sort(files.begin(), files.end());
-  std::vector<SourceClip> clips;
-  for (const auto& f : files) {
-    auto r = read_bvh(f);
-    REQUIRE_MESSAGE(r.ok(), r.error());
-    clips.push_back({fs::path(f).stem().string(), f, std::move(r->motion)});
-  }
-  return clips;
-}
+std::vector<SourceClip> demo_grabs() { return read_demo_clips("grab"); }
 
 Eigen::Vector3d wrist_end(const Motion& m) {
   const int j = m.skeleton().find("RightHand");

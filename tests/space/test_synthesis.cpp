@@ -140,27 +140,10 @@ TEST_CASE("synthesis at random points gives valid motions; k is user-settable") 
 
 #include "core/bvh/bvh.h"
 #include "core/space/space_builder.h"
+#include "read_clips.h"
 #include "test_support.h"
 
 namespace {
-
-std::vector<SourceClip> read_sources(const std::vector<std::string>& files) {
-  std::vector<SourceClip> clips;
-  for (const auto& f : files) {
-    auto r = read_bvh(f);
-    REQUIRE_MESSAGE(r.ok(), r.error());
-    clips.push_back({std::filesystem::path(f).stem().string(), f, std::move(r->motion)});
-  }
-  return clips;
-}
-
-std::vector<std::string> demo_grab_files() {
-  std::vector<std::string> files;
-  for (const auto& e : std::filesystem::directory_iterator(source_dir() + "/assets/demo/grab"))
-    if (e.path().extension() == ".bvh") files.push_back(e.path().string());
-  std::sort(files.begin(), files.end());
-  return files;
-}
 
 // Reproduction at every sample's coordinates, then valid motions at random points inside
 // the data: random convex combinations of three samples' coordinates (these can fall in a
@@ -213,7 +196,7 @@ void check_space_synthesis(const Space& s, int random_points) {
 }  // namespace
 
 TEST_CASE("demo grabs: synthesis reproduces the clips, gives valid motions, and is fast") {
-  const auto clips = read_sources(demo_grab_files());
+  const auto clips = read_demo_clips("grab");
   REQUIRE(clips.size() == 9);
   SpaceParameters p;
   p.cycle = CycleMode::None;
@@ -222,22 +205,7 @@ TEST_CASE("demo grabs: synthesis reproduces the clips, gives valid motions, and 
   REQUIRE_MESSAGE(s.ok(), s.error());
   check_space_synthesis(*s, 200);
 
-  // Speed: the editor synthesises every frame while dragging (target < 2 ms).
-  std::mt19937_64 rng(5);
-  std::uniform_real_distribution<double> u(0.0, 1.0);
-  const Eigen::RowVectorXd lo = s->coords.colwise().minCoeff(), hi = s->coords.colwise().maxCoeff();
-  const int runs = 300;
-  const double t0 = thread_cpu_seconds();
-  for (int t = 0; t < runs; ++t) {
-    Eigen::VectorXd pt(2);
-    for (int c = 0; c < 2; ++c) pt[c] = lo[c] + (hi[c] - lo[c]) * u(rng);
-    auto r = synthesize(*s, pt);
-    REQUIRE(r.ok());
-  }
-  const double ms = 1000.0 * (thread_cpu_seconds() - t0) / runs;
-  MESSAGE("synthesis on the demo grabs (1000 samples, 90 frames, 17 joints): "
-          << ms << " ms CPU per call");
-  CHECK(ms < 2.0);
+  // Speed per call: bench/bench_synthesis.cpp (BM_Synthesis_DemoGrabs and the others).
 
   // Far outside the data: allowed, flagged, still valid.
   auto far = synthesize(*s, Eigen::Vector2d(50.0, -50.0));
@@ -251,7 +219,7 @@ TEST_CASE("Bandai walks: synthesis reproduces the clips and gives valid motions"
   MANIMO_REQUIRE_BANDAI(dir);
   const auto files = bandai_files("_walk_");
   REQUIRE(files.size() == 35);
-  const auto clips = read_sources(files);
+  const auto clips = read_clips(files);
   SpaceParameters p;
   p.samples = 1000;
   auto s = build_space(clips, p);

@@ -23,10 +23,6 @@ struct RunResult {
 };
 RunResult run_manimo(const std::string& args);
 
-// CPU time the calling thread has used, in seconds. The few speed checks in tests use it,
-// so a loaded machine (ctest -j2, CI) does not fail them; bench/ measures wall time.
-double thread_cpu_seconds();
-
 // A fresh, empty temporary directory for one test, removed when the test executable exits.
 std::string temp_dir(const std::string& tag);
 

@@ -22,13 +22,13 @@ using namespace manimo::test;
 
 namespace {
 
-// Records every synthesis: the full point (synthesize_point) and legacy (x, y) calls.
+// Records every synthesis: the full point (synthesize_point) and (x, y) calls.
 struct PointEngine {
   std::vector<std::vector<double>> points;
   std::vector<int> previews;
   std::vector<std::string> written;
-  bool legacy_only = false;  // only the (x, y) hook, as an engine from before d > 2
-  std::vector<Vec2d> legacy_calls;
+  bool xy_only = false;  // only the (x, y) hook: an engine that synthesises 2-D points
+  std::vector<Vec2d> xy_calls;
   Engine hooks() {
     Engine e;
     auto output = [](const SpaceView& space) {
@@ -40,10 +40,10 @@ struct PointEngine {
     };
     e.synthesize = [this, output](const SpaceView& space, double x, double y,
                                   int) -> Result<SynthesisOutput> {
-      legacy_calls.push_back({x, y});
+      xy_calls.push_back({x, y});
       return output(space);
     };
-    if (!legacy_only)
+    if (!xy_only)
       e.synthesize_point = [this, output](const SpaceView& space, const std::vector<double>& p,
                                           int) -> Result<SynthesisOutput> {
         points.push_back(p);
@@ -237,7 +237,7 @@ TEST_CASE(
   click(state, engine, screen, ImGuiMouseButton_Left);
   REQUIRE(fake.points.size() == 1);
   check_point(fake.points[0], {at.x, at.y, 2.0});
-  CHECK(fake.legacy_calls.empty());
+  CHECK(fake.xy_calls.empty());
   CHECK(state.log.lines.back() ==
         "synthesize point=" + log_number(at.x) + "," + log_number(at.y) + ",2 k=4");
 
@@ -421,15 +421,15 @@ TEST_CASE("2-D spaces have no axis selectors and synthesise at the plot point; 1
   check_point(fake.points[1], {at1.x});
 
   // An engine with only the (x, y) hook still serves 1-D and 2-D, and says why not 3-D.
-  PointEngine legacy;
-  legacy.legacy_only = true;
-  Engine old = legacy.hooks();
-  click(state, old, s1, ImGuiMouseButton_Left);
-  REQUIRE(legacy.legacy_calls.size() == 1);
-  CHECK(legacy.legacy_calls[0].x == doctest::Approx(at1.x));
+  PointEngine xy;
+  xy.xy_only = true;
+  Engine xy_engine = xy.hooks();
+  click(state, xy_engine, s1, ImGuiMouseButton_Left);
+  REQUIRE(xy.xy_calls.size() == 1);
+  CHECK(xy.xy_calls[0].x == doctest::Approx(at1.x));
   editor_add_space(state, three_d_space(), true);
-  settle(state, old);
-  CHECK_FALSE(editor_synthesize_at(state, old, {0, 0}, false));
+  settle(state, xy_engine);
+  CHECK_FALSE(editor_synthesize_at(state, xy_engine, {0, 0}, false));
   CHECK(state.messages.errors.back() ==
         "this engine synthesises 2-D points only; the space has 3 dimensions");
 }
@@ -484,7 +484,7 @@ TEST_CASE(
                                       << "nearest-in-projection sample " << nearest << " at "
                                       << best << "; full-space nearest distance "
                                       << state.synth.output.nearest_distance);
-  // The same plot point with axis 2 at 0 (the old rule), for comparison.
+  // The same plot point with axis 2 at 0 (a plane through the origin), for comparison.
   Result<SynthesisOutput> zero = engine.synthesize_point(v, {at.x, 0.0, at.y}, 4);
   REQUIRE(zero.ok());
   MESSAGE("with axis 2 = 0 instead: nearest distance "

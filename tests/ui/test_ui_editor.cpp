@@ -410,12 +410,9 @@ TEST_CASE("a build runs on a worker thread, the UI keeps drawing, Cancel stops i
   state.library.clips = {
       {"a", "a.bvh", 10, 30, 3}, {"b", "b.bvh", 10, 30, 3}, {"c", "c.bvh", 10, 30, 3}};
   REQUIRE(editor_start_build(state, engine, editor_library_build_request(state)));
-  // While it runs, frames are quick and the plot still answers clicks.
-  const auto t0 = std::chrono::steady_clock::now();
+  // While it runs, frames go on and the plot still answers clicks (frame times while a
+  // build runs: `manimo --bench-frames N --bench-build`).
   for (int i = 0; i < 5; ++i) editor_step(state, engine);
-  const double ms =
-      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
-  CHECK(ms < 250);
   CHECK(build_job_running(*state.build.job));
   click(state, engine, screen_of(state, {0, 0}), ImGuiMouseButton_Left);
   CHECK(fake.synth_calls.size() == 1);
@@ -601,7 +598,7 @@ TEST_CASE("switching spaces keeps each space's point and resynthesises it") {
   CHECK(state.synth.at.x == doctest::Approx(fake.synth_calls[0].x));
 }
 
-TEST_CASE("an editor frame with a 5000-point plot stays cheap (CPU side of 60 fps)") {
+TEST_CASE("an editor frame with a 5000-point plot draws every point") {
   HeadlessImGui imgui;
   FakeEngine fake;
   Engine engine = fake.hooks();
@@ -613,18 +610,13 @@ TEST_CASE("an editor frame with a 5000-point plot stays cheap (CPU side of 60 fp
   editor_preview_sample(state, engine, 7);
   const Vec2d inside = screen_of(state, {0, 0});
   mouse_at(inside.x, inside.y);  // hovering: the hit test runs every frame
-  const int frames = 120;
-  const double t0 = thread_cpu_seconds();
+  // The frame time of this scene is measured by `manimo --bench-frames` (docs/PERFORMANCE.md).
   size_t vertices = 0;
-  for (int i = 0; i < frames; ++i) {
+  for (int i = 0; i < 3; ++i) {
     editor_step(state, engine);
     vertices = static_cast<size_t>(ImGui::GetDrawData()->TotalVtxCount);
   }
-  const double ms = 1000.0 * (thread_cpu_seconds() - t0) / frames;
-  MESSAGE("editor_frame + ImGui::Render with 5000 points and two skeletons: "
-          << ms << " ms CPU/frame, " << vertices << " vertices");
   CHECK(vertices > 5000 * 4);  // every point is drawn
-  CHECK(ms < 8.0);
 }
 
 TEST_CASE("panels follow a window resize; the plot mapping stays right after it") {

@@ -119,13 +119,10 @@ TEST_CASE("ticks far from the origin at a deep zoom end promptly with a bounded 
   plot_zoom_at(v, kRect, {200, 150}, 1e7);  // 10 px a unit: a few doubles across at 1e17
   const SpaceRange r = plot_visible_range(v, kRect);
   REQUIRE(std::abs(r.x0) > 1e16);
-  const double t0 = manimo::test::thread_cpu_seconds();
   const std::vector<double> tx = plot_ticks(r.x0, r.x1, 6);
   const std::vector<double> ty = plot_ticks(r.y0, r.y1, 6);
   // One ulp apart at 1e20 (16384): the 1-2-5 step (5000) cannot move a double there.
   const std::vector<double> t_ulp = plot_ticks(1e20, std::nextafter(1e20, 2e20), 6);
-  const double s = manimo::test::thread_cpu_seconds() - t0;  // a hang guard: microseconds
-  CHECK(s < 1.0);
   CHECK(tx.size() <= 26);
   CHECK(ty.size() <= 26);
   CHECK(t_ulp.empty());

@@ -1,0 +1,83 @@
+// Graph geodesics (core/embed/geodesic.h): shortest paths worked out by hand on small
+// graphs, polylines whose geodesics are their arc lengths, and disconnected graphs.
+#include <doctest/doctest.h>
+
+#include <cmath>
+#include <vector>
+
+#include "core/embed/geodesic.h"
+#include "core/embed/neighbor_graph.h"
+#include "point_sets.h"
+
+using namespace manimo;
+using manimo::test::euclidean;
+
+namespace {
+constexpr double kPi = 3.14159265358979323846;
+}
+
+TEST_CASE("shortest paths on a small graph match the ones worked out by hand") {
+  // A square 0(0,0) 1(1,0) 2(1,1) 3(0,1) and a far node 4(3,0.5) nearest to 1 and 2.
+  // k = 2: every square corner links its two square neighbours; 4 links 1 and 2.
+  Eigen::MatrixXd p(5, 2);
+  p << 0, 0, 1, 0, 1, 1, 0, 1, 3, 0.5;
+  const NeighborGraph g = knn_graph(euclidean(p), 2);
+  const Eigen::MatrixXd d = geodesic_distances(g);
+  const double to4 = std::sqrt(4.0 + 0.25);  // |1-4| = |2-4|
+  CHECK(d(0, 2) == doctest::Approx(2.0));    // round the square, not the diagonal
+  CHECK(d(1, 3) == doctest::Approx(2.0));
+  CHECK(d(0, 4) == doctest::Approx(1.0 + to4));
+  CHECK(d(3, 4) == doctest::Approx(1.0 + to4));
+  CHECK(d(1, 4) == doctest::Approx(to4));
+  for (int i = 0; i < 5; ++i) {
+    CHECK(d(i, i) == 0.0);
+    for (int j = 0; j < 5; ++j) CHECK(d(i, j) == d(j, i));
+  }
+}
+
+TEST_CASE("a geodesic is never longer than a direct edge and obeys the triangle inequality") {
+  const Eigen::MatrixXd p = test::random_points(40, 3, 11);
+  const Eigen::MatrixXd e = euclidean(p);
+  const NeighborGraph g = knn_graph(e, 5);
+  REQUIRE(connected_components(g) == 1);
+  const Eigen::MatrixXd d = geodesic_distances(g);
+  for (int i = 0; i < g.node_count; ++i)
+    for (int k = g.offsets[i]; k < g.offsets[i + 1]; ++k)
+      CHECK(d(i, g.targets[k]) <= g.weights[k] + 1e-15);
+  for (int i = 0; i < 40; ++i)
+    for (int j = 0; j < 40; ++j) {
+      CHECK(d(i, j) >= e(i, j) - 1e-12);  // no path beats the straight line
+      for (int k = 0; k < 40; k += 7) CHECK(d(i, j) <= d(i, k) + d(k, j) + 1e-12);
+    }
+}
+
+TEST_CASE("geodesic distances along a polyline are its arc lengths") {
+  // Points on a half circle with growing steps, k = 1: every point's nearest is the one
+  // before it, so the graph is the polyline and geodesics are sums of its chords.
+  const int n = 40;
+  Eigen::MatrixXd p(n, 2);
+  std::vector<double> arc(n, 0.0);
+  for (int i = 0; i < n; ++i) {
+    const double a = kPi * std::pow(i / (n - 1.0), 1.3);
+    p.row(i) << std::cos(a), std::sin(a);
+    if (i > 0) arc[i] = arc[i - 1] + (p.row(i) - p.row(i - 1)).norm();
+  }
+  const Eigen::MatrixXd g = geodesic_distances(knn_graph(euclidean(p), 1));
+  for (int i = 0; i < n; ++i)
+    for (int j = 0; j < n; ++j)
+      CHECK(g(i, j) == doctest::Approx(std::abs(arc[i] - arc[j])).epsilon(1e-12));
+}
+
+TEST_CASE("geodesics between components are infinite") {
+  Eigen::MatrixXd p(4, 1);
+  p << 0, 1, 10, 11;
+  const Eigen::MatrixXd g = geodesic_distances(knn_graph(euclidean(p), 1));
+  CHECK(g(0, 1) == 1.0);
+  CHECK(g(2, 3) == 1.0);
+  CHECK(std::isinf(g(0, 2)));
+  CHECK(std::isinf(g(3, 1)));
+}
+
+TEST_CASE("a graph of one node has a zero geodesic to itself") {
+  CHECK(geodesic_distances(knn_graph(Eigen::MatrixXd::Zero(1, 1), 5))(0, 0) == 0.0);
+}

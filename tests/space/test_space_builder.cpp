@@ -1,0 +1,166 @@
+// The space pipeline (core/space/space_builder.h) on the demo grabs: what a built space
+// holds and how it relates to its clips, reproducibility, progress, cancel and the
+// parameter checks.
+#include <doctest/doctest.h>
+
+#include <algorithm>
+#include <atomic>
+#include <cmath>
+#include <set>
+
+#include "core/space/space_builder.h"
+#include "read_clips.h"
+
+using namespace manimo;
+using namespace manimo::test;
+
+namespace {
+std::vector<SourceClip> demo_grab_clips() { return read_demo_clips("grab"); }
+}  // namespace
+
+TEST_CASE("builder: reproducible, reports progress, can be cancelled") {
+  const auto clips = demo_grab_clips();
+  SpaceParameters p;
+  p.cycle = CycleMode::None;
+  p.samples = 300;
+  p.seed = 77;
+  std::vector<double> fractions;
+  auto a = build_space(clips, p, [&](double f, const std::string&) { fractions.push_back(f); });
+  auto b = build_space(clips, p);
+  REQUIRE_MESSAGE(a.ok(), a.error());
+  REQUIRE(b.ok());
+  CHECK(a->sample_count() == 300);
+  CHECK(a->coords == b->coords);
+  CHECK(a->resample_coords == b->resample_coords);
+  CHECK(std::is_sorted(fractions.begin(), fractions.end()));
+  CHECK(fractions.back() == 1.0);
+  // The first rows of the resampling-time coordinates are the clips-only ISOMAP.
+  CHECK(a->resample_coords.topRows(9) == a->clip_coords);
+
+  p.passes = 2;
+  auto two = build_space(clips, p);
+  REQUIRE(two.ok());
+  CHECK(two->sample_count() == 300);
+
+  std::atomic<bool> cancel{true};
+  auto cancelled = build_space(clips, p, {}, &cancel);
+  REQUIRE_FALSE(cancelled.ok());
+  CHECK(cancelled.error() == "build cancelled");
+
+  p.lambda = 3.5;
+  CHECK(build_space(clips, p).error() == "lambda must be between 0.5 and 3 (got 3.5)");
+}
+
+TEST_CASE("a built space keeps its clips first, in order, and every sample is valid") {
+  const auto clips = demo_grab_clips();
+  REQUIRE(clips.size() == 9);
+  SpaceParameters p;
+  p.cycle = CycleMode::None;
+  p.samples = 60;
+  p.frames = 24;
+  BuildStats stats;
+  auto s = build_space(clips, p, {}, nullptr, &stats);
+  REQUIRE_MESSAGE(s.ok(), s.error());
+  CHECK(space_problem(*s) == "");
+  CHECK(s->clip_count() == 9);
+  CHECK(s->sample_count() == 60);
+  CHECK(s->recipes.size() == 51u);
+  CHECK(s->coords.rows() == 60);
+  CHECK(s->coords.cols() == p.dims);
+  CHECK(s->clip_coords.rows() == 9);
+  CHECK(s->frames == 24);
+  CHECK(s->frame_time_s == clips[0].motion.frame_time_s);
+  CHECK(skeleton_difference(s->skeleton, clips[0].motion.skeleton()) == "");
+  for (int i = 0; i < 9; ++i) {
+    CHECK(s->clips[i].name == clips[i].name);
+    CHECK(s->clips[i].file == clips[i].file);
+    CHECK(s->clips[i].source_frames == clips[i].motion.frame_count);
+    CHECK(s->clips[i].warp.size() == 24u);
+  }
+  // Dense samples are blends of earlier samples and share a clip's skeleton, not a copy.
+  std::set<const Skeleton*> clip_skeletons;
+  for (int i = 0; i < 9; ++i) clip_skeletons.insert(s->samples[i].shared_skeleton().get());
+  for (const Motion& m : s->samples) {
+    CHECK(m.frame_count == 24);
+    CHECK(clip_skeletons.count(m.shared_skeleton().get()) == 1);
+  }
+  for (size_t r = 0; r < s->recipes.size(); ++r) {
+    const SampleRecipe& recipe = s->recipes[r];
+    double sum = 0;
+    for (size_t k = 0; k < recipe.sources.size(); ++k) {
+      CHECK(recipe.sources[k] < 9 + static_cast<int>(r));
+      CHECK(recipe.weights[k] > 0);
+      sum += recipe.weights[k];
+    }
+    CHECK(sum == doctest::Approx(1.0));
+  }
+  CHECK(stats.preprocess_s >= 0);
+  CHECK(stats.candidates > 0);
+  CHECK(s->coords.allFinite());
+}
+
+TEST_CASE("the feature basis of a space weighs every joint and has unit reference rotations") {
+  const auto clips = demo_grab_clips();
+  SpaceParameters p;
+  p.cycle = CycleMode::None;
+  p.samples = 0;  // the clips alone
+  auto s = build_space(clips, p);
+  REQUIRE_MESSAGE(s.ok(), s.error());
+  CHECK(s->sample_count() == 9);
+  const FeatureBasis basis = space_feature_basis(*s);
+  const int joints = s->skeleton.joint_count();
+  REQUIRE(basis.weights.size() == static_cast<size_t>(joints));
+  REQUIRE(basis.reference.size() == static_cast<size_t>(joints));
+  for (int j = 0; j < joints; ++j) {
+    CHECK(basis.weights[j] >= 0);
+    CHECK(std::abs(basis.reference[j].norm() - 1.0) < 1e-12);
+  }
+  CHECK(basis.feature_size(s->frames) > 0);
+}
+
+TEST_CASE("bad parameters are refused in one line naming the parameter") {
+  SpaceParameters ok;
+  CHECK(validate_space_parameters(ok).ok());
+  auto error = [](SpaceParameters p) {
+    const Status s = validate_space_parameters(p);
+    return s.ok() ? std::string("ok") : s.error();
+  };
+  SpaceParameters p = ok;
+  p.dims = 0;
+  CHECK(error(p) == "dims must be between 1 and 10 (got 0)");
+  p = ok;
+  p.neighbors = -1;
+  CHECK(error(p) == "neighbors must be positive (got -1)");
+  p = ok;
+  p.neighbors = 5;
+  p.epsilon = 0.5;
+  CHECK(error(p) == "give either neighbors or epsilon, not both");
+  p = ok;
+  p.epsilon = std::nan("");
+  CHECK(error(p) == "epsilon must be positive");
+  p = ok;
+  p.samples = -1;
+  CHECK(error(p).rfind("samples must be between 0 and ", 0) == 0);
+  p = ok;
+  p.lambda = 0.25;
+  CHECK(error(p) == "lambda must be between 0.5 and 3 (got 0.25)");
+  p = ok;
+  p.time_limit_s = -1;
+  CHECK(error(p) == "time-limit must not be negative");
+  p = ok;
+  p.frames = 1;
+  CHECK(error(p) == "frames must be at least 2 (got 1)");
+  p = ok;
+  p.passes = 0;
+  CHECK(error(p) == "passes must be between 1 and 100");
+}
+
+TEST_CASE("too few clips is an error from preprocessing, not a crash") {
+  auto clips = demo_grab_clips();
+  clips.resize(2);
+  SpaceParameters p;
+  p.cycle = CycleMode::None;
+  auto s = build_space(clips, p);
+  REQUIRE_FALSE(s.ok());
+  CHECK_FALSE(s.error().empty());
+}
