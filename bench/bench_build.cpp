@@ -1,7 +1,7 @@
-// The space build of the issue's "done when": the 35 Bandai walks with --samples 2000, timed
+// The reference space build: the 35 Bandai walks with --samples 2000, timed
 // in-process per stage (BuildStats). Reading the BVH files is outside the timing here;
 // scripts/bench.sh also times the whole `manimo build` command. Reference: the 5 s budget.
-// Also the editor's start-up work (issue 4: the demo spaces ready in under 2 s): building
+// Also the editor's start-up work (budget: the demo spaces ready in under 2 s): building
 // the three demo spaces with the demo parameters, and opening built spaces from their files
 // (decode_space: what the editor does when the demo cache is warm).
 #include <benchmark/benchmark.h>
@@ -51,7 +51,7 @@ void BM_BuildSpace_BandaiWalks(benchmark::State& state) {
   state.counters["build_s"] = C(sum.seconds, C::kAvgIterations);
 }
 
-// 35: no resampling (preprocessing and the clips' ISOMAP only); 2000: the issue's case.
+// 35: no resampling (preprocessing and the clips' ISOMAP only); 2000: the reference build.
 BENCHMARK(BM_BuildSpace_BandaiWalks)
     ->ArgName("samples")
     ->Arg(35)

@@ -30,7 +30,7 @@ Result<Space> build_space_from_files(const std::vector<std::string>& files,
 
 // Built once per process and shared by the benchmarks that need them. Each returns nullptr
 // (and sets `why`) when its data is absent or the build fails.
-// The 35 Bandai walks, parameters as the issue's `manimo build --samples 2000`.
+// The 35 Bandai walks, parameters as the reference `manimo build --samples 2000`.
 const Space* bandai_walk_space(std::string& why);
 // The demo grab and walk spaces with the editor's demo parameters (600 samples, 1 s limit).
 const Space* demo_space(const std::string& group, std::string& why);

@@ -1,7 +1,6 @@
 // The semantic feature of a preprocessed clip (paper section 2): its non-root joint
 // rotations over the L frames as rotation logs, scaled by per-joint weights so that plain
 // Euclidean distance between feature vectors is the joint-weighted pose distance.
-// CONTRACT shared by the space engine; owner: ISOMAP/features. Extend, don't break.
 //
 // The pose distance between two clips A and B of L frames each is
 //

@@ -1,5 +1,4 @@
 // ISOMAP (Tenenbaum et al. 2000): neighbour graph, Dijkstra geodesics, classical MDS.
-// CONTRACT shared by the space engine; owner: ISOMAP/features. Extend, don't break.
 //
 // Steps: (1) the undirected k-NN graph (or epsilon ball) of the feature distances
 // (core/embed/neighbor_graph.h); (2) geodesic distances by Dijkstra from every node, in parallel

@@ -18,13 +18,7 @@
 // so one place gets samples made from different sources: different motions side by side.
 // Delaunay simplices tile the hull: every place has one recipe, and the dense set is a
 // piecewise-linear blend of the starting samples (in 1-D: of adjacent samples).
-// Measured on the demo grabs (1000 samples, seed 1, k = 4): with sources from the growing
-// set, synthesis at the midpoint of two grid-neighbour clips drew 4-61 % of its weight
-// from other clips and missed the midpoint of their wrist ends by 5.5 cm on average (3.9 cm
-// without resampling, 2.7 cm for the exact 50/50 blend); from the clips, 1-9 % and 3.1 cm;
-// from Delaunay simplices of the clips, 2.9 cm, and the midpoint of every dense sample and
-// its nearest neighbour stays between their wrist ends (4 of 1000 did not without the
-// rule) (tests/space/test_grab_midpoint.cpp).
+// docs/space_engine.md has the measured effect of both rules.
 // Eq. (3) as implemented ("the new point must be far enough from the existing samples"):
 //   min_j |y - y_j| >= tau,   tau = lambda * s_N,
 //   s_N = Gamma(1 + 1/d) / (omega_d * N / V)^(1/d)

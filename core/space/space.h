@@ -2,7 +2,7 @@
 // [0, clips.size()) are the preprocessed source clips; the rest are the dense samples made
 // by resampling (paper section 3.1), each a blend of earlier samples given by its recipe.
 // `coords` is the final space (the ISOMAP re-embedding of all samples) where synthesis
-// happens. Owner: the space engine.
+// happens.
 #pragma once
 #include <Eigen/Core>
 #include <cstdint>
