@@ -6,6 +6,8 @@
 #include <imgui.h>
 
 #include <chrono>
+#include <future>
+#include <memory>
 #include <string>
 #include <thread>
 #include <vector>
@@ -79,14 +81,27 @@ inline ui::Vec2d screen_of(const ui::EditorState& state, ui::Vec2d plotted) {
   return ui::space_to_screen(s->plot.view, s->plot.last_rect, plotted);
 }
 
-// Editor frames (2 ms apart) until no build is pending, at most `max_frames` of them.
+// Editor frames until no build is pending: before each frame, waits for the running jobs
+// (each frame then publishes what finished and starts what is queued).
 inline void step_until_built(ui::EditorState& state, const ui::Engine& engine,
                              int max_frames = 20000) {
   for (int i = 0; i < max_frames && ui::editor_builds_pending(state); ++i) {
+    ui::editor_wait_for_running_jobs(state);
     editor_step(state, engine);
-    std::this_thread::sleep_for(std::chrono::milliseconds(2));
   }
 }
+
+// A gate a fake engine's slow work waits at until the test opens it. Opened on destruction
+// too: declare it after the EditorState, so a failing test never leaves a job waiting forever.
+struct Gate {
+  std::shared_ptr<std::promise<void>> promise = std::make_shared<std::promise<void>>();
+  std::shared_future<void> opened = promise->get_future().share();
+  bool is_open = false;
+  void open() {
+    if (!is_open) promise->set_value(), is_open = true;
+  }
+  ~Gate() { open(); }
+};
 
 // Hover, press, release: three frames, as a real mouse click.
 inline void click(ui::EditorState& state, const ui::Engine& engine, ui::Vec2d screen, int button) {

@@ -388,23 +388,23 @@ TEST_CASE("a build runs on a worker thread, the UI keeps drawing, Cancel stops i
   FakeEngine fake;
   Engine engine = fake.hooks();
   std::atomic<int> builds{0};
-  engine.build_space = [&](const BuildRequest& req, const BuildProgressFn& progress,
+  EditorState state;
+  test::Gate gate;  // after the state: opened before the state's jobs are joined
+  engine.build_space = [&, opened = gate.opened](
+                           const BuildRequest& req, const BuildProgressFn& progress,
                            const std::atomic<bool>& cancel) -> Result<SpaceView> {
     ++builds;
-    // The slow build runs until cancelled (capped at 30 s), so however loaded the machine is
-    // it cannot finish before the test's Cancel; samples == 7 is the fast path.
-    const auto cap = std::chrono::steady_clock::now() + std::chrono::seconds(30);
-    while (req.params.samples != 7 && std::chrono::steady_clock::now() < cap) {
-      if (cancel) return Error{"cancelled"};
+    // The slow build waits for the test's gate (opened after Cancel), so however loaded the
+    // machine is it cannot finish first; samples == 7 is the fast path.
+    if (req.params.samples != 7) {
       progress(0.5, "resampling");
-      std::this_thread::sleep_for(std::chrono::milliseconds(5));
+      opened.wait();
     }
     if (cancel) return Error{"cancelled"};
     SpaceView v = six_point_space("built");
     v.residual_variance = {0.3, 0.02, 0.01, 0.005, 0.004};
     return v;
   };
-  EditorState state;
   editor_add_space(state, six_point_space(), true);
   settle(state, engine);
   state.library.clips = {
@@ -422,11 +422,8 @@ TEST_CASE("a build runs on a worker thread, the UI keeps drawing, Cancel stops i
   CHECK_FALSE(
       editor_start_build(state, engine, editor_library_build_request(state)));  // one at a time
   editor_cancel_build(state);
-  auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
-  while (state.build.job && std::chrono::steady_clock::now() < deadline) {
-    editor_step(state, engine);
-    std::this_thread::sleep_for(std::chrono::milliseconds(2));
-  }
+  gate.open();
+  step_until_built(state, engine);
   CHECK_FALSE(state.build.job);
   CHECK(state.messages.errors.back() == "build failed: cancelled");
   CHECK(state.spaces.size() == 1);
@@ -434,11 +431,7 @@ TEST_CASE("a build runs on a worker thread, the UI keeps drawing, Cancel stops i
   state.build.params.samples = 7;  // the fake's fast path
   state.build.name = "built";
   REQUIRE(editor_start_build(state, engine, editor_library_build_request(state)));
-  deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
-  while (state.build.job && std::chrono::steady_clock::now() < deadline) {
-    editor_step(state, engine);
-    std::this_thread::sleep_for(std::chrono::milliseconds(2));
-  }
+  step_until_built(state, engine);
   REQUIRE(state.spaces.size() == 2);
   CHECK(state.active_space == 1);
   CHECK(state.spaces[1].view.name == "built");
@@ -455,17 +448,16 @@ TEST_CASE("builds queued after a Cancel are still published, in queue order") {
   HeadlessImGui imgui;
   FakeEngine fake;
   Engine engine = fake.hooks();
-  // "slow" builds run until cancelled (capped at 30 s); the others finish at once.
-  engine.build_space = [](const BuildRequest& req, const BuildProgressFn&,
-                          const std::atomic<bool>& cancel) -> Result<SpaceView> {
-    const auto cap = std::chrono::steady_clock::now() + std::chrono::seconds(30);
-    while (req.name.rfind("slow", 0) == 0 && std::chrono::steady_clock::now() < cap) {
-      if (cancel) return Error{"cancelled"};
-      std::this_thread::sleep_for(std::chrono::milliseconds(2));
-    }
+  // "slow" builds wait for the gate (opened after Cancel); the others finish at once.
+  EditorState state;
+  test::Gate gate;  // after the state: opened before the state's jobs are joined
+  engine.build_space = [opened = gate.opened](
+                           const BuildRequest& req, const BuildProgressFn&,
+                           const std::atomic<bool>& cancel) -> Result<SpaceView> {
+    if (req.name.rfind("slow", 0) == 0) opened.wait();
+    if (cancel) return Error{"cancelled"};
     return six_point_space(req.name);
   };
-  EditorState state;
   auto request = [](const std::string& name) {
     BuildRequest r;
     r.name = name;
@@ -480,10 +472,10 @@ TEST_CASE("builds queued after a Cancel are still published, in queue order") {
   CHECK(state.build.queue.empty());
   editor_queue_build(state, request("after1"));
   editor_queue_build(state, request("after2"));
-  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
-  while (editor_builds_pending(state) && std::chrono::steady_clock::now() < deadline) {
+  gate.open();
+  for (int i = 0; i < 100 && editor_builds_pending(state); ++i) {
+    editor_wait_for_running_jobs(state);
     editor_poll_build(state, engine);
-    std::this_thread::sleep_for(std::chrono::milliseconds(2));
   }
   CHECK_FALSE(editor_builds_pending(state));
   REQUIRE(state.spaces.size() == 2);
@@ -509,11 +501,8 @@ TEST_CASE(
   };
   EditorState state;
   auto wait_for_job = [&] {
-    const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
-    while (state.build.job && std::chrono::steady_clock::now() < deadline) {
-      editor_poll_build(state, engine);
-      std::this_thread::sleep_for(std::chrono::milliseconds(2));
-    }
+    editor_wait_for_running_jobs(state);
+    editor_poll_build(state, engine);
     REQUIRE_FALSE(state.build.job);
   };
   BuildRequest req;
@@ -538,9 +527,7 @@ TEST_CASE(
   req.cache_path.clear();
   req.name = "first";
   REQUIRE(editor_start_build(state, engine, req));
-  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
-  while (!state.build.job->finished && std::chrono::steady_clock::now() < deadline)
-    std::this_thread::sleep_for(std::chrono::milliseconds(2));
+  job_wait<SpaceView>(*state.build.job);
   req.name = "second";
   REQUIRE(editor_start_build(state, engine, req));
   wait_for_job();

@@ -41,9 +41,9 @@ TEST_CASE("the demo library lists three groups, grabs first") {
   REQUIRE(r->size() == 3);
   CHECK((*r)[0].name == "grabs");
   CHECK((*r)[0].files.size() == 9);
-  CHECK_FALSE((*r)[0].params.cycle_auto);
+  CHECK((*r)[0].params.cycle == CycleMode::None);
   CHECK((*r)[1].name == "walks");
-  CHECK((*r)[1].params.cycle_auto);
+  CHECK((*r)[1].params.cycle == CycleMode::Auto);
   for (const BuildRequest& b : *r)
     for (const std::string& f : b.files) CHECK(std::filesystem::exists(f));
   Result<std::vector<BuildRequest>> missing = demo_build_requests("/nonexistent");
@@ -250,10 +250,10 @@ TEST_CASE("the editor builds the demo library as three spaces; from the cache in
   // The per-clip panel's preprocessing: walks get one cut cycle each, warped to L frames.
   editor_set_active_space(state, engine, 1);
   REQUIRE(editor_inspect_preprocessing(state, engine));
-  for (int i = 0; i < 3000 && state.preprocessing.pending.valid(); ++i) {
-    test::editor_step(state, engine);
-    std::this_thread::sleep_for(std::chrono::milliseconds(2));
-  }
+  REQUIRE(state.preprocessing.job);
+  job_wait(*state.preprocessing.job);
+  test::editor_step(state, engine);
+  CHECK_FALSE(state.preprocessing.job);
   const SpaceView& walks = state.spaces[1].view;
   REQUIRE(walks.clips.size() == 12);
   int references = 0;
@@ -341,7 +341,7 @@ TEST_CASE("a space built in the editor is kept in the cache, listed in Recent, a
   for (const char* g : {"high_center", "middle_center", "low_center", "middle_left"})
     editor_add_clips(state, engine, kDemo + "/grab/grab_" + g + ".bvh");
   state.build.params.samples = 40;
-  state.build.params.cycle_auto = false;
+  state.build.params.cycle = CycleMode::None;
   state.build.name = "my grabs";
   REQUIRE(editor_start_build(state, engine, editor_library_build_request(state)));
   test::step_until_built(state, engine);
@@ -376,4 +376,37 @@ TEST_CASE("a space built in the editor is kept in the cache, listed in Recent, a
   int after = 0;
   for (const auto& e : std::filesystem::directory_iterator(kept)) after += e.exists() ? 1 : 0;
   CHECK(after == kKeptBuiltSpaces);
+}
+
+TEST_CASE(
+    "'use the active space's parameters' then Rebuild keeps every parameter (epsilon, passes)") {
+  test::HeadlessImGui imgui;
+  const Engine engine = make_core_engine();
+  EditorState state;
+  Result<std::vector<BuildRequest>> demo = demo_build_requests(kDemo);
+  REQUIRE(demo.ok());
+  BuildRequest req = (*demo)[0];  // the grabs
+  req.name = "eps";
+  req.params.neighbors = 0;
+  req.params.epsilon = 1e6;  // every pair is a neighbour
+  req.params.passes = 2;
+  req.params.samples = 30;
+  req.open_path.clear(), req.cache_path.clear(), req.demo = false;  // build it, keep nothing
+  REQUIRE(editor_start_build(state, engine, req));
+  test::step_until_built(state, engine);
+  REQUIRE_MESSAGE(state.spaces.size() == 1,
+                  (state.messages.errors.empty() ? "" : state.messages.errors.back()));
+  state.build.params = editor_default_parameters();
+  editor_use_active_space_parameters(state);
+  CHECK(state.build.params.epsilon == 1e6);
+  CHECK(state.build.params.passes == 2);
+  REQUIRE(editor_start_build(state, engine, editor_rebuild_request(state)));
+  test::step_until_built(state, engine);
+  REQUIRE(state.spaces.size() == 1);  // the rebuild replaced it
+  const auto* rebuilt = static_cast<const Space*>(state.spaces[0].view.engine_data.get());
+  REQUIRE(rebuilt);
+  CHECK(rebuilt->parameters.epsilon == 1e6);
+  CHECK(rebuilt->parameters.passes == 2);
+  CHECK(rebuilt->parameters.neighbors == 0);
+  CHECK(rebuilt->parameters.samples == 30);
 }

@@ -1,13 +1,13 @@
-// The plot panel's per-space data: influence radii of the editor's 10,000-point benchmark
-// space through the k-d tree against the pairwise scan the panel used to run on opening.
+// The plot's per-space data (editor_influence_radii): influence radii of the editor's 10,000-point
+// benchmark space through the k-d tree against the pairwise scan the panel used to run on opening.
 #include <doctest/doctest.h>
 
 #include <algorithm>
 #include <chrono>
 
 #include "influence_reference.h"
+#include "ui/actions/editor_actions.h"
 #include "ui/panels/editor.h"
-#include "ui/panels/plot_panel.h"
 
 using namespace manimo;
 using namespace manimo::ui;
@@ -27,12 +27,17 @@ double median_seconds(int runs, F&& f) {
 }  // namespace
 
 TEST_CASE("influence radii of a 10,000-point space equal the pairwise scan (timed, not asserted)") {
-  const SpaceView space = make_benchmark_space(10000);
+  LoadedSpace loaded;
+  loaded.view = make_benchmark_space(10000);
+  const SpaceView& space = loaded.view;
   std::vector<std::pair<double, double>> xy;
   for (const PlotPoint& p : space.points) xy.push_back({p.x, p.y});
   std::vector<double> want, got;
   const double brute_s = median_seconds(3, [&] { want = test::influence_radii_brute_force(xy); });
-  const double tree_s = median_seconds(5, [&] { got = influence_radii(space); });
+  const double tree_s = median_seconds(5, [&] {
+    loaded.influence_radius.clear();  // recompute, not the cached copy
+    got = editor_influence_radii(loaded);
+  });
   REQUIRE(got.size() == 10000);
   CHECK(test::count_different(got, want) == 0);
   CHECK(*std::min_element(got.begin(), got.end()) > 0);  // random normal points: no duplicates

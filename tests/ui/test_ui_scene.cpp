@@ -173,7 +173,7 @@ SpaceView two_point_space() {
   SpaceView v;
   v.name = "walks";
   v.frames = 10;
-  v.params.cycle_auto = true;  // cyclic playback: the loop carry-over uses the displacement
+  v.params.cycle = CycleMode::Auto;  // cyclic playback: the loop carry-over uses the displacement
   v.points = {{0, 0, PointKind::SourceClip, -1}, {1, 0, PointKind::SourceClip, -1}};
   v.point_names = {"a", "b"};
   return v;

@@ -9,6 +9,7 @@
 #include <filesystem>
 #include <limits>
 
+#include "core/space/resample.h"
 #include "ui/actions/editor_actions.h"
 #include "ui/actions/space_cache.h"
 #include "ui/model/settings.h"
@@ -27,7 +28,7 @@ void take_foreground_result(EditorState& state, const Engine& engine) {
   if (!b.job) return;
   if (std::optional<Result<SpaceView>> result = build_job_take_result(*b.job)) {
     const BuildRequest request = b.job->request;
-    const double seconds = b.job->elapsed_s;
+    const double seconds = b.job->build_s;
     b.job.reset();
     finish_build(state, engine, request, seconds, *result);
   }
@@ -52,6 +53,21 @@ bool editor_start_build(EditorState& state, const Engine& engine, BuildRequest r
   build_job_start(*state.build.job, engine, std::move(request));
   editor_status(state, "building...");
   return true;
+}
+
+void editor_use_active_space_parameters(EditorState& state) {
+  if (const LoadedSpace* space = active_space(state)) state.build.params = space->view.params;
+}
+
+void editor_clamp_build_parameters(SpaceParameters& p) {
+  p.dims = std::clamp(p.dims, 1, 5);
+  p.neighbors = std::clamp(p.neighbors, 0, 200);
+  p.epsilon = std::isfinite(p.epsilon) ? std::clamp(p.epsilon, 0.0, 1e9) : 0.0;
+  p.samples = std::clamp(p.samples, 0, kMaxDenseSamples);
+  p.lambda = std::clamp(p.lambda, 0.5, 3.0);
+  p.time_limit_s = std::clamp(p.time_limit_s, 0.1, 3600.0);
+  p.frames = std::clamp(p.frames, 0, 10000);
+  p.passes = std::clamp(p.passes, 1, 100);
 }
 
 BuildRequest editor_rebuild_request(const EditorState& state) {
@@ -180,7 +196,7 @@ void editor_poll_build(EditorState& state, const Engine& engine) {
   for (size_t i = 0; i < b.background.size();) {
     if (std::optional<Result<SpaceView>> result = build_job_take_result(*b.background[i].job)) {
       b.parked.push_back({b.background[i].sequence, b.background[i].job->request,
-                          b.background[i].job->elapsed_s, std::move(*result)});
+                          b.background[i].job->build_s, std::move(*result)});
       b.background.erase(b.background.begin() + static_cast<long>(i));
     } else {
       ++i;
@@ -228,6 +244,12 @@ void editor_poll_build(EditorState& state, const Engine& engine) {
   }
 }
 
+void editor_wait_for_running_jobs(EditorState& state) {
+  if (state.build.job) job_wait<SpaceView>(*state.build.job);
+  for (BackgroundBuild& b : state.build.background) job_wait<SpaceView>(*b.job);
+  if (state.preprocessing.job) job_wait(*state.preprocessing.job);
+}
+
 bool editor_builds_pending(const EditorState& state) {
   return state.build.job || !state.build.background.empty() || !state.build.queue.empty() ||
          !state.build.parked.empty();
@@ -236,7 +258,7 @@ bool editor_builds_pending(const EditorState& state) {
 bool editor_inspect_preprocessing(EditorState& state, const Engine& engine) {
   LoadedSpace* space = active_space(state);
   if (!space) return false;
-  if (state.preprocessing.pending.valid()) return false;  // one at a time
+  if (state.preprocessing.job) return false;  // one at a time
   if (!engine.preprocess_clips) {
     editor_error(state, "preprocessing inspection is not available in this build of the editor");
     return false;
@@ -251,16 +273,21 @@ bool editor_inspect_preprocessing(EditorState& state, const Engine& engine) {
     return false;
   }
   state.preprocessing.space_name = space->view.name;
-  state.preprocessing.pending =
-      std::async(std::launch::async, engine.preprocess_clips, std::move(files), space->view.params);
+  state.preprocessing.job = std::make_unique<Job<std::vector<ClipInfo>>>();
+  job_start<std::vector<ClipInfo>>(
+      *state.preprocessing.job,
+      [preprocess = engine.preprocess_clips, files = std::move(files),
+       params = space->view.params](JobControl&) { return preprocess(files, params); });
   editor_status(state, "preprocessing the clips of " + space->view.name + "...");
   return true;
 }
 
 void editor_poll_preprocessing(EditorState& state) {
-  std::future<Result<std::vector<ClipInfo>>>& f = state.preprocessing.pending;
-  if (!f.valid() || f.wait_for(std::chrono::seconds(0)) != std::future_status::ready) return;
-  Result<std::vector<ClipInfo>> r = f.get();
+  if (!state.preprocessing.job) return;
+  std::optional<Result<std::vector<ClipInfo>>> taken = job_take_result(*state.preprocessing.job);
+  if (!taken) return;
+  state.preprocessing.job.reset();
+  Result<std::vector<ClipInfo>> r = std::move(*taken);
   if (!r) {
     editor_error(state, "preprocessing: " + r.error());
     return;

@@ -15,15 +15,15 @@ namespace {
 BuildRequest request_for(const std::string& demo_dir, const DemoSpaceSpec& spec) {
   BuildRequest r;
   r.name = spec.name;
-  r.params = build_params_from(spec.parameters);
+  r.params = spec.parameters;
   for (const std::string& f : spec.files)
     r.files.push_back((std::filesystem::path(demo_dir) / f).string());
   return r;
 }
 }  // namespace
 
-BuildParams demo_build_params(const std::string& group_type) {
-  return build_params_from(demo_space_parameters(group_type));
+SpaceParameters demo_build_params(const std::string& group_type) {
+  return demo_space_parameters(group_type);
 }
 
 Result<std::vector<BuildRequest>> demo_build_requests(const std::string& demo_dir) {

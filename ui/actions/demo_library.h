@@ -13,7 +13,7 @@
 namespace manimo::ui {
 
 // Build parameters for the demo (core's demo_space_parameters in the editor's form).
-BuildParams demo_build_params(const std::string& group_type);
+SpaceParameters demo_build_params(const std::string& group_type);
 
 // One request per group in DIR/library.json, in the order the editor shows them (grabs
 // first), with absolute clip files. Errors: a missing or malformed library.json, a group

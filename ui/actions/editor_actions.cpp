@@ -75,7 +75,8 @@ bool synthesize_full(EditorState& state, const Engine& engine, const std::vector
   space->last_point = at;
   space->last_coords = point;
   const Motion& m = state.synth.output.motion;
-  playback_set_motion(state.playback, m.frame_count, m.frame_time_s, space->view.params.cycle_auto);
+  playback_set_motion(state.playback, m.frame_count, m.frame_time_s,
+                      space->view.params.cycle == CycleMode::Auto);
   if (!keep_phase) {
     state.playback.time_s = 0;
     state.playback.loops_completed = 0;
@@ -152,7 +153,8 @@ bool editor_preview_sample(EditorState& state, const Engine& engine, int point, 
   state.preview.is_default = !user_action;
   if (!state.synth.active) {  // nothing else plays: the preview drives playback
     playback_set_motion(state.playback, state.preview.motion.frame_count,
-                        state.preview.motion.frame_time_s, space->view.params.cycle_auto);
+                        state.preview.motion.frame_time_s,
+                        space->view.params.cycle == CycleMode::Auto);
     state.playback.playing = true;
   }
   if (user_action) editor_status(state, "previewing " + name);

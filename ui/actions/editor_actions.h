@@ -77,6 +77,13 @@ void editor_add_clips(EditorState& state, const Engine& engine, const std::strin
 
 // Starts a build on a worker thread (refused while one runs).
 bool editor_start_build(EditorState& state, const Engine& engine, BuildRequest request);
+// Each plotted point's region of influence on the shown axes (half the distance to its
+// nearest neighbour), cached in space.influence_radius until the points change.
+const std::vector<double>& editor_influence_radii(LoadedSpace& space);
+// The panel's parameters become the active space's (all of them, epsilon and passes too).
+void editor_use_active_space_parameters(EditorState& state);
+// Keeps the panel's parameters in the ranges the engine accepts (its own checks still apply).
+void editor_clamp_build_parameters(SpaceParameters& p);
 // The request to rebuild the active space from its included clips with the panel's params.
 BuildRequest editor_rebuild_request(const EditorState& state);
 // The request to build a new space from the library's loaded clips.
@@ -89,6 +96,9 @@ void editor_cancel_build(EditorState& state);
 // Picks up a finished build: adds the space and makes it active (or shows the error);
 // then starts the next queued build.
 void editor_poll_build(EditorState& state, const Engine& engine);
+// Blocks until every running job (builds, preprocessing) has finished; their results are
+// published by the next poll. For tests and shutdown: the UI thread polls instead.
+void editor_wait_for_running_jobs(EditorState& state);
 // True while any build is running, queued or waiting to be published.
 bool editor_builds_pending(const EditorState& state);
 

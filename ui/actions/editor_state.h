@@ -4,7 +4,6 @@
 #pragma once
 #include <chrono>
 #include <cstdint>
-#include <future>
 #include <memory>
 #include <string>
 #include <vector>
@@ -12,6 +11,7 @@
 #include "core/motion/motion.h"
 #include "core/motion/root_motion.h"
 #include "ui/engine/build_job.h"
+#include "ui/engine/job.h"
 #include "ui/model/action_log.h"
 #include "ui/model/engine.h"
 #include "ui/model/pin_store.h"
@@ -128,7 +128,7 @@ struct ParkedBuild {
 };
 
 struct BuildPanelState {
-  BuildParams params;
+  SpaceParameters params = editor_default_parameters();
   std::string name = "space";
   std::unique_ptr<BuildJob> job;  // the build the user started (Build panel, Rebuild)
   std::vector<QueuedBuild> queue;
@@ -145,8 +145,8 @@ struct BuildPanelState {
 
 // The per-clip panel's preprocessing inspection, computed off the UI thread.
 struct PreprocessView {
-  std::future<Result<std::vector<ClipInfo>>> pending;
-  std::string space_name;  // the space whose clips it describes
+  std::unique_ptr<Job<std::vector<ClipInfo>>> job;  // null when none is pending
+  std::string space_name;                           // the space whose clips it describes
 };
 
 struct ExportState {

@@ -1,39 +1,26 @@
-// A space build on a worker thread: the UI polls progress, can cancel, and picks up the
-// result when it is done. The engine's build hook runs on the worker and touches nothing
-// but its own inputs and this job's guarded fields.
+// A space build (or a cached space opened) as a background Job (ui/engine/job.h). The
+// engine's hooks run on the worker and touch nothing but their own inputs and the job.
 #pragma once
-#include <atomic>
-#include <mutex>
 #include <optional>
 #include <string>
-#include <thread>
 
+#include "ui/engine/job.h"
 #include "ui/model/engine.h"
 
 namespace manimo::ui {
 
-struct BuildJob {
-  std::thread worker;
-  std::atomic<bool> cancel{false};
-  std::atomic<bool> finished{false};
-  std::atomic<double> progress{0};
-  std::mutex mutex;  // guards stage and result
-  std::string stage;
-  std::optional<Result<SpaceView>> result;
-  double elapsed_s = 0;  // set by the worker when it finishes
+struct BuildJob : Job<SpaceView> {
   BuildRequest request;
-
-  BuildJob() = default;
-  BuildJob(const BuildJob&) = delete;
-  BuildJob& operator=(const BuildJob&) = delete;
-  ~BuildJob();  // cancels and joins
+  double build_s = 0;  // the build's time, without the cache write
 };
 
-// Starts `engine.build_space(request)` on a new thread. The job must not be running.
+// Starts `engine.build_space(request)` (or `open_space(request.open_path)`) on a new
+// thread; a fresh build is then saved to request.cache_path when that is set.
 void build_job_start(BuildJob& job, const Engine& engine, BuildRequest request);
-// When the worker has finished: joins it and returns its result (once); otherwise nullopt.
-std::optional<Result<SpaceView>> build_job_take_result(BuildJob& job);
-bool build_job_running(const BuildJob& job);
-std::string build_job_stage(BuildJob& job);
+inline std::optional<Result<SpaceView>> build_job_take_result(BuildJob& job) {
+  return job_take_result<SpaceView>(job);
+}
+inline bool build_job_running(const BuildJob& job) { return job_running<SpaceView>(job); }
+inline std::string build_job_stage(BuildJob& job) { return job_stage(job); }
 
 }  // namespace manimo::ui

@@ -44,30 +44,13 @@ Result<SynthesisOutput> synthesize_on(const Space& s, const Eigen::VectorXd& p, 
 }
 }  // namespace
 
-BuildParams build_params_from(const SpaceParameters& p) {
-  BuildParams b;
-  b.dims = p.dims, b.neighbors = p.neighbors, b.samples = p.samples, b.lambda = p.lambda;
-  b.time_limit_s = p.time_limit_s, b.frames = p.frames, b.cycle_auto = p.cycle == CycleMode::Auto,
-  b.seed = p.seed;
-  return b;
-}
-
-SpaceParameters space_parameters_from(const BuildParams& b) {
-  SpaceParameters p;
-  p.dims = b.dims, p.neighbors = b.neighbors, p.samples = b.samples, p.lambda = b.lambda;
-  p.time_limit_s = b.time_limit_s, p.frames = b.frames,
-  p.cycle = b.cycle_auto ? CycleMode::Auto : CycleMode::None;
-  p.seed = b.seed;
-  return p;
-}
-
 SpaceView make_space_view(std::shared_ptr<const Space> space, const std::string& name) {
   SpaceView v;
   const Space& s = *space;
   v.name = name;
   v.frames = s.frames;
   v.frame_time_s = s.frame_time_s;
-  v.params = build_params_from(s.parameters);
+  v.params = s.parameters;
   v.residual_variance = s.residual_variance;
   std::map<std::string, int> label_index;
   for (const SpaceClip& c : s.clips)
@@ -156,9 +139,8 @@ Engine make_core_engine() {
           e.synthesize_point);
   g.sample_motion = guarded<Result<Motion>(const SpaceView&, int)>(e.sample_motion);
   g.write_bvh = guarded<Status(const std::string&, const Motion&)>(e.write_bvh);
-  g.preprocess_clips =
-      guarded<Result<std::vector<ClipInfo>>(const std::vector<std::string>&, const BuildParams&)>(
-          e.preprocess_clips);
+  g.preprocess_clips = guarded<Result<std::vector<ClipInfo>>(
+      const std::vector<std::string>&, const SpaceParameters&)>(e.preprocess_clips);
   return g;
 }
 
@@ -212,7 +194,7 @@ Engine make_core_engine_unguarded() {
     ProgressFn inner = [&progress](double f, const std::string& stage) {
       if (progress) progress(0.05 + 0.95 * f, stage);
     };
-    Result<Space> s = build_space(clips, space_parameters_from(req.params), inner, &cancel);
+    Result<Space> s = build_space(clips, req.params, inner, &cancel);
     if (!s) return Error{s.error()};
     return make_space_view(std::make_shared<const Space>(std::move(s.value())), req.name);
   };
@@ -244,7 +226,7 @@ Engine make_core_engine_unguarded() {
     return write_bvh(path, motion);
   };
   e.preprocess_clips = [](const std::vector<std::string>& files,
-                          const BuildParams& params) -> Result<std::vector<ClipInfo>> {
+                          const SpaceParameters& params) -> Result<std::vector<ClipInfo>> {
     std::vector<SourceClip> clips;
     for (const std::string& f : files) {
       Result<BvhReadResult> r = read_bvh(f);
@@ -252,7 +234,7 @@ Engine make_core_engine_unguarded() {
       clips.push_back({std::filesystem::path(f).stem().string(), f, std::move(r->motion)});
     }
     PreprocessOptions options;
-    options.cycle = params.cycle_auto ? CycleMode::Auto : CycleMode::None;
+    options.cycle = params.cycle;
     options.frames = params.frames;
     Result<PreparedSet> set = preprocess(clips, options);
     if (!set) return Error{set.error()};

@@ -19,7 +19,4 @@ Engine make_core_engine_unguarded();
 // each sample's root travel).
 SpaceView make_space_view(std::shared_ptr<const Space> space, const std::string& name);
 
-BuildParams build_params_from(const SpaceParameters& p);
-SpaceParameters space_parameters_from(const BuildParams& p);
-
 }  // namespace manimo::ui

@@ -12,20 +12,18 @@
 
 #include "core/base/result.h"
 #include "core/motion/motion.h"
+#include "core/space/space.h"
 
 namespace manimo::ui {
 
-// The engine's build parameters as the build panel edits them (mirrors `manimo build`).
-struct BuildParams {
-  int dims = 2;
-  int neighbors = 0;  // 0 = chosen from the set size
-  int samples = 1000;
-  double lambda = 1.0;  // valid 0.5 .. 3
-  double time_limit_s = 10.0;
-  int frames = 0;  // 0 = the reference clip's length
-  bool cycle_auto = true;
-  std::uint64_t seed = 1;
-};
+// The build panel edits core's SpaceParameters itself (no copy that could drift); the
+// editor starts from these defaults (denser and quicker than `manimo build`'s).
+inline SpaceParameters editor_default_parameters() {
+  SpaceParameters p;
+  p.samples = 1000;
+  p.time_limit_s = 10.0;
+  return p;
+}
 
 // What one plotted point is.
 enum class PointKind : std::uint8_t { SourceClip, DenseSample };
@@ -73,7 +71,7 @@ struct SpaceView {
   std::vector<QuantityColumn> quantities;
   std::vector<ClipInfo> clips;
   std::vector<double> residual_variance;  // d = 1..5
-  BuildParams params;
+  SpaceParameters params;
   std::vector<std::string> build_files;  // the inputs it was built from (for rebuild)
   int frames = 0;
   double frame_time_s = 1.0 / 30.0;
@@ -102,7 +100,7 @@ struct LoadedClip {
 struct BuildRequest {
   std::string name;
   std::vector<std::string> files;
-  BuildParams params;
+  SpaceParameters params = editor_default_parameters();
   bool activate = true;    // false: a background build (demo start-up) that becomes active
                            // only if no space is active when it finishes
   std::string cache_path;  // non-empty: the worker saves the built space there (a start-up cache)
@@ -136,7 +134,7 @@ struct Engine {
   // Preprocessing alone (cycle cut and time warp per clip), for the per-clip panel. Runs
   // off the UI thread like build_space.
   std::function<Result<std::vector<ClipInfo>>(const std::vector<std::string>& files,
-                                              const BuildParams& params)>
+                                              const SpaceParameters& params)>
       preprocess_clips;
 };
 

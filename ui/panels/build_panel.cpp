@@ -5,39 +5,35 @@
 #include <algorithm>
 #include <cstdio>
 
-#include "core/space/resample.h"
 #include "ui/actions/editor_actions.h"
 #include "ui/panels/panels.h"
 
 namespace manimo::ui {
 
 void build_panel(EditorState& state, const Engine& engine) {
-  BuildParams& p = state.build.params;
+  SpaceParameters& p = state.build.params;
   const bool running = state.build.job && build_job_running(*state.build.job);
   if (running) ImGui::BeginDisabled();
   ImGui::PushItemWidth(120);
   ImGui::InputInt("dims", &p.dims);
   ImGui::InputInt("neighbours (0 = auto)", &p.neighbors);
+  ImGui::InputDouble("epsilon (0 = neighbours)", &p.epsilon, 0.1, 1.0, "%.3f");
   ImGui::InputInt("samples N", &p.samples, 100, 1000);
   ImGui::InputDouble("lambda", &p.lambda, 0.1, 0.5, "%.2f");
   ImGui::InputDouble("time limit (s)", &p.time_limit_s, 1, 10, "%.1f");
   ImGui::InputInt("frames L (0 = reference)", &p.frames);
-  int cycle = p.cycle_auto ? 0 : 1;
+  ImGui::InputInt("passes", &p.passes);
+  int cycle = p.cycle == CycleMode::Auto ? 0 : 1;
   ImGui::Combo("cycle", &cycle, "auto\0none\0");
-  p.cycle_auto = cycle == 0;
+  p.cycle = cycle == 0 ? CycleMode::Auto : CycleMode::None;
   int seed = static_cast<int>(p.seed);
   ImGui::InputInt("seed", &seed);
   p.seed = static_cast<std::uint64_t>(std::max(0, seed));
   ImGui::PopItemWidth();
-  // Keep the values the engine accepts (its own checks still apply).
-  p.dims = std::clamp(p.dims, 1, 5);
-  p.neighbors = std::clamp(p.neighbors, 0, 200);
-  p.samples = std::clamp(p.samples, 0, kMaxDenseSamples);
-  p.lambda = std::clamp(p.lambda, 0.5, 3.0);
-  p.time_limit_s = std::clamp(p.time_limit_s, 0.1, 3600.0);
-  p.frames = std::clamp(p.frames, 0, 10000);
-  if (const LoadedSpace* space = active_space(state)) {
-    if (ImGui::Button("Use the active space's parameters")) p = space->view.params;
+  editor_clamp_build_parameters(p);
+  if (active_space(state)) {
+    if (ImGui::Button("Use the active space's parameters"))
+      editor_use_active_space_parameters(state);
     ImGui::SameLine();
     if (ImGui::Button("Rebuild active space"))
       editor_start_build(state, engine, editor_rebuild_request(state));

@@ -122,7 +122,7 @@ void clips_panel(EditorState& state, const Engine& engine) {
     }
     ImGui::EndTable();
   }
-  if (state.preprocessing.pending.valid()) {
+  if (state.preprocessing.job) {
     ImGui::TextDisabled("preprocessing...");
   } else if (ImGui::Button("Show preprocessing (cycle, time warp)")) {
     editor_inspect_preprocessing(state, engine);

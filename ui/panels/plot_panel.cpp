@@ -8,7 +8,6 @@
 #include <limits>
 #include <string>
 
-#include "core/embed/influence_radii.h"
 #include "ui/actions/editor_actions.h"
 
 namespace manimo::ui {
@@ -140,14 +139,6 @@ unsigned ramp_colour(double t) {
   return IM_COL32(mix(0), mix(1), mix(2), 255);
 }
 
-std::vector<double> influence_radii(const SpaceView& s, PlotAxes axes) {
-  const std::vector<Vec2d> pts = plot_positions(s, axes);
-  Eigen::MatrixXd xy(static_cast<Eigen::Index>(pts.size()), 2);
-  for (size_t i = 0; i < pts.size(); ++i)
-    xy.row(static_cast<Eigen::Index>(i)) << pts[i].x, pts[i].y;
-  return manimo::influence_radii(xy);
-}
-
 void plot_panel(EditorState& state, const Engine& engine) {
   LoadedSpace* space = active_space(state);
   ImVec2 origin = ImGui::GetCursorScreenPos();
@@ -212,8 +203,7 @@ void plot_panel(EditorState& state, const Engine& engine) {
       plot.quantity < static_cast<int>(s.quantities.size()))
     quantity_range(s.quantities[plot.quantity], q_lo, q_hi);
   if (plot.show_influence) {
-    if (space->influence_radius.size() != s.points.size())
-      space->influence_radius = influence_radii(s, plot.axes);
+    editor_influence_radii(*space);
     for (size_t i = 0; i < s.points.size(); ++i) {
       if (!plot.show_dense && s.points[i].kind == PointKind::DenseSample) continue;
       const float rad = static_cast<float>(space->influence_radius[i] * plot.view.pixels_per_unit);

@@ -20,10 +20,4 @@ void plot_panel(EditorState& state, const Engine& engine);
 unsigned label_colour(int label);
 unsigned ramp_colour(double t);
 
-// Per point, half the distance to its nearest other point (the region in which it is the
-// nearest sample): the "region of influence" overlay. core/embed/influence_radii.h on the points'
-// plotted positions in `axes`; computed once per space and projection
-// (LoadedSpace::influence_radius), not every frame.
-std::vector<double> influence_radii(const SpaceView& space, PlotAxes axes = {});
-
 }  // namespace manimo::ui
