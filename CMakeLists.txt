@@ -29,6 +29,23 @@ pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)
 
 add_compile_options(-Wall -Wextra)
 
+# Reliability builds (docs/RELIABILITY.md; scripts/sanitize_configure.sh makes build-asan with
+# both): everything under AddressSanitizer + UndefinedBehaviorSanitizer, any report fatal;
+# and libFuzzer coverage on everything plus the fuzz targets of tests/fuzz (clang only).
+option(MANIMO_SANITIZE "Build with -fsanitize=address,undefined" OFF)
+option(MANIMO_FUZZ "Build the libFuzzer targets (clang)" OFF)
+if(MANIMO_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined
+                      -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+if(MANIMO_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "MANIMO_FUZZ needs clang: configure with CC=clang CXX=clang++")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link)
+endif()
+
 # --- glad: the OpenGL 3.3 core loader, generated at build time (never committed).
 set(GLAD_DIR ${CMAKE_BINARY_DIR}/glad)
 add_custom_command(
@@ -100,6 +117,9 @@ target_compile_definitions(manimo PRIVATE MANIMO_ASSETS_DIR="${CMAKE_SOURCE_DIR}
 
 enable_testing()
 add_subdirectory(tests)
+if(MANIMO_FUZZ)
+  add_subdirectory(tests/fuzz)
+endif()
 if(EXISTS ${CMAKE_SOURCE_DIR}/bench/CMakeLists.txt)
   add_subdirectory(bench)
 endif()

@@ -38,15 +38,12 @@ Result<Eigen::VectorXd> parse_point(const std::string& text) {
     const size_t comma = text.find(',', start);
     const std::string part =
         text.substr(start, comma == std::string::npos ? std::string::npos : comma - start);
-    size_t used = 0;
-    double x = 0;
-    try {
-      x = std::stod(part, &used);
-    } catch (...) {
-      used = 0;
-    }
-    if (part.empty() || used != part.size() || !std::isfinite(x))
+    // strtod, not stod: a subnormal such as 1e-320 is a number (stod calls it out of range).
+    char* end = nullptr;
+    const double x = part.empty() ? 0.0 : std::strtod(part.c_str(), &end);
+    if (part.empty() || end != part.c_str() + part.size() || std::isnan(x))
       return Error{"--at: '" + part + "' is not a number (expected X,Y[,...])"};
+    if (!std::isfinite(x)) return Error{"--at: '" + part + "' is not a finite number"};
     v.push_back(x);
     if (comma == std::string::npos) break;
     start = comma + 1;

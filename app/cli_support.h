@@ -24,7 +24,8 @@ nlohmann::json coords_json(const Eigen::MatrixXd& m, int row);
 // A sample's display name: the clip's name, or sample_N for a dense sample.
 std::string sample_name(const Space& s, int i);
 
-// "X,Y[,...]" as a point; the error names the option (--at) and the bad part.
+// "X,Y[,...]" as a point of finite numbers (subnormals are numbers); the error names the
+// option (--at) and the bad part.
 Result<Eigen::VectorXd> parse_point(const std::string& text);
 
 }  // namespace manimo::app

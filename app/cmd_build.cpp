@@ -11,12 +11,17 @@
 #include "app/cli_support.h"
 #include "app/commands.h"
 #include "app/json_numbers.h"
+#include "app/json_output.h"
+#include "core/base/output_path.h"
 #include "core/bvh/clip_inputs.h"
 #include "core/space/space_builder.h"
 #include "core/space/space_file.h"
 
 namespace manimo::app {
 namespace {
+
+// Above this, build says up front what the n x n re-embedding costs.
+constexpr int kSamplesWorthAWarning = 4000;
 
 using nlohmann::json;
 
@@ -32,6 +37,15 @@ int run_build(BuildArgs a) {
     return fail("--cycle must be auto or none (got '" + a.cycle + "')");
   a.p.cycle = a.cycle == "none" ? CycleMode::None : CycleMode::Auto;
   if (auto v = validate_space_parameters(a.p); !v) return fail(v.error());
+  if (a.p.samples > kSamplesWorthAWarning) {
+    const double n = a.p.samples;
+    std::fprintf(stderr,
+                 "build: warning: --samples %d: the re-embedding keeps n x n matrices (about "
+                 "%.1f GB at n = %d, besides the motions) and takes minutes\n",
+                 a.p.samples, 4.0 * n * n * 8 / 1e9, a.p.samples);
+  }
+  // Checked now, not after the build: a wrong -o fails at once.
+  if (auto w = check_writable_target(a.output); !w) return fail(w.error());
   auto files = expand_bvh_inputs(a.inputs);
   if (!files) return fail(files.error());
   std::fprintf(stderr, "build: reading %zu files\n", files->size());
@@ -77,7 +91,7 @@ int run_build(BuildArgs a) {
                 {"stalled", stats.stalled},
                 {"seconds", stats.resample_s}}},
               {"notes", space->notes}};
-  std::printf("%s\n", out.dump().c_str());
+  print_json_line(out, "build");
   return 0;
 }
 

@@ -14,11 +14,13 @@
 #include "app/cli_support.h"
 #include "app/commands.h"
 #include "core/base/atomic_file.h"
+#include "core/base/output_path.h"
 #include "core/bvh/bvh.h"
 #include "core/bvh/clip_inputs.h"
 #include "core/embed/features.h"
 #include "core/embed/isomap.h"
 #include "core/prep/preprocess.h"
+#include "core/space/space_limits.h"
 
 namespace manimo::app {
 
@@ -82,6 +84,9 @@ int run_embed(const EmbedArgs& a) {
   using clock = std::chrono::steady_clock;
   const auto t0 = clock::now();
   if (a.coords_path.empty() && !a.print_weights) return fail("embed: --coords Y.csv is required");
+  for (const std::string* out : {&a.coords_path, &a.distances_path})
+    if (!out->empty())
+      if (auto w = check_writable_target(*out); !w) return fail(w.error());
   auto files = expand_bvh_inputs(a.inputs);
   if (!files) return fail(files.error());
   std::vector<std::string> warnings;
@@ -165,7 +170,7 @@ void add_embed_command(CLI::App& cli, Action& action) {
                    "auto: cut one cycle of cyclic motions; none: keep clips whole")
       ->check(CLI::IsMember({"auto", "none"}));
   embed->add_option("--frames", a->frames, "common length L (default: the reference clip's)")
-      ->check(CLI::Range(2, 1000000));
+      ->check(CLI::Range(2, kMaxSpaceFrames));
   embed->add_flag("--print-weights", a->print_weights,
                   "print the joint weights of the pose distance (CSV on stdout)");
   embed->callback([&action, a] { action = [a] { return run_embed(*a); }; });

@@ -8,6 +8,7 @@
 #include "app/cli_support.h"
 #include "app/commands.h"
 #include "app/json_numbers.h"
+#include "app/json_output.h"
 #include "core/bvh/bvh.h"
 #include "core/bvh/clip_inputs.h"
 #include "core/space/space_file.h"
@@ -56,7 +57,7 @@ int print_space_info(const std::string& path) {
               {"clip_residual_variance", s.clip_residual_variance},
               {"notes", s.notes},
               {"clips", clips}};
-  std::printf("%s\n", out.dump().c_str());
+  print_json_line(out, "info");
   return 0;
 }
 
@@ -80,8 +81,7 @@ int print_bvh_info(const std::string& path) {
                                        {"fps", display_fps(m.frame_time_s)},
                                        {"duration_s", round_decimals(m.duration_s(), 6)},
                                        {"channels", m.skeleton.channel_count()}};
-  std::printf("%s\n",
-              info.dump(-1, ' ', false, nlohmann::ordered_json::error_handler_t::replace).c_str());
+  print_json_line(info, "info");
   std::fflush(stdout);
   return 0;
 }

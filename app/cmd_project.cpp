@@ -8,6 +8,7 @@
 #include "app/cli_support.h"
 #include "app/commands.h"
 #include "app/json_numbers.h"
+#include "app/json_output.h"
 #include "core/space/space_file.h"
 #include "core/space/space_projection.h"
 
@@ -27,7 +28,7 @@ int run_project(const ProjectArgs& a) {
   auto clips = read_clips(a.clips);
   if (!clips) return fail(clips.error());
   auto projector = make_space_projector(*space);
-  if (!projector) return fail(projector.error());
+  if (!projector) return fail(a.space + ": " + projector.error());
   for (const SourceClip& c : *clips) {
     auto p = project_clip(*space, *projector, c);
     if (!p) return fail(p.error());
@@ -37,7 +38,7 @@ int run_project(const ProjectArgs& a) {
                  {"coordinates", coords},
                  {"nearest", space->clips[p->nearest_clip].name},
                  {"distance", p->nearest_distance}};
-    std::printf("%s\n", line.dump().c_str());
+    print_json_line(line, "project");
   }
   return 0;
 }

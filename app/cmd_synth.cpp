@@ -8,6 +8,8 @@
 #include "app/cli_support.h"
 #include "app/commands.h"
 #include "app/json_numbers.h"
+#include "app/json_output.h"
+#include "core/base/output_path.h"
 #include "core/bvh/bvh.h"
 #include "core/space/space_file.h"
 #include "core/space/synthesis.h"
@@ -25,6 +27,7 @@ struct SynthArgs {
 int run_synth(const SynthArgs& a) {
   auto point = parse_point(a.at);
   if (!point) return fail(point.error());
+  if (auto w = check_writable_target(a.output); !w) return fail(w.error());
   auto space = load_space(a.space);
   if (!space) return fail(space.error());
   if (point->size() != space->dims())
@@ -53,7 +56,7 @@ int run_synth(const SynthArgs& a) {
     std::fprintf(stderr,
                  "synth: note: the point is outside the data (%.4g from the nearest sample)\n",
                  r->nearest_distance);
-  std::printf("%s\n", out.dump().c_str());
+  print_json_line(out, "synth");
   return 0;
 }
 

@@ -10,6 +10,10 @@ namespace manimo::app {
 // A subcommand's action returns the process exit code.
 using Action = std::function<int()>;
 
+// All the subcommands below, the --version flag and "exactly one subcommand"
+// (app/cli_commands.cpp; main and the command-line fuzzer share it).
+void add_commands(CLI::App& cli, Action& action);
+
 // Each adds its subcommand to `cli` and sets `action` when it is parsed (app/cmd_NAME.cpp).
 void add_info_command(CLI::App& cli, Action& action);           // info (BVH and space files)
 void add_convert_command(CLI::App& cli, Action& action);        // convert

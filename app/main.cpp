@@ -1,6 +1,8 @@
 // manimo: the editor when run without a subcommand, otherwise a command-line tool.
 #include <cstdio>
 #include <cstring>
+#include <exception>
+#include <new>
 #include <string>
 
 #include "app/commands.h"
@@ -24,16 +26,8 @@ int main(int argc, char** argv) {
   CLI::App cli{
       "Manimo: motion synthesis on a learned semantic space.\n"
       "Run without a subcommand to open the editor."};
-  cli.set_version_flag("--version", "manimo 0.1.0");
-  cli.require_subcommand(1);
   manimo::app::Action action;
-  manimo::app::add_info_command(cli, action);
-  manimo::app::add_convert_command(cli, action);
-  manimo::app::add_generate_demo_command(cli, action);
-  manimo::app::add_build_command(cli, action);
-  manimo::app::add_embed_command(cli, action);
-  manimo::app::add_synth_command(cli, action);
-  manimo::app::add_project_command(cli, action);
+  manimo::app::add_commands(cli, action);
   try {
     cli.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -48,5 +42,13 @@ int main(int argc, char** argv) {
                  argc > 1 ? argv[1] : "");
     return 2;
   }
-  return action ? action() : 0;
+  // The last resort: an exception no command turned into an error is still one line.
+  try {
+    return action ? action() : 0;
+  } catch (const std::bad_alloc&) {
+    std::fprintf(stderr, "manimo: out of memory (the input asks for more than this machine has)\n");
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "manimo: internal error: %s\n", e.what());
+  }
+  return 1;
 }

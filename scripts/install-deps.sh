@@ -7,6 +7,7 @@ packages=(
   libglfw3-dev libimgui-dev libglm-dev libeigen3-dev python3-glad doctest-dev
   libspectra-dev libnanoflann-dev libcli11-dev nlohmann-json3-dev libstb-dev
   libbenchmark-dev
+  clang libclang-rt-14-dev llvm-14
   xvfb xauth xdotool libgl1-mesa-dri
   python3-numpy python3-sklearn
 )

@@ -12,8 +12,10 @@
 #include <unordered_map>
 
 #include "core/base/atomic_file.h"
+#include "core/base/number_text.h"
 #include "core/bvh/bvh.h"
 #include "core/bvh/bvh_lexer.h"
+#include "core/motion/frame_time.h"
 #include "core/motion/rotation.h"
 
 namespace manimo {
@@ -375,7 +377,12 @@ class BvhParser {
     std::string_view value;
     if (!read_label_line("frames", "Frames:", value, frames_line_)) return false;
     out_.frames_line = frames_line_;
-    if (!parse_int(value, declared_frames_) || declared_frames_ < 0 || declared_frames_ > INT_MAX)
+    const bool digits = !value.empty() && std::all_of(value.begin(), value.end(),
+                                                      [](char c) { return c >= '0' && c <= '9'; });
+    if (digits && (!parse_int(value, declared_frames_) || declared_frames_ > INT_MAX))
+      return failed(frames_line_, "frame count " + quoted(value) + " is too large (at most " +
+                                      std::to_string(INT_MAX) + ")");
+    if (!parse_int(value, declared_frames_) || declared_frames_ < 0)
       return failed(frames_line_,
                     "frame count " + quoted(value) + " is not a non-negative integer");
     int time_line = 0;
@@ -387,6 +394,10 @@ class BvhParser {
     if (s == NumberStatus::not_finite || dt <= 0)
       return failed(time_line,
                     "frame time " + quoted(value) + " must be a positive number of seconds");
+    if (dt < kMinFrameTimeS || dt > kMaxFrameTimeS)
+      return failed(time_line, "frame time " + quoted(value) + " is out of range (" +
+                                   number_text(kMinFrameTimeS) + " to " +
+                                   number_text(kMaxFrameTimeS) + " seconds)");
     out_.motion.frame_time_s = dt;
     return true;
   }

@@ -6,8 +6,10 @@
 #include <cmath>
 
 #include "core/base/atomic_file.h"
+#include "core/base/number_text.h"
 #include "core/bvh/bvh.h"
 #include "core/bvh/bvh_lexer.h"
+#include "core/motion/frame_time.h"
 #include "core/motion/rotation.h"
 
 namespace manimo {
@@ -178,6 +180,9 @@ std::string bvh_write_problem(const Motion& m) {
   }
   if (!(m.frame_time_s > 0) || !std::isfinite(m.frame_time_s))
     return "the frame time is not a positive number of seconds";
+  if (m.frame_time_s < kMinFrameTimeS || m.frame_time_s > kMaxFrameTimeS)
+    return "the frame time " + number_text(m.frame_time_s) + " s is out of range (" +
+           number_text(kMinFrameTimeS) + " to " + number_text(kMaxFrameTimeS) + " seconds)";
   const size_t expected = static_cast<size_t>(m.frame_count) * n;
   if (m.frame_count < 0 || m.rotations.size() != expected || m.translations.size() != expected)
     return "the motion's arrays do not match its frame and joint counts";

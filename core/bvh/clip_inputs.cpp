@@ -41,11 +41,22 @@ Result<std::vector<SourceClip>> read_source_clips(const std::vector<std::string>
                                                   std::vector<std::string>& warnings) {
   std::vector<SourceClip> clips;
   clips.reserve(files.size());
+  std::vector<std::string> errors;  // every unreadable file, so one run names them all
   for (const std::string& f : files) {
     auto r = read_bvh(f);
-    if (!r) return Error{r.error()};
+    if (!r) {
+      errors.push_back(r.error());
+      continue;
+    }
     warnings.insert(warnings.end(), r->warnings.begin(), r->warnings.end());
     clips.push_back({fs::path(f).stem().string(), f, std::move(r->motion)});
+  }
+  if (errors.size() == 1) return Error{errors[0]};
+  if (!errors.empty()) {
+    std::string all;
+    for (const std::string& e : errors) all += e + "\n";
+    return Error{all + std::to_string(errors.size()) + " of " + std::to_string(files.size()) +
+                 " input files cannot be read (listed above)"};
   }
   return clips;
 }

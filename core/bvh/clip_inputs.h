@@ -16,7 +16,8 @@ bool has_bvh_extension(const std::string& path);  // ".bvh", any case
 Result<std::vector<std::string>> expand_bvh_inputs(const std::vector<std::string>& inputs);
 
 // Reads each file as a SourceClip named by its file stem. Reader warnings are appended to
-// `warnings`; the first unreadable file is the error.
+// `warnings`. Every file is read: one unreadable file is its one-line error; several are one
+// line each, then "K of N input files cannot be read (listed above)".
 Result<std::vector<SourceClip>> read_source_clips(const std::vector<std::string>& files,
                                                   std::vector<std::string>& warnings);
 

@@ -3,10 +3,13 @@
 #include <algorithm>
 #include <cctype>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 
 #include "core/embed/nearest_neighbors.h"
+#include "core/motion/frame_time.h"
 #include "core/motion/motion_blend.h"
+#include "core/space/space_limits.h"
 
 namespace manimo {
 
@@ -22,12 +25,33 @@ void rebuild_dense_samples(Space& space) {
   }
 }
 
+std::string space_size_problem(std::uint64_t samples, int frames, int joints) {
+  if (samples > static_cast<std::uint64_t>(kMaxSpaceSamples))
+    return std::to_string(samples) + " samples; a space holds at most " +
+           std::to_string(kMaxSpaceSamples);
+  // One frame of one joint in memory: a quaternion and a translation. With samples <= 20000
+  // and frames <= kMaxSpaceFrames (callers check), the product stays far below 2^64.
+  const std::uint64_t per_joint_frame = sizeof(Eigen::Quaterniond) + sizeof(Eigen::Vector3d);
+  const std::uint64_t bytes = samples * static_cast<std::uint64_t>(std::max(frames, 0)) *
+                              static_cast<std::uint64_t>(std::max(joints, 0)) * per_joint_frame;
+  if (bytes <= kMaxSpaceMotionBytes) return "";
+  char why[200];
+  std::snprintf(why, sizeof why,
+                "%llu samples x %d frames x %d joints of motion take %.0f MiB; a space holds at "
+                "most %llu MiB",
+                static_cast<unsigned long long>(samples), frames, joints,
+                static_cast<double>(bytes) / (1 << 20),
+                static_cast<unsigned long long>(kMaxSpaceMotionBytes >> 20));
+  return why;
+}
+
 std::string space_problem(const Space& s) {
   const size_t n0 = s.clips.size();
   const size_t n = n0 + s.recipes.size();
   if (n0 == 0) return "the space has no clips";
   if (s.frames < 1) return "the space has no frames";
-  if (!(s.frame_time_s > 0.0) || !std::isfinite(s.frame_time_s)) return "bad frame time";
+  if (!(s.frame_time_s >= kMinFrameTimeS && s.frame_time_s <= kMaxFrameTimeS))
+    return "bad frame time";
   if (s.skeleton.joint_count() == 0) return "the space has no skeleton";
   if (s.body_root < 0 || s.body_root >= s.skeleton.joint_count())
     return "bad body root joint index";

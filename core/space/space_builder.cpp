@@ -10,6 +10,7 @@
 #include "core/embed/features.h"
 #include "core/embed/isomap.h"
 #include "core/space/resample.h"
+#include "core/space/space_limits.h"
 
 namespace manimo {
 namespace {
@@ -71,9 +72,12 @@ Status validate_space_parameters(const SpaceParameters& p) {
   if (!(p.lambda >= kMinLambda && p.lambda <= kMaxLambda))
     return Error{"lambda must be between 0.5 and 3 (got " + number_text(p.lambda) + ")"};
   if (!(p.time_limit_s >= 0.0) || !std::isfinite(p.time_limit_s))
-    return Error{"time-limit must not be negative"};
-  if (p.frames < 0 || p.frames == 1)
-    return Error{"frames must be at least 2 (got " + std::to_string(p.frames) + ")"};
+    return Error{"time-limit must be a finite number of seconds, 0 or more (got " +
+                 number_text(p.time_limit_s) + ")"};
+  // 0: the reference clip's length.
+  if (p.frames < 0 || p.frames == 1 || p.frames > kMaxSpaceFrames)
+    return Error{"frames must be between 2 and " + std::to_string(kMaxSpaceFrames) + " (got " +
+                 std::to_string(p.frames) + ")"};
   if (p.passes < 1 || p.passes > 100) return Error{"passes must be between 1 and 100"};
   return ok_status();
 }
@@ -105,6 +109,17 @@ Result<Space> build_space(const std::vector<SourceClip>& clips, const SpaceParam
   if (cancelled()) return Error{"build cancelled"};
   PreparedSet& set = *prepared;
   stats.preprocess_s = since(t0);
+  // A space its file could not hold is refused now, before the long part.
+  const std::uint64_t total = std::max<std::uint64_t>(set.clips.size(), p.samples);
+  if (std::string big = space_size_problem(total, set.frames, set.skeleton.joint_count());
+      !big.empty()) {
+    const std::uint64_t per_sample = static_cast<std::uint64_t>(set.frames) *
+                                     static_cast<std::uint64_t>(set.skeleton.joint_count()) * 56;
+    const std::uint64_t fit = std::min<std::uint64_t>(
+        kMaxSpaceSamples, per_sample > 0 ? kMaxSpaceMotionBytes / per_sample : 0);
+    return Error{"the space would be too large: " + big + " (at most " + std::to_string(fit) +
+                 " samples of this length)"};
+  }
 
   Space s;
   s.parameters = p;

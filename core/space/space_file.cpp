@@ -1,18 +1,26 @@
 #include "core/space/space_file.h"
 
+#include <sys/stat.h>
+
+#include <cerrno>
 #include <cmath>
 #include <cstdint>
+#include <cstdio>
 #include <cstring>
 #include <type_traits>
 
 #include "core/base/atomic_file.h"
 #include "core/base/fnv1a.h"
+#include "core/base/number_text.h"
+#include "core/motion/frame_time.h"
+#include "core/space/space_limits.h"
 
 namespace manimo {
 namespace {
 
 constexpr char kMagic[12] = {'M', 'A', 'N', 'I', 'M', 'O', '-', 'S', 'P', 'A', 'C', 'E'};
-constexpr size_t kHeaderBytes = 12 + 4 + 8 + 8;
+constexpr size_t kHeaderBytes = kSpaceFileHeaderBytes;
+static_assert(kHeaderBytes == 12 + 4 + 8 + 8, "magic, version, size, checksum");
 // The payload checksum is FNV-1a 64 seeded with this value (the standard offset basis with
 // its last digit lost when the format was written); it is part of the format, so it stays.
 constexpr std::uint64_t kChecksumSeed = 1469598103934665603ull;
@@ -44,6 +52,14 @@ struct Writer {
   }
 };
 
+// A name from the file as an error message shows it: control bytes (a newline would break
+// the one-line message) become '?'.
+std::string shown(std::string name) {
+  for (char& c : name)
+    if (static_cast<unsigned char>(c) < 0x20 || c == 0x7f) c = '?';
+  return name;
+}
+
 // Every read is bounds-checked; the first failure sticks and reads return zeros after it.
 struct Reader {
   const char* p;
@@ -68,10 +84,11 @@ struct Reader {
     return v;
   }
   int i32() { return pod<std::int32_t>(); }
-  // A count whose elements take at least `min_bytes` each, so it cannot exceed the data.
-  size_t count(size_t min_bytes) {
+  // A count whose elements take at least `min_bytes` each, so it cannot exceed the data
+  // (compared by division: n * min_bytes may not fit in 64 bits).
+  size_t count(std::uint64_t min_bytes) {
     const std::uint32_t n = pod<std::uint32_t>();
-    if (ok() && static_cast<std::uint64_t>(n) * min_bytes > left) fail("a count exceeds the data");
+    if (ok() && min_bytes > 0 && n > left / min_bytes) fail("a count exceeds the data");
     return ok() ? n : 0;
   }
   double f64() {
@@ -100,8 +117,14 @@ struct Reader {
   Eigen::MatrixXd matrix() {
     const size_t rows = count(0);
     const size_t cols = count(0);
-    if (ok() && static_cast<std::uint64_t>(rows) * cols * 8 > left)
-      fail("a matrix exceeds the data");
+    // rows * cols * 8 may wrap around 2^64 (2^31 x 2^30 does): compare by division.
+    if (ok() && cols > 0 && rows > left / 8 / cols)
+      fail("a matrix of " + std::to_string(rows) + " x " + std::to_string(cols) +
+           " exceeds the data");
+    // An empty dimension passes the data check; 4e9 x 0 would still loop 4e9 times.
+    if (ok() && (rows > static_cast<size_t>(kMaxSpaceSamples) || cols > 16))
+      fail("a matrix of " + std::to_string(rows) + " x " + std::to_string(cols) +
+           " is larger than any space's");
     if (!ok()) return {};
     Eigen::MatrixXd m(rows, cols);
     for (size_t r = 0; r < rows; ++r)
@@ -134,10 +157,10 @@ Skeleton read_skeleton(Reader& r) {
     j.parent = r.i32();
     if (r.ok() && (j.parent < -1 || j.parent >= static_cast<int>(i) || (i > 0 && j.parent < 0) ||
                    (i == 0 && j.parent != -1)))
-      r.fail("joint '" + j.name + "' has a bad parent index");
+      r.fail("joint '" + shown(j.name) + "' has a bad parent index");
     j.offset = r.vec3();
     const size_t channels = r.count(1);
-    if (channels > 6) r.fail("joint '" + j.name + "' has more than 6 channels");
+    if (channels > 6) r.fail("joint '" + shown(j.name) + "' has more than 6 channels");
     for (size_t c = 0; c < channels && r.ok(); ++c) {
       const auto v = r.pod<std::uint8_t>();
       if (v > static_cast<std::uint8_t>(Channel::Zrotation)) r.fail("bad channel code");
@@ -208,11 +231,17 @@ std::string encode_space(const Space& s) {
   for (const auto& n : s.notes) w.str(n);
 
   Writer file;
+  return space_file_with_payload(w.out);
+}
+
+std::string space_file_with_payload(std::string_view payload) {
+  Writer file;
+  file.out.reserve(kHeaderBytes + payload.size());
   file.out.append(kMagic, sizeof(kMagic));
   file.pod<std::uint32_t>(kSpaceFileVersion);
-  file.pod<std::uint64_t>(w.out.size());
-  file.pod<std::uint64_t>(fnv1a64(std::string_view(w.out.data(), w.out.size()), kChecksumSeed));
-  file.out += w.out;
+  file.pod<std::uint64_t>(payload.size());
+  file.pod<std::uint64_t>(fnv1a64(payload, kChecksumSeed));
+  file.out += payload;
   return file.out;
 }
 
@@ -237,6 +266,10 @@ Result<Space> decode_space(const std::string& bytes, const std::string& name) {
   if (have > size)
     return Error{name + ": corrupt space file (" + std::to_string(have - size) +
                  " unexpected bytes after the payload)"};
+  if (size > kMaxSpaceFileBytes)
+    return Error{name + ": " + std::to_string(bytes.size()) +
+                 " bytes is larger than any space file (at most " +
+                 std::to_string(kMaxSpaceFileBytes) + ")"};
   const char* payload = bytes.data() + kHeaderBytes;
   if (fnv1a64(std::string_view(payload, size), kChecksumSeed) != checksum)
     return Error{name + ": corrupt space file (checksum mismatch; the file was damaged)"};
@@ -261,7 +294,13 @@ Result<Space> decode_space(const std::string& bytes, const std::string& name) {
     r.fail("bad build parameters");
 
   s.frame_time_s = r.f64();
+  if (r.ok() && !(s.frame_time_s >= kMinFrameTimeS && s.frame_time_s <= kMaxFrameTimeS))
+    r.fail("frame time " + number_text(s.frame_time_s) + " s is out of range (" +
+           number_text(kMinFrameTimeS) + " to " + number_text(kMaxFrameTimeS) + " seconds)");
   s.frames = r.i32();
+  if (r.ok() && s.frames > kMaxSpaceFrames)
+    r.fail(std::to_string(s.frames) + " frames; a space holds at most " +
+           std::to_string(kMaxSpaceFrames));
   s.body_root = r.i32();
   s.body_forward_local = r.vec3();
   s.reference = r.i32();
@@ -272,9 +311,20 @@ Result<Space> decode_space(const std::string& bytes, const std::string& name) {
   s.skeleton = read_skeleton(r);
   const int joints = s.skeleton.joint_count();
   if (r.ok() && (s.frames < 1 || joints < 1)) r.fail("no frames or no joints");
-  const size_t per_clip = static_cast<size_t>(std::max(s.frames, 0)) * joints * 7 * 8;
+  // A clip's bytes in the file: names (>= 12), 3 ints, a warp count, and 7 doubles per
+  // joint frame. In 64 bits: frames <= kMaxSpaceFrames and joints < 2^32, so it cannot wrap.
+  const std::uint64_t per_clip_in_file =
+      static_cast<std::uint64_t>(std::max(s.frames, 0)) * static_cast<std::uint64_t>(joints) * 56 +
+      28;
+  // Refuses a space whose decoded motions would pass the limit, before allocating them.
+  auto check_decoded_size = [&](std::uint64_t samples) {
+    if (!r.ok()) return;
+    const std::string problem = space_size_problem(samples, s.frames, joints);
+    if (!problem.empty()) r.fail(problem);
+  };
 
-  const size_t clips = r.count(per_clip + 28);
+  const size_t clips = r.count(per_clip_in_file);
+  check_decoded_size(clips);
   for (size_t i = 0; i < clips && r.ok(); ++i) {
     SpaceClip c;
     c.name = r.str();
@@ -299,9 +349,13 @@ Result<Space> decode_space(const std::string& bytes, const std::string& name) {
     s.samples.push_back(std::move(m));
   }
   const size_t recipes = r.count(4);
+  check_decoded_size(static_cast<std::uint64_t>(clips) + recipes);
   for (size_t i = 0; i < recipes && r.ok(); ++i) {
     SampleRecipe rec;
     const size_t k = r.count(12);
+    if (k > static_cast<size_t>(kMaxRecipeSources))
+      r.fail("a recipe blends " + std::to_string(k) + " samples; at most " +
+             std::to_string(kMaxRecipeSources));
     for (size_t j = 0; j < k && r.ok(); ++j) {
       rec.sources.push_back(r.i32());
       rec.weights.push_back(r.f64());
@@ -320,7 +374,13 @@ Result<Space> decode_space(const std::string& bytes, const std::string& name) {
 
   // Validate before replaying recipes (they index samples); dense samples are still empty.
   s.samples.resize(s.clips.size() + s.recipes.size());
-  const std::string problem = space_problem(s);
+  std::string problem = space_problem(s);
+  // k of the ISOMAP graph, which projection rebuilds (0 only for an epsilon graph).
+  const int n = s.sample_count();
+  const int k_min = p.epsilon > 0 ? 0 : 1;
+  if (problem.empty() && (s.neighbors_used < k_min || s.neighbors_used > n - 1))
+    problem = "neighbors_used " + std::to_string(s.neighbors_used) + " is not between " +
+              std::to_string(k_min) + " and " + std::to_string(n - 1);
   if (!problem.empty()) return Error{name + ": corrupt space file (" + problem + ")"};
   rebuild_dense_samples(s);
   s.max_spacing = max_nearest_spacing(s.coords);
@@ -332,6 +392,12 @@ Status save_space(const std::string& path, const Space& space) {
 }
 
 Result<Space> load_space(const std::string& path) {
+  struct stat st;
+  if (::stat(path.c_str(), &st) == 0 && S_ISREG(st.st_mode) &&
+      static_cast<std::uint64_t>(st.st_size) > kMaxSpaceFileBytes)
+    return Error{path + ": " + std::to_string(st.st_size) +
+                 " bytes is larger than any space file (at most " +
+                 std::to_string(kMaxSpaceFileBytes) + ")"};
   auto bytes = read_file(path);
   if (!bytes) return Error{bytes.error()};
   return decode_space(*bytes, path);

@@ -14,8 +14,15 @@
 // bit in a few tens of milliseconds.
 // Writing is atomic. Reading checks magic, version, size and checksum, then every count
 // and value, so a truncated or corrupt file gives one clear line, never a crash or NaN.
+// Limits (docs/RELIABILITY.md), all checked without overflow before anything is allocated:
+// the file size, the frame time (core/motion/motion.h), the frame and sample counts and the
+// memory the decoded motions take (core/space/space.h), the sources of one recipe. A file
+// past one is refused with its numbers.
 #pragma once
+#include <cstddef>
+#include <cstdint>
 #include <string>
+#include <string_view>
 
 #include "core/base/result.h"
 #include "core/space/space.h"
@@ -23,6 +30,12 @@
 namespace manimo {
 
 constexpr unsigned kSpaceFileVersion = 1;
+constexpr std::size_t kSpaceFileHeaderBytes = 32;
+constexpr std::uint64_t kMaxSpaceFileBytes = 128ull << 20;
+constexpr int kMaxRecipeSources = 16;  // resampling blends dims + 1 <= 11
+
+// The header (magic, version, payload size and checksum) followed by `payload`.
+std::string space_file_with_payload(std::string_view payload);
 
 std::string encode_space(const Space& space);
 // `name` is used in messages (normally the path).

@@ -177,7 +177,7 @@ TEST_CASE("bad inputs: one line, exit 1") {
   check_error(run_manimo("build " + grabs() + out + " --cycle maybe"),
               "--cycle must be auto or none (got 'maybe')");
   check_error(run_manimo("build " + grabs() + out + " --frames 1"),
-              "frames must be at least 2 (got 1)");
+              "frames must be between 2 and 10000 (got 1)");
   check_error(run_manimo("build " + grabs() + out + " --samples -5"),
               "samples must be between 0 and 10000 (the dense set is re-embedded with n^2 "
               "memory) (got -5)");
@@ -187,7 +187,7 @@ TEST_CASE("bad inputs: one line, exit 1") {
   check_error(run_manimo("build " + grabs() + out + " --dims 0"),
               "dims must be between 1 and 10 (got 0)");
   check_error(run_manimo("build " + grabs() + out + " --time-limit -1"),
-              "time-limit must not be negative");
+              "time-limit must be a finite number of seconds, 0 or more (got -1)");
   check_error(run_manimo("build /nonexistent/walks" + out),
               "/nonexistent/walks: no such file or folder");
   check_error(run_manimo("build '" + dir + "'" + out), dir + ": no .bvh files in this folder");

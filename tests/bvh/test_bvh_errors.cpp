@@ -212,7 +212,9 @@ TEST_CASE("missing or bad Frames: line") {
   CHECK(error_of(edit("Frames: 2", "Frames:")) ==
         "t.bvh:17: frame count '' is not a non-negative integer");
   CHECK(error_of(edit("Frames: 2", "Frames: 99999999999999999999")) ==
-        "t.bvh:17: frame count '99999999999999999999' is not a non-negative integer");
+        "t.bvh:17: frame count '99999999999999999999' is too large (at most 2147483647)");
+  CHECK(error_of(edit("Frames: 2", "Frames: 4000000000")) ==
+        "t.bvh:17: frame count '4000000000' is too large (at most 2147483647)");
   const std::string cut = std::string(kBase).substr(0, std::string(kBase).find("Frames"));
   CHECK(error_of(cut) == "t.bvh:17: missing 'Frames:' line after MOTION (end of file)");
 }
@@ -225,6 +227,10 @@ TEST_CASE("zero, negative or non-numeric frame time") {
   CHECK(error_of(edit("0.0333333", "inf")) ==
         "t.bvh:18: frame time 'inf' must be a positive number of seconds");
   CHECK(error_of(edit("0.0333333", "fast")) == "t.bvh:18: frame time 'fast' is not a number");
+  CHECK(error_of(edit("0.0333333", "1e308")) ==
+        "t.bvh:18: frame time '1e308' is out of range (1e-05 to 10 seconds)");
+  CHECK(error_of(edit("0.0333333", "1e-9")) ==
+        "t.bvh:18: frame time '1e-9' is out of range (1e-05 to 10 seconds)");
   CHECK(error_of(edit("Frame Time: 0.0333333", "Frame Rate: 30")) ==
         "t.bvh:18: expected 'Frame Time:', found 'Frame Rate: 30'");
 }

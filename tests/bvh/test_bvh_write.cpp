@@ -238,6 +238,10 @@ TEST_CASE("write_bvh refuses, in one line, a motion the file cannot represent") 
   m.frame_time_s = 0;
   CHECK(refused(m) == path + ": cannot write: the frame time is not a positive number of seconds");
   m = good;
+  m.frame_time_s = 1e308;  // would be written, and read back as "fps 0, duration null"
+  CHECK(refused(m) ==
+        path + ": cannot write: the frame time 1e+308 s is out of range (1e-05 to 10 seconds)");
+  m = good;
   m.rotations.pop_back();
   CHECK(refused(m) ==
         path + ": cannot write: the motion's arrays do not match its frame and joint counts");

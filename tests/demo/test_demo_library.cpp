@@ -78,7 +78,8 @@ TEST_CASE("generate-demo reproduces the committed assets/demo byte for byte") {
   CHECK(generated.size() == 68);  // 30 x (.bvh + .json), README, library.json, 3 x spaces/
   for (const char* group : {"grab", "walk", "step_over"})
     CHECK_MESSAGE(generated.count(std::string("spaces/") + group + ".space") == 1, group);
-  for (const auto& [name, text] : generated) {
+  for (const auto& [generated_name, text] : generated) {
+    const std::string& name = generated_name;  // doctest's message lambdas capture it
     const auto it = committed.find(name);
     CHECK_MESSAGE(it != committed.end(), "generated but not committed: assets/demo/" << name);
     if (it != committed.end() && it->second != text)
@@ -86,9 +87,11 @@ TEST_CASE("generate-demo reproduces the committed assets/demo byte for byte") {
                                 << first_different_line(it->second, text)
                                 << "; regenerate with: manimo generate-demo assets/demo");
   }
-  for (const auto& [name, text] : committed)
+  for (const auto& [committed_name, text] : committed) {
+    const std::string& name = committed_name;  // doctest's message lambdas capture it
     CHECK_MESSAGE(generated.count(name) == 1,
                   "committed but no longer generated: assets/demo/" << name);
+  }
   size_t bytes = 0;
   for (const auto& [name, text] : committed) bytes += text.size();
   std::printf("assets/demo: %zu files, %zu bytes\n", committed.size(), bytes);

@@ -63,10 +63,11 @@ TEST_CASE("step-over: 9 clips, both feet clear the obstacle, peaks follow the cl
     CHECK(m.fps() == doctest::Approx(60));
     const FootStats left = foot_stats(m, dj::left_foot), right = foot_stats(m, dj::right_foot);
     const double h = StepOverObstacle::height_cm;
-    for (const auto& [st, clearance, name] :
+    for (const auto& [st, clearance, side_name] :
          {std::make_tuple(left, p.left_clearance_cm, "left"),
           std::make_tuple(right, p.right_clearance_cm, "right")}) {
-      INFO(p.name << " " << name);
+      const char* side = side_name;  // doctest's INFO lambda captures it
+      INFO(p.name << " " << side);
       CHECK(st.frames_over_obstacle > 3);
       CHECK(st.min_over_obstacle_cm > h);
       CHECK(st.peak_sole_cm == doctest::Approx(h + clearance).epsilon(0.01));

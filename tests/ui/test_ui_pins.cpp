@@ -373,3 +373,38 @@ TEST_CASE("an unwritable pins location is one message per change, and the pins s
   CHECK(s.state.messages.errors[0].find(dir + "/blocker/pins.json") == 0);
   CHECK(s.state.messages.errors[0].find("; pins are not saved") != std::string::npos);
 }
+
+TEST_CASE("a space opened from a path that is not UTF-8: P pins, the pins persist and return") {
+  HeadlessImGui imgui;
+  const std::string dir = temp_dir("ui_pins_latin1");
+  const std::string pins = dir + "/config/manimo/pins.json";
+  const std::string walks = write_space_file(dir + "/caf\xE9 walks.manimo", "walks");
+  {
+    Session s(pins);
+    REQUIRE(editor_open_space(s.state, s.engine, walks));
+    s.frame();
+    s.pin_at({0.25, -0.5});  // P: the pins file is written at once
+    REQUIRE(s.space().pins.size() == 1);
+    s.space().pins[0].name = "pin \xFF";  // a name that is not UTF-8 either
+    s.frame();
+    CHECK(s.state.messages.errors.empty());
+    REQUIRE(fs::exists(pins));
+  }
+  Session s(pins);
+  REQUIRE(editor_open_space(s.state, s.engine, walks));
+  CHECK(s.state.messages.status == "opened " + walks + " (1 pin restored)");
+  REQUIRE(s.space().pins.size() == 1);
+  CHECK(s.space().pins[0] == PinnedPoint{"pin \xFF", {0.25, -0.5}, true});
+}
+
+TEST_CASE("pin store: bytes that are not UTF-8 are stored as hex and read back exactly") {
+  PinStore store;
+  pin_store_set(store, {"/data/caf\xE9.space", 12, 0x1234}, {{"\x82\xA0", {1, 2}, true}});
+  const std::string json = pin_store_to_json(store);
+  CHECK(json.find("\"hex\": \"2f646174612f636166e92e7370616365\"") != std::string::npos);
+  auto back = pin_store_from_json(json, "pins.json");
+  REQUIRE_MESSAGE(back.ok(), back.error());
+  REQUIRE(back->spaces.size() == 1);
+  CHECK(back->spaces[0].key.path == "/data/caf\xE9.space");
+  CHECK(back->spaces[0].pins[0].name == "\x82\xA0");
+}

@@ -1,6 +1,9 @@
 // Playback: advance, loop and wrap, phase kept across motion changes, frame stepping.
 #include <doctest/doctest.h>
 
+#include <cmath>
+#include <limits>
+
 #include "ui/model/playback.h"
 
 using namespace manimo::ui;
@@ -78,4 +81,20 @@ TEST_CASE("frame step pauses and wraps when looping, clamps otherwise") {
   playback_step(empty, 1);
   CHECK(playback_frame(empty) == 0);
   CHECK(playback_phase(empty) == 0);
+}
+
+TEST_CASE("an absurd frame time (1e308) gives finite positions, never NaN") {
+  Playback p;
+  playback_set_motion(p, 10, 1e308, false);
+  CHECK(std::isfinite(p.frame_time_s));
+  CHECK(std::isfinite(p.time_s));
+  const FramePosition fp = playback_frame_position(p);
+  CHECK(fp.frame_a >= 0);
+  CHECK(fp.frame_a < 10);
+  CHECK(std::isfinite(fp.t));
+  p.time_s = std::numeric_limits<double>::quiet_NaN();  // however it came to be
+  const FramePosition nan = playback_frame_position(p);
+  CHECK(nan.frame_a == 0);
+  CHECK(nan.t == 0.0);
+  CHECK(playback_frame(p) == 0);
 }

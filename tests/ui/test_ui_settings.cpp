@@ -95,3 +95,18 @@ TEST_CASE("the --log lines") {
   CHECK(log_number(1.0 / 3) == "0.333333");
   CHECK(log_number(-2e-7) == "-2e-07");
 }
+
+TEST_CASE("settings keep paths that are not UTF-8 (Latin-1 archives) byte for byte") {
+  Settings s;
+  settings_add_recent(s, "/data/caf\xE9.space");
+  settings_add_recent(s, "/data/walks.space");
+  s.export_dir = "/out/\x82\xA0";
+  s.imgui_layout = "[Window][caf\xE9]\nPos=1,2\n";
+  const std::string path = manimo::test::temp_dir("settings-latin1") + "/settings.json";
+  REQUIRE(save_settings(path, s).ok());
+  auto back = load_settings(path);
+  REQUIRE_MESSAGE(back.ok(), back.error());
+  CHECK(back->recent == std::vector<std::string>{"/data/walks.space", "/data/caf\xE9.space"});
+  CHECK(back->export_dir == "/out/\x82\xA0");
+  CHECK(back->imgui_layout == s.imgui_layout);
+}

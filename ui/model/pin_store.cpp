@@ -8,6 +8,7 @@
 
 #include "core/base/atomic_file.h"
 #include "core/base/fnv1a.h"
+#include "ui/model/json_bytes.h"
 #include "ui/model/settings.h"
 
 namespace manimo::ui {
@@ -77,11 +78,11 @@ std::string pin_store_to_json(const PinStore& store) {
           std::all_of(p.coords.begin(), p.coords.end(), [](double c) { return std::isfinite(c); });
       if (!finite) continue;  // JSON has no NaN
       nlohmann::json pin = {
-          {"name", p.name}, {"x", p.at.x}, {"y", p.at.y}, {"selected", p.selected}};
+          {"name", bytes_to_json(p.name)}, {"x", p.at.x}, {"y", p.at.y}, {"selected", p.selected}};
       if (!p.coords.empty()) pin["coords"] = p.coords;
       pins.push_back(std::move(pin));
     }
-    spaces.push_back({{"path", s.key.path},
+    spaces.push_back({{"path", bytes_to_json(s.key.path)},
                       {"size_bytes", s.key.size_bytes},
                       {"fnv1a64", hex16(s.key.checksum)},
                       {"pins", pins}});
@@ -113,12 +114,12 @@ Result<PinStore> pin_store_from_json(const std::string& text, const std::string&
       const nlohmann::json& size = field(s, "size_bytes", where);
       const nlohmann::json& sum = field(s, "fnv1a64", where);
       const nlohmann::json& pins = field(s, "pins", where);
-      if (!path.is_string()) throw Malformed{where + ": 'path' is not a string"};
+      if (!bytes_from_json(path, entry.key.path))
+        throw Malformed{where + ": 'path' is not a string"};
       if (!size.is_number_unsigned()) throw Malformed{where + ": 'size_bytes' is not a byte count"};
       if (!sum.is_string() || !parse_hex16(sum.get<std::string>(), entry.key.checksum))
         throw Malformed{where + ": 'fnv1a64' is not 16 lower-case hex digits"};
       if (!pins.is_array()) throw Malformed{where + ": 'pins' is not an array"};
-      entry.key.path = path.get<std::string>();
       entry.key.size_bytes = size.get<std::uint64_t>();
       for (size_t k = 0; k < pins.size(); ++k) {
         const std::string at = where + ".pins[" + std::to_string(k) + "]";
@@ -127,9 +128,11 @@ Result<PinStore> pin_store_from_json(const std::string& text, const std::string&
         const nlohmann::json& pin_name = field(p, "name", at);
         const nlohmann::json& x = field(p, "x", at);
         const nlohmann::json& y = field(p, "y", at);
-        if (!pin_name.is_string()) throw Malformed{at + ": 'name' is not a string"};
+        std::string name_bytes;
+        if (!bytes_from_json(pin_name, name_bytes))
+          throw Malformed{at + ": 'name' is not a string"};
         if (!x.is_number() || !y.is_number()) throw Malformed{at + ": 'x' and 'y' must be numbers"};
-        PinnedPoint pin{pin_name.get<std::string>(), {x.get<double>(), y.get<double>()}, true};
+        PinnedPoint pin{name_bytes, {x.get<double>(), y.get<double>()}, true};
         if (auto sel = p.find("selected"); sel != p.end()) {
           if (!sel->is_boolean()) throw Malformed{at + ": 'selected' is not true or false"};
           pin.selected = sel->get<bool>();

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/motion/frame_time.h"
+
 namespace manimo::ui {
 
 double playback_duration_s(const Playback& p) {
@@ -48,7 +50,10 @@ void playback_set_phase(Playback& p, double phase) {
 void playback_set_motion(Playback& p, int frame_count, double frame_time_s, bool cyclic) {
   const double phase = playback_phase(p);
   p.frame_count = std::max(0, frame_count);
-  p.frame_time_s = frame_time_s > 0 ? frame_time_s : 1.0 / 30.0;
+  // Files with absurd frame times are refused on reading; clamp anyway, so durations and
+  // times stay finite whatever a caller passes.
+  p.frame_time_s =
+      frame_time_s > 0 ? std::clamp(frame_time_s, kMinFrameTimeS, kMaxFrameTimeS) : 1.0 / 30.0;
   p.cyclic = cyclic;
   playback_set_phase(p, phase);
 }
@@ -69,8 +74,9 @@ void playback_step(Playback& p, int frames) {
 FramePosition playback_frame_position(const Playback& p) {
   FramePosition fp;
   if (p.frame_count <= 0) return fp;
-  const double f = p.time_s / p.frame_time_s;
-  fp.frame_a = std::clamp(static_cast<int>(std::floor(f)), 0, p.frame_count - 1);
+  double f = p.time_s / p.frame_time_s;
+  if (!std::isfinite(f)) f = 0;  // never convert NaN or infinity to a frame index
+  fp.frame_a = static_cast<int>(std::clamp(std::floor(f), 0.0, p.frame_count - 1.0));
   fp.t = std::clamp(f - fp.frame_a, 0.0, 1.0);
   fp.frame_b = fp.frame_a + 1;
   if (fp.frame_b >= p.frame_count) {
@@ -86,8 +92,12 @@ FramePosition playback_frame_position(const Playback& p) {
 
 int playback_frame(const Playback& p) {
   if (p.frame_count <= 0) return 0;
-  const int f = static_cast<int>(std::lround(p.time_s / p.frame_time_s));
-  return p.cyclic ? f % p.frame_count : std::clamp(f, 0, p.frame_count - 1);
+  double t = p.time_s / p.frame_time_s;
+  if (!std::isfinite(t)) t = 0;
+  // Clamped in double first: a frame index past INT_MAX is no frame.
+  const int f = static_cast<int>(std::round(std::clamp(t, -2e9, 2e9)));
+  return p.cyclic ? ((f % p.frame_count) + p.frame_count) % p.frame_count
+                  : std::clamp(f, 0, p.frame_count - 1);
 }
 
 }  // namespace manimo::ui

@@ -6,6 +6,7 @@
 #include <nlohmann/json.hpp>
 
 #include "core/base/atomic_file.h"
+#include "ui/model/json_bytes.h"
 
 namespace manimo::ui {
 
@@ -26,9 +27,12 @@ std::string settings_to_json(const Settings& s) {
   nlohmann::json j;
   j["version"] = 1;
   j["window"] = {{"width", s.window_width}, {"height", s.window_height}};
-  j["imgui_layout"] = s.imgui_layout;
-  j["recent"] = s.recent;
-  j["export_dir"] = s.export_dir;
+  // Paths (and ImGui's layout text, which holds window titles) may not be UTF-8.
+  j["imgui_layout"] = bytes_to_json(s.imgui_layout);
+  nlohmann::json recent = nlohmann::json::array();
+  for (const std::string& r : s.recent) recent.push_back(bytes_to_json(r));
+  j["recent"] = recent;
+  j["export_dir"] = bytes_to_json(s.export_dir);
   j["neighbors_k"] = s.neighbors_k;
   j["show_trails"] = s.show_trails;
   j["show_ghost"] = s.show_ghost;
@@ -45,12 +49,14 @@ Result<Settings> settings_from_json(const std::string& text, const std::string& 
       s.window_width = std::clamp(j["window"].value("width", s.window_width), 320, 16384);
       s.window_height = std::clamp(j["window"].value("height", s.window_height), 240, 16384);
     }
-    s.imgui_layout = j.value("imgui_layout", std::string());
+    if (j.contains("imgui_layout")) bytes_from_json(j["imgui_layout"], s.imgui_layout);
     if (j.contains("recent") && j["recent"].is_array())
-      for (const auto& r : j["recent"])
-        if (r.is_string() && s.recent.size() < static_cast<size_t>(kMaxRecent))
-          s.recent.push_back(r);
-    s.export_dir = j.value("export_dir", std::string());
+      for (const auto& r : j["recent"]) {
+        std::string path;
+        if (bytes_from_json(r, path) && s.recent.size() < static_cast<size_t>(kMaxRecent))
+          s.recent.push_back(path);
+      }
+    if (j.contains("export_dir")) bytes_from_json(j["export_dir"], s.export_dir);
     s.neighbors_k = std::clamp(j.value("neighbors_k", s.neighbors_k), 1, 64);
     s.show_trails = j.value("show_trails", s.show_trails);
     s.show_ghost = j.value("show_ghost", s.show_ghost);

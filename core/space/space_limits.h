@@ -1,0 +1,21 @@
+// The largest space Manimo builds or opens (docs/RELIABILITY.md). Dense samples are stored
+// as recipes of a few bytes and replayed on load, so without a limit on the decoded size a
+// small file could ask for gigabytes.
+#pragma once
+#include <cstdint>
+#include <string>
+
+namespace manimo {
+
+// The longest clips a space holds (build/embed --frames, a space file's frame count), and
+// the most samples (clips + dense samples) a space file may hold.
+constexpr int kMaxSpaceFrames = 10000;
+constexpr int kMaxSpaceSamples = 20000;
+// The memory the decoded motions of a space may take: samples x frames x joints x 56 bytes.
+constexpr std::uint64_t kMaxSpaceMotionBytes = 512ull << 20;
+
+// "" when `samples` motions of `frames` x `joints` fit the limits above, else why not, with
+// the numbers ("N samples x F frames x J joints of motion take X MiB; ...").
+std::string space_size_problem(std::uint64_t samples, int frames, int joints);
+
+}  // namespace manimo
