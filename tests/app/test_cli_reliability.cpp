@@ -78,12 +78,16 @@ TEST_CASE("clips with Latin-1 names: info, synth and project answer in valid JSO
   CHECK(i["space"] == s.dir + "/caf" + kReplacement + ".space");
 
   const std::string out = s.dir + "/" + kLatin1 + "_out.bvh";  // a non-UTF-8 -o path
-  const RunResult synth = run_manimo("synth " + q(s.space) + " --at 0,0 -o " + q(out));
+  // At the first clip's point, so its (replaced) name is the first neighbour.
+  char at[100];
+  std::snprintf(at, sizeof at, "%.17g,%.17g", i["clips"][0]["coordinates"][0].get<double>(),
+                i["clips"][0]["coordinates"][1].get<double>());
+  const RunResult synth = run_manimo("synth " + q(s.space) + " --at " + at + " -o " + q(out));
   REQUIRE_MESSAGE(synth.exit_code == 0, synth.err);
   CHECK(synth.err.find("synth: " + kNote) != std::string::npos);
   const json j = json::parse(synth.out);
   CHECK(j["file"] == s.dir + "/caf" + kReplacement + "_out.bvh");
-  CHECK(j["neighbors"][0]["name"].get<std::string>().rfind("caf" + kReplacement, 0) == 0);
+  CHECK(j["neighbors"][0]["name"] == "caf" + kReplacement + "_grab_high_left");
   CHECK(read_bvh(out).ok());
 
   const std::string clip = s.clips + "/" + kLatin1 + "_grab_low_left.bvh";
