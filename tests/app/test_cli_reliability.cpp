@@ -102,7 +102,10 @@ TEST_CASE("names that are not UTF-8 inside a space file are shown replaced, not 
   s.clips[0].name = "walk_\xFF\xFE";
   s.clips[1].file = "/data/" + kLatin1 + ".bvh";
   s.skeleton.joints[0].name = "hips\xC0";
-  for (Motion& m : s.samples) m.skeleton = s.skeleton;
+  {
+    const SharedSkeleton shared = share_skeleton(s.skeleton);
+    for (Motion& m : s.samples) m.set_skeleton(shared);
+  }
   s.notes = {"note \xE9"};
   const std::string path = temp_dir("cli-bad-names") + "/names.space";
   REQUIRE(save_space(path, s).ok());

@@ -120,7 +120,10 @@ TEST_CASE("names that are not UTF-8 are kept byte for byte") {
   Space s = synthetic_space();
   s.clips[0].name = "caf\xE9";
   s.skeleton.joints[1].name = "\x82\xA0";  // Shift-JIS
-  for (Motion& m : s.samples) m.skeleton = s.skeleton;
+  {
+    const SharedSkeleton shared = share_skeleton(s.skeleton);
+    for (Motion& m : s.samples) m.set_skeleton(shared);
+  }
   s.notes = {"\xFF"};
   auto back = decode_space(encode_space(s), "u.space");
   REQUIRE_MESSAGE(back.ok(), back.error());
@@ -156,7 +159,10 @@ TEST_CASE("a name with a newline in a corrupt file still gives a one-line error"
   Space s = synthetic_space();
   s.skeleton.joints[2].name = "knee\nsecond line";
   s.skeleton.joints[2].parent = 7;  // a bad parent index, reported with the joint's name
-  for (Motion& m : s.samples) m.skeleton = s.skeleton;
+  {
+    const SharedSkeleton shared = share_skeleton(s.skeleton);
+    for (Motion& m : s.samples) m.set_skeleton(shared);
+  }
   CHECK(decode_space(encode_space(s), "j.space").error() ==
         "j.space: corrupt space file (joint 'knee?second line' has a bad parent index)");
 }

@@ -68,7 +68,8 @@ void job_start(Job<T>& job, std::function<Result<T>(JobControl&)> work) {
     {
       std::lock_guard<std::mutex> lock(job.mutex);
       job.result = std::move(result);
-      job.elapsed_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+      job.elapsed_s =
+          std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     }
     job.finished = true;
   });
