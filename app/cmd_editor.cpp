@@ -89,7 +89,7 @@ ui::BuildRequest bench_build_request() {
     if (e.path().extension() == ".bvh") r.files.push_back(e.path().string());
   std::sort(r.files.begin(), r.files.end());
   r.params.samples = 600;
-  r.params.cycle_auto = false;
+  r.params.cycle = CycleMode::None;
   r.activate = false;
   return r;
 }

@@ -69,7 +69,10 @@ TEST_CASE("a built space keeps its clips first, in order, and every sample is va
   CHECK(s->coords.cols() == p.dims);
   CHECK(s->clip_coords.rows() == 9);
   CHECK(s->frames == 24);
-  CHECK(s->frame_time_s == clips[0].motion.frame_time_s);
+  // Warped to L frames, the reference clip keeps its duration: L - 1 steps span its n - 1.
+  const Motion& reference = clips[s->reference].motion;
+  CHECK(s->frame_time_s ==
+        doctest::Approx(reference.frame_time_s * (reference.frame_count - 1) / (p.frames - 1)));
   CHECK(skeleton_difference(s->skeleton, clips[0].motion.skeleton()) == "");
   for (int i = 0; i < 9; ++i) {
     CHECK(s->clips[i].name == clips[i].name);
@@ -146,10 +149,10 @@ TEST_CASE("bad parameters are refused in one line naming the parameter") {
   CHECK(error(p) == "lambda must be between 0.5 and 3 (got 0.25)");
   p = ok;
   p.time_limit_s = -1;
-  CHECK(error(p) == "time-limit must not be negative");
+  CHECK(error(p) == "time-limit must be a finite number of seconds, 0 or more (got -1)");
   p = ok;
   p.frames = 1;
-  CHECK(error(p) == "frames must be at least 2 (got 1)");
+  CHECK(error(p) == "frames must be between 2 and 10000 (got 1)");
   p = ok;
   p.passes = 0;
   CHECK(error(p) == "passes must be between 1 and 100");

@@ -14,17 +14,6 @@
 
 namespace manimo::ui {
 
-LoadedSpace* active_space(EditorState& s) {
-  return s.active_space >= 0 && s.active_space < static_cast<int>(s.spaces.size())
-             ? &s.spaces[s.active_space]
-             : nullptr;
-}
-const LoadedSpace* active_space(const EditorState& s) {
-  return s.active_space >= 0 && s.active_space < static_cast<int>(s.spaces.size())
-             ? &s.spaces[s.active_space]
-             : nullptr;
-}
-
 void editor_init(EditorState& state, const Settings& settings, bool log_to_stdout) {
   state.settings = settings;
   state.log.echo_stdout = log_to_stdout;
