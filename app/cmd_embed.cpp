@@ -1,8 +1,10 @@
 // `manimo embed INPUT... --coords Y.csv [--distances D.csv] [--dims 2] [--neighbors K]
 // [--cycle auto|none] [--frames L] [--print-weights]`: ISOMAP of the input clips alone (no
-// dense resampling). Read -> preprocess -> features -> feature distances -> ISOMAP; writes
-// the coordinates and, on request, the distance matrix that was fed to ISOMAP, so an
-// independent ISOMAP (scripts/isomap_reference.py) can be run on exactly the same input.
+// dense resampling). With --from-distances D.npy|D.csv or --from-points X.npy|X.csv instead
+// of clips: ISOMAP (or landmark ISOMAP, --landmarks M) of that matrix (app/embed_matrix.h). Read ->
+// preprocess -> features -> feature distances -> ISOMAP; writes the coordinates and, on request,
+// the distance matrix that was fed to ISOMAP, so an independent ISOMAP
+// (scripts/isomap_reference.py) can be run on exactly the same input.
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -13,6 +15,7 @@
 
 #include "app/cli_support.h"
 #include "app/commands.h"
+#include "app/embed_matrix.h"
 #include "core/base/atomic_file.h"
 #include "core/bvh/bvh.h"
 #include "core/bvh/clip_inputs.h"
@@ -145,12 +148,25 @@ int run_embed(const EmbedArgs& a) {
 
 void add_embed_command(CLI::App& cli, Action& action) {
   auto a = std::make_shared<EmbedArgs>();
+  auto m = std::make_shared<EmbedMatrixArgs>();
   CLI::App* embed = cli.add_subcommand(
       "embed", "ISOMAP of the input clips alone (no resampling): write their coordinates as CSV");
+  embed->add_option("inputs", a->inputs,
+                    "BVH files or folders of them (folders: their .bvh files, sorted)");
+  embed->add_option("--from-distances", m->distances_path,
+                    "instead of clips: ISOMAP of this N x N distance matrix (.npy or .csv)");
+  embed->add_option("--from-points", m->points_path,
+                    "instead of clips: ISOMAP of these N points (rows of a .npy or .csv), "
+                    "Euclidean distances");
+  embed->add_option("--epsilon", m->epsilon, "with --from-*: epsilon-ball graph instead of k-NN")
+      ->check(CLI::PositiveNumber);
   embed
-      ->add_option("inputs", a->inputs,
-                   "BVH files or folders of them (folders: their .bvh files, sorted)")
-      ->required();
+      ->add_option("--landmarks", m->landmarks,
+                   "with --from-*: landmark ISOMAP with M landmarks (de Silva & Tenenbaum 2003)")
+      ->check(CLI::Range(2, 100000000));
+  embed->add_flag("--json", m->json,
+                  "with --from-*: print the stage timings as JSON (load, graph, geodesic, mds, "
+                  "total; seconds, and under \"cpu\" the process CPU time)");
   embed->add_option("--coords", a->coords_path,
                     "output CSV: name,x1,x2,... one row per clip in input order");
   embed->add_option("--distances", a->distances_path,
@@ -168,7 +184,20 @@ void add_embed_command(CLI::App& cli, Action& action) {
       ->check(CLI::Range(2, 1000000));
   embed->add_flag("--print-weights", a->print_weights,
                   "print the joint weights of the pose distance (CSV on stdout)");
-  embed->callback([&action, a] { action = [a] { return run_embed(*a); }; });
+  embed->callback([&action, a, m] {
+    if (!m->distances_path.empty() || !m->points_path.empty()) {
+      if (!a->inputs.empty())
+        throw CLI::ValidationError("embed",
+                                   "give BVH inputs or --from-distances/--from-points, not both");
+      m->coords_path = a->coords_path;
+      m->dims = a->dims;
+      m->neighbors = a->neighbors;
+      action = [m] { return run_embed_matrix(*m); };
+      return;
+    }
+    if (a->inputs.empty()) throw CLI::RequiredError("inputs (BVH files or folders)");
+    action = [a] { return run_embed(*a); };
+  });
 }
 
 }  // namespace manimo::app

@@ -5,6 +5,7 @@ Inputs in DIR (any may be missing; its rows then say why):
   manimo_bench.json  Google Benchmark JSON of build/bench/manimo_bench (median aggregates)
   reference.json     bench/sklearn_reference.py (scikit-learn / SciPy / NumPy timings)
   cli_build.json     bench/time_command.py around `manimo build` (35 walks, --samples 2000)
+  swiss_roll.json    bench/swiss_roll.py (exact and landmark ISOMAP on swiss rolls vs scikit-learn)
   editor_frames.txt  `manimo --bench-frames N` output (frames=N mean_ms=... p95_ms=... fps=...)
   machine.json       date, CPU, cores, load averages, commit (written by scripts/bench.sh)
 Ratio column: how many times better Manimo is than the reference (> 1: faster than the
@@ -211,6 +212,9 @@ def rows_for(d):
         rows.append((what, mine, fmt_time(Bench.seconds(b, "cpu_time")), "16.7 ms frame (60 fps)",
                      f"{FRAME_BUDGET_MS:.1f} ms", fmt_ratio(FRAME_BUDGET_MS * 1e3 / b["p95_us"]) + " (p95)"))
 
+    # 6. ISOMAP on swiss rolls (`manimo embed --from-distances`) beside scikit-learn.
+    rows.extend(swiss_rows(load_json(os.path.join(d, "swiss_roll.json"))))
+
     # 5. Editor frame time.
     what = "Editor frame (`manimo --bench-frames`), Xvfb 1280x800, Mesa software GL, 5000 plot points, 2 skeletons"
     try:
@@ -232,6 +236,41 @@ def rows_for(d):
                      fmt_ratio(float(fps) / 60.0, FRAME_BUDGET_MS / float(cpu) if cpu else None)))
     else:
         skipped(what, text.strip().splitlines()[-1] if text.strip() else "no output", "60 fps")
+    return rows
+
+
+def swiss_rows(sw):
+    ref = "scikit-learn Isomap(metric='precomputed').fit_transform, same matrix"
+    if not sw or not sw.get("sizes"):
+        return [("ISOMAP, swiss roll (`manimo embed --from-distances`)", "skipped: not run", "", ref, "", "")]
+    rows = []
+    k = sw.get("neighbors")
+    for r in sw["sizes"]:
+        st = r["manimo_stages"]
+        mine = (f"{fmt_time(r['manimo_isomap_wall_s'])}: graph {fmt_time(st['graph'])}, geodesic "
+                f"{fmt_time(st['geodesic'])}, MDS {fmt_time(st['mds'])}; whole command "
+                f"{fmt_time(r['manimo_command_wall_s'])}; Procrustes {r['procrustes']:.1e}")
+        rows.append((f"ISOMAP, swiss roll n={r['n']} (k={k}, d=2)", mine, fmt_time(r["manimo_isomap_cpu_s"]), ref,
+                     f"{fmt_time(r['sklearn_wall_s'])} (CPU {fmt_time(r['sklearn_cpu_s'])})",
+                     fmt_ratio(r["ratio_isomap_wall"], r["ratio_isomap_cpu"])))
+    if sw.get("exponent_manimo") is not None and sw.get("exponent_sklearn") is not None:
+        ns = ", ".join(str(r["n"]) for r in sw["sizes"])
+        rows.append((f"ISOMAP cost exponent (CPU time ~ n^e over n = {ns})", f"e = {sw['exponent_manimo']:.2f}", "",
+                     "scikit-learn", f"e = {sw['exponent_sklearn']:.2f}", ""))
+    lv = sw.get("landmarks_vs_exact")
+    if lv:
+        rows.append((f"Landmark ISOMAP, swiss roll n={lv['n']}, M={lv['landmarks']} (`--landmarks`)",
+                     f"{fmt_time(lv['command_wall_s'])} whole command; Procrustes vs exact ISOMAP "
+                     f"{lv['procrustes_vs_exact']:.2e}", fmt_time(lv["command_cpu_s"]), "exact ISOMAP, same n (above)",
+                     "", ""))
+    ll = sw.get("landmarks_large")
+    if ll:
+        rows.append((f"Landmark ISOMAP, swiss roll n={ll['n']} points, M={ll['landmarks']} (`--from-points`)",
+                     f"{fmt_time(ll['command_wall_s'])} whole command (graph {fmt_time(ll['stages']['graph'])}, "
+                     f"geodesic {fmt_time(ll['stages']['geodesic'])}, MDS {fmt_time(ll['stages']['mds'])}); "
+                     f"Procrustes vs the unrolled sheet {ll['procrustes_vs_unrolled']:.3f}",
+                     fmt_time(ll["command_cpu_s"]), "5 s budget", "5.00 s",
+                     fmt_ratio(5.0 / ll["command_wall_s"], 5.0 / ll["command_cpu_s"])))
     return rows
 
 

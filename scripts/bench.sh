@@ -5,6 +5,7 @@
 #   --quick           1 repetition instead of 3 (a fast look, noisier)
 # Environment: MANIMO_BUILD_DIR (default build/), MANIMO_BENCH_OUT (results folder, default
 # BUILD/bench-results), MANIMO_BANDAI_DIR (default ../shared/data/bandai), BENCH_FRAMES (300),
+# SWISS_SIZES (swiss-roll sizes for the ISOMAP comparison, default 500,1000,2000,4000),
 # MANIMO_EDITOR_EXE (the manimo whose --bench-frames is timed; default BUILD/manimo).
 # Without the Bandai data, the benchmarks that need it say so and their rows read "skipped".
 set -euo pipefail
@@ -40,6 +41,11 @@ MANIMO_BENCH_OUT="$out" MANIMO_BANDAI_DIR="$bandai" "$build/bench/manimo_bench" 
 
 echo "== Python references ($py)" >&2
 "$py" "$root/bench/sklearn_reference.py" "$out" >"$out/reference.json" || cat "$out/reference.json" >&2
+
+echo "== ISOMAP on swiss rolls: manimo embed --from-distances beside scikit-learn ($py)" >&2
+"$py" "$root/bench/swiss_roll.py" "$build/manimo" "$out/swiss" --sizes "${SWISS_SIZES:-500,1000,2000,4000}" \
+  >"$out/swiss_roll.json" || cat "$out/swiss_roll.json" >&2
+rm -f "$out"/swiss/*.npy  # up to 128 MB each
 
 echo "== manimo build, 35 Bandai walks, --samples 2000" >&2
 walks=()

@@ -1,105 +1,225 @@
 #include "core/embed/geodesic.h"
 
 #include <algorithm>
+#include <cstdint>
 #include <limits>
+#include <random>
 #include <utility>
 #include <vector>
 
+#include "core/base/huge_pages.h"
 #include "core/base/parallel_for.h"
+#include "core/embed/simd_kernels.h"
 
 namespace manimo {
 
 namespace {
-// Single-source Dijkstra with an indexed 4-ary min-heap (decrease-key, so every node is in
-// the heap at most once); writes the n distances to `out`. `heap`/`slot` are scratch space.
-void dijkstra(const NeighborGraph& g, int source, double* out, std::vector<int>& heap,
-              std::vector<int>& slot) {
-  const int n = g.node_count;
-  const double inf = std::numeric_limits<double>::infinity();
-  for (int i = 0; i < n; ++i) out[i] = inf;
-  slot.assign(n, -1);  // position in heap; -2 once settled
-  heap.clear();
-  auto sift_up = [&](int pos) {
-    const int v = heap[pos];
-    const double dv = out[v];
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+struct HeapEntry {
+  double key;
+  int node;
+};
+
+// 4-ary min-heap with lazy deletion: a node may sit in it several times, only the entry
+// whose key equals its current tentative distance is live.
+struct MinHeap {
+  std::vector<HeapEntry> a;
+
+  bool empty() const { return a.empty(); }
+  void clear() { a.clear(); }
+  void push(HeapEntry e) {
+    std::size_t pos = a.size();
+    a.push_back(e);
     while (pos > 0) {
-      const int parent = (pos - 1) >> 2;
-      const int p = heap[parent];
-      if (out[p] <= dv) break;
-      heap[pos] = p;
-      slot[p] = pos;
+      const std::size_t parent = (pos - 1) >> 2;
+      if (a[parent].key <= e.key) break;
+      a[pos] = a[parent];
       pos = parent;
     }
-    heap[pos] = v;
-    slot[v] = pos;
-  };
-  auto sift_down = [&](int pos) {
-    const int size = static_cast<int>(heap.size());
-    const int v = heap[pos];
-    const double dv = out[v];
+    a[pos] = e;
+  }
+  HeapEntry pop() {
+    const HeapEntry top = a[0];
+    const HeapEntry last = a.back();
+    a.pop_back();
+    const std::size_t size = a.size();
+    if (size == 0) return top;
+    std::size_t pos = 0;
     while (true) {
-      const int first = 4 * pos + 1;
+      const std::size_t first = 4 * pos + 1;
       if (first >= size) break;
-      int best = first;
-      const int last = std::min(first + 4, size);
-      for (int c = first + 1; c < last; ++c)
-        if (out[heap[c]] < out[heap[best]]) best = c;
-      if (out[heap[best]] >= dv) break;
-      heap[pos] = heap[best];
-      slot[heap[pos]] = pos;
+      std::size_t best = first;
+      const std::size_t end = std::min(first + 4, size);
+      for (std::size_t c = first + 1; c < end; ++c)
+        if (a[c].key < a[best].key) best = c;
+      if (a[best].key >= last.key) break;
+      a[pos] = a[best];
       pos = best;
     }
-    heap[pos] = v;
-    slot[v] = pos;
-  };
-  out[source] = 0.0;
-  heap.push_back(source);
-  slot[source] = 0;
-  while (!heap.empty()) {
-    const int u = heap.front();
-    slot[u] = -2;
-    heap.front() = heap.back();
-    heap.pop_back();
-    if (!heap.empty()) sift_down(0);
-    const double du = out[u];
-    for (int e = g.offsets[u]; e < g.offsets[u + 1]; ++e) {
-      const int v = g.targets[e];
-      const double nd = du + g.weights[e];
-      if (nd < out[v]) {
-        out[v] = nd;
-        if (slot[v] == -1) {
-          heap.push_back(v);
-          sift_up(static_cast<int>(heap.size()) - 1);
-        } else {
-          sift_up(slot[v]);  // settled nodes never improve (non-negative weights)
-        }
+    a[pos] = last;
+    return top;
+  }
+};
+
+// A fixed Fisher-Yates shuffle (std::shuffle's algorithm differs between libraries; the
+// result must not). Spread-out sources make the known rows surround every later source.
+std::vector<int> source_order(int n) {
+  std::vector<int> order(n);
+  for (int i = 0; i < n; ++i) order[i] = i;
+  std::mt19937 rng(20100601u);
+  for (int i = n - 1; i > 0; --i)
+    std::swap(order[i], order[static_cast<int>(rng() % static_cast<std::uint32_t>(i + 1))]);
+  return order;
+}
+
+// The graph with node order[p] renamed p, so "rows already known" is an index range.
+NeighborGraph renumbered(const NeighborGraph& g, const std::vector<int>& order,
+                         const std::vector<int>& position) {
+  NeighborGraph r;
+  r.node_count = g.node_count;
+  r.offsets.assign(1, 0);
+  r.targets.reserve(g.targets.size());
+  r.weights.reserve(g.weights.size());
+  std::vector<std::pair<int, double>> edges;
+  for (int p = 0; p < g.node_count; ++p) {
+    const int u = order[p];
+    edges.clear();
+    for (int e = g.offsets[u]; e < g.offsets[u + 1]; ++e)
+      edges.push_back({position[g.targets[e]], g.weights[e]});
+    std::sort(edges.begin(), edges.end());
+    for (const auto& [v, w] : edges) {
+      r.targets.push_back(v);
+      r.weights.push_back(w);
+    }
+    r.offsets.push_back(static_cast<int>(r.targets.size()));
+  }
+  return r;
+}
+
+struct Scratch {
+  std::vector<double> dist;  // best length known, from edges or from a known row
+  std::vector<double> edge;  // length of the live heap entry; -1 once settled
+  MinHeap heap;
+};
+
+// Distances from source p to the nodes after it, into g(v, p) for v > p. Known rows: nodes
+// below `known_end` and nodes in [own_begin, p); their distances to later nodes sit in
+// g(v, u), v > u (the lower triangle).
+void distances_after(const NeighborGraph& graph, int p, int known_end, int own_begin,
+                     Eigen::MatrixXd& g, Scratch& sc) {
+  const int n = graph.node_count;
+  sc.dist.assign(n, kInf);
+  sc.edge.assign(n, kInf);
+  double* dist = sc.dist.data();
+  double* edge = sc.edge.data();
+  dist[p] = edge[p] = 0.0;
+  sc.heap.clear();
+  sc.heap.push({0.0, p});
+  while (!sc.heap.empty()) {
+    const HeapEntry top = sc.heap.pop();
+    const int u = top.node;
+    if (top.key != edge[u]) continue;  // stale or settled
+    edge[u] = -1.0;
+    const double du = top.key;
+    if (u < known_end || (u >= own_begin && u < p)) {
+      // d(p, u) is known exactly. Clearly shorter than this path: u lies behind another
+      // known node, which has covered everything beyond u. (The 1e-12 margin keeps a path
+      // summed in another order from passing for a shorter one.)
+      if (g(p, u) < du * (1 - 1e-12)) continue;
+      const double* row = g.col(u).data();
+      const int from = std::max(known_end, u + 1);
+      min_plus_row(dist + from, row + from, du, n - from);
+      continue;
+    }
+    if (dist[u] < du) continue;  // a known row reached u by a shorter path, and all beyond it
+    for (int e = graph.offsets[u]; e < graph.offsets[u + 1]; ++e) {
+      const int v = graph.targets[e];
+      const double nd = du + graph.weights[e];
+      if (nd < dist[v]) {
+        dist[v] = edge[v] = nd;
+        sc.heap.push({nd, v});
       }
     }
   }
+  std::copy(dist + p + 1, dist + n, g.col(p).data() + p + 1);
 }
+
+// Renames rows and columns back: result(i, j) = g(position[i], position[j]), in place.
+void permute_back(Eigen::MatrixXd& g, const std::vector<int>& position) {
+  const int n = static_cast<int>(g.rows());
+  std::vector<char> moved(n, 0);
+  std::vector<double> tmp(n);
+  for (int start = 0; start < n; ++start) {  // columns, following the permutation's cycles
+    if (moved[start]) continue;
+    std::copy(g.col(start).data(), g.col(start).data() + n, tmp.data());
+    for (int j = start;;) {
+      moved[j] = 1;
+      const int from = position[j];
+      if (from == start) {
+        std::copy(tmp.begin(), tmp.end(), g.col(j).data());
+        break;
+      }
+      std::copy(g.col(from).data(), g.col(from).data() + n, g.col(j).data());
+      j = from;
+    }
+  }
+  for (int j = 0; j < n; ++j) {  // then the entries of each column
+    double* c = g.col(j).data();
+    std::copy(c, c + n, tmp.data());
+    for (int i = 0; i < n; ++i) c[i] = tmp[position[i]];
+  }
+}
+
 }  // namespace
+
+Eigen::VectorXd geodesic_row(const NeighborGraph& graph, int source) {
+  const int n = graph.node_count;
+  Eigen::VectorXd dist = Eigen::VectorXd::Constant(n, kInf);
+  MinHeap heap;
+  dist[source] = 0.0;
+  heap.push({0.0, source});
+  while (!heap.empty()) {
+    const HeapEntry top = heap.pop();
+    const int u = top.node;
+    if (top.key != dist[u]) continue;
+    for (int e = graph.offsets[u]; e < graph.offsets[u + 1]; ++e) {
+      const int v = graph.targets[e];
+      const double nd = top.key + graph.weights[e];
+      if (nd < dist[v]) {
+        dist[v] = nd;
+        heap.push({nd, v});
+      }
+    }
+  }
+  return dist;
+}
 
 Eigen::MatrixXd geodesic_distances(const NeighborGraph& graph) {
   const int n = graph.node_count;
-  Eigen::MatrixXd g(n, n);
-  // Column-major: source s fills column s contiguously.
-  // Sources in chunks, so each task reuses its scratch heap.
-  constexpr int kChunk = 32;
-  parallel_for((n + kChunk - 1) / kChunk, [&](int c) {
-    std::vector<int> heap, slot;
-    heap.reserve(n);
-    for (int s = c * kChunk; s < std::min(n, (c + 1) * kChunk); ++s)
-      dijkstra(graph, s, g.col(s).data(), heap, slot);
-  });
-  for (int j = 0; j < n; ++j) {
-    for (int i = j + 1; i < n; ++i) {
-      const double m = std::min(g(i, j), g(j, i));
-      g(i, j) = m;
-      g(j, i) = m;
-    }
-    g(j, j) = 0.0;
-  }
-  return g;
+  const std::vector<int> order = source_order(n);
+  std::vector<int> position(n);
+  for (int p = 0; p < n; ++p) position[order[p]] = p;
+  const NeighborGraph g = renumbered(graph, order, position);
+
+  Eigen::MatrixXd d(n, n);
+  advise_huge_pages(d.data(), sizeof(double) * d.size());
+  constexpr int kHalf = 32;  // sources per half-block; fixed, so results never depend on threads
+  for (int block = 0; block < n; block += 2 * kHalf)
+    parallel_for(2, [&](int half) {
+      Scratch sc;
+      const int begin = std::min(n, block + half * kHalf), end = std::min(n, begin + kHalf);
+      for (int p = begin; p < end; ++p) distances_after(g, p, block, begin, d, sc);
+    });
+  constexpr int kTile = 64;  // mirror the lower triangle, tile by tile for the cache
+  for (int jb = 0; jb < n; jb += kTile)
+    for (int ib = jb; ib < n; ib += kTile)
+      for (int j = jb; j < std::min(n, jb + kTile); ++j)
+        for (int i = std::max(ib, j + 1); i < std::min(n, ib + kTile); ++i) d(j, i) = d(i, j);
+  d.diagonal().setZero();
+  permute_back(d, position);
+  return d;
 }
 
 }  // namespace manimo

@@ -1,5 +1,15 @@
 // Geodesic (graph shortest-path) distances for ISOMAP: Dijkstra from every node of the
-// neighbour graph, the sources shared among threads.
+// neighbour graph, reusing the rows already found (Peng et al. 2012, "A fast algorithm to
+// find all-pairs shortest paths in complex networks").
+//
+// Sources are taken in a fixed pseudo-random order. When the search from s settles a node u
+// whose own row is already known, every node whose shortest path runs through u gets its
+// distance at once from that row (d(s, u) + d(u, v), one vectorised pass), and none of them
+// is expanded: only the nodes whose paths avoid all known sources go through the heap. Once a
+// few hundred rows are known that is a small neighbourhood of s. Each pair is computed once,
+// in the source that comes first, so the matrix is symmetric by construction.
+// Deterministic: the sources run in blocks of two fixed halves (one per thread); a source
+// reuses the rows of earlier blocks and of its own half, never of the other half in flight.
 #pragma once
 #include <Eigen/Core>
 
@@ -8,8 +18,12 @@
 namespace manimo {
 
 // n x n matrix of shortest-path lengths; +infinity between nodes of different components.
-// Exactly symmetric (the two directions of a pair may sum a path in a different order; the
-// smaller is kept) with a zero diagonal.
+// Exactly symmetric with a zero diagonal. Equal to plain Dijkstra up to rounding (a path
+// found two ways whose lengths differ by under 1e-12 relative may be summed either way).
 Eigen::MatrixXd geodesic_distances(const NeighborGraph& graph);
+
+// Shortest-path lengths from `source` to every node (plain Dijkstra; +infinity when
+// unreachable). One row of geodesic_distances; used for landmarks and as its reference.
+Eigen::VectorXd geodesic_row(const NeighborGraph& graph, int source);
 
 }  // namespace manimo

@@ -1,8 +1,10 @@
 #include "core/embed/isomap.h"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <ctime>
 #include <string>
 
 #include "core/base/number_text.h"
@@ -20,51 +22,102 @@ std::string check_distances(const Eigen::MatrixXd& d) {
   if (d.cols() != n)
     return "ISOMAP needs a square distance matrix, got " + std::to_string(n) + " x " +
            std::to_string(d.cols());
-  for (Eigen::Index j = 0; j < n; ++j)
-    for (Eigen::Index i = j; i < n; ++i) {  // the lower triangle, checked against the upper
-      const double v = d(i, j);
-      auto at = [&] { return "(" + std::to_string(i) + ", " + std::to_string(j) + ")"; };
-      if (!std::isfinite(v)) return "ISOMAP: distance " + at() + " is not finite";
-      if (v < 0) return "ISOMAP: distance " + at() + " is negative (" + number_text(v) + ")";
-      if (!std::isfinite(d(j, i)))
-        return "ISOMAP: distance (" + std::to_string(j) + ", " + std::to_string(i) +
-               ") is not finite";
-      if (i == j && v != 0) return "ISOMAP: distance " + at() + " on the diagonal is not zero";
-      if (std::abs(v - d(j, i)) > 1e-9 * std::max(1.0, std::abs(v)))
-        return "ISOMAP: the distance matrix is not symmetric at " + at();
-    }
+  constexpr Eigen::Index kTile = 64;  // the lower triangle against the upper, tile by tile
+  for (Eigen::Index jb = 0; jb < n; jb += kTile)
+    for (Eigen::Index ib = jb; ib < n; ib += kTile)
+      for (Eigen::Index j = jb; j < std::min(n, jb + kTile); ++j)
+        for (Eigen::Index i = std::max(ib, j); i < std::min(n, ib + kTile); ++i) {
+          const double v = d(i, j);
+          auto at = [&] { return "(" + std::to_string(i) + ", " + std::to_string(j) + ")"; };
+          if (!std::isfinite(v)) return "ISOMAP: distance " + at() + " is not finite";
+          if (v < 0) return "ISOMAP: distance " + at() + " is negative (" + number_text(v) + ")";
+          if (!std::isfinite(d(j, i)))
+            return "ISOMAP: distance (" + std::to_string(j) + ", " + std::to_string(i) +
+                   ") is not finite";
+          if (i == j && v != 0) return "ISOMAP: distance " + at() + " on the diagonal is not zero";
+          if (std::abs(v - d(j, i)) > 1e-9 * std::max(1.0, std::abs(v)))
+            return "ISOMAP: the distance matrix is not symmetric at " + at();
+        }
   return "";
 }
 }  // namespace
 
-double residual_variance(const Eigen::MatrixXd& geodesic, const Eigen::MatrixXd& coords) {
+std::vector<double> residual_variances(const Eigen::MatrixXd& geodesic,
+                                       const Eigen::MatrixXd& coords) {
   const Eigen::Index n = geodesic.rows();
-  // Pearson correlation accumulated in one pass, shifted by the first pair for stability.
-  double sx = 0, sy = 0, sxx = 0, syy = 0, sxy = 0, x0 = 0, y0 = 0;
+  const int dims = static_cast<int>(coords.cols());
+  // Pearson correlation accumulated in one pass, shifted by the first pair for stability;
+  // the distance in the first d coordinates grows from the first d - 1.
+  struct Sums {
+    double sx = 0, sy = 0, sxx = 0, syy = 0, sxy = 0, y0 = 0;
+  };
+  std::vector<Sums> sums(dims);
+  std::vector<double> y(dims);
+  double x0 = 0;
   long long count = 0;
   for (Eigen::Index j = 0; j < n; ++j)
     for (Eigen::Index i = j + 1; i < n; ++i) {
-      double x = geodesic(i, j), y = (coords.row(i) - coords.row(j)).norm();
-      if (count == 0) {
-        x0 = x;
-        y0 = y;
+      double sq = 0;
+      for (int k = 0; k < dims; ++k) {
+        const double diff = coords(i, k) - coords(j, k);
+        sq += diff * diff;
+        y[k] = std::sqrt(sq);
       }
-      x -= x0;
-      y -= y0;
-      sx += x;
-      sy += y;
-      sxx += x * x;
-      syy += y * y;
-      sxy += x * y;
+      if (count == 0) {
+        x0 = geodesic(i, j);
+        for (int k = 0; k < dims; ++k) sums[k].y0 = y[k];
+      }
+      const double x = geodesic(i, j) - x0;
+      for (int k = 0; k < dims; ++k) {
+        Sums& s = sums[k];
+        const double yk = y[k] - s.y0;
+        s.sx += x;
+        s.sy += yk;
+        s.sxx += x * x;
+        s.syy += yk * yk;
+        s.sxy += x * yk;
+      }
       ++count;
     }
-  if (count < 2) return 1.0;
+  std::vector<double> out(dims, 1.0);
+  if (count < 2) return out;
   const double c = static_cast<double>(count);
-  const double vx = sxx - sx * sx / c, vy = syy - sy * sy / c, cov = sxy - sx * sy / c;
-  if (!(vx > 0) || !(vy > 0)) return 1.0;
-  const double r2 = std::min(1.0, cov * cov / (vx * vy));
-  return 1.0 - r2;
+  for (int k = 0; k < dims; ++k) {
+    const Sums& s = sums[k];
+    const double vx = s.sxx - s.sx * s.sx / c, vy = s.syy - s.sy * s.sy / c,
+                 cov = s.sxy - s.sx * s.sy / c;
+    if (!(vx > 0) || !(vy > 0)) continue;
+    out[k] = 1.0 - std::min(1.0, cov * cov / (vx * vy));
+  }
+  return out;
 }
+
+double residual_variance(const Eigen::MatrixXd& geodesic, const Eigen::MatrixXd& coords) {
+  if (coords.cols() == 0) return 1.0;
+  return residual_variances(geodesic, coords).back();
+}
+
+namespace {
+// Wall and process CPU clocks read together, for the stage timings.
+struct StageClock {
+  std::chrono::steady_clock::time_point wall = std::chrono::steady_clock::now();
+  double cpu = process_cpu_s();
+  static double process_cpu_s() {
+    timespec t{};
+    clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+    return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
+  }
+  // Seconds since the last call (or construction), wall and CPU.
+  void lap(double& wall_s, double& cpu_s) {
+    const auto now = std::chrono::steady_clock::now();
+    const double c = process_cpu_s();
+    wall_s = std::chrono::duration<double>(now - wall).count();
+    cpu_s = c - cpu;
+    wall = now;
+    cpu = c;
+  }
+};
+}  // namespace
 
 Result<IsomapResult> isomap(const Eigen::MatrixXd& distances, const IsomapOptions& options) {
   const int n = static_cast<int>(distances.rows());
@@ -80,11 +133,14 @@ Result<IsomapResult> isomap(const Eigen::MatrixXd& distances, const IsomapOption
   if (options.epsilon < 0 || !std::isfinite(options.epsilon))
     return Error{"ISOMAP: epsilon must be a positive distance, got " +
                  number_text(options.epsilon)};
+  StageClock clock;
+  IsomapTimings timings;
   if (const std::string e = check_distances(distances); !e.empty()) return Error{e};
   if (distances.maxCoeff() <= 0)
     return Error{"ISOMAP: all " + std::to_string(n) +
                  " clips have identical features; nothing to embed"};
 
+  clock.lap(timings.check_s, timings.check_cpu_s);
   IsomapResult r;
   NeighborGraph graph;
   if (options.epsilon > 0) {
@@ -136,7 +192,9 @@ Result<IsomapResult> isomap(const Eigen::MatrixXd& distances, const IsomapOption
     r.neighbors_used = k;
   }
 
+  clock.lap(timings.graph_s, timings.graph_cpu_s);
   r.geodesic = geodesic_distances(graph);
+  clock.lap(timings.geodesic_s, timings.geodesic_cpu_s);
   auto mds = classical_mds(r.geodesic, options.dims, 5);
   if (!mds) return Error{"ISOMAP: " + mds.error()};
   r.coords = mds->coords;
@@ -148,12 +206,12 @@ Result<IsomapResult> isomap(const Eigen::MatrixXd& distances, const IsomapOption
                         std::to_string(k + 1) + " is zero");
 
   const int max_d = std::min(5, static_cast<int>(mds->eigenvalues.size()));
-  for (int d = 1; d <= max_d; ++d) {
-    Eigen::MatrixXd y(n, d);
-    for (int k = 0; k < d; ++k)
-      y.col(k) = std::sqrt(std::max(mds->eigenvalues[k], 0.0)) * mds->eigenvectors.col(k);
-    r.residual_variance.push_back(residual_variance(r.geodesic, y));
-  }
+  Eigen::MatrixXd y(n, max_d);
+  for (int k = 0; k < max_d; ++k)
+    y.col(k) = std::sqrt(std::max(mds->eigenvalues[k], 0.0)) * mds->eigenvectors.col(k);
+  r.residual_variance = residual_variances(r.geodesic, y);
+  clock.lap(timings.mds_s, timings.mds_cpu_s);
+  r.timings = timings;
   return r;
 }
 

@@ -2,9 +2,9 @@
 // CONTRACT shared by the space engine; owner: ISOMAP/features. Extend, don't break.
 //
 // Steps: (1) the undirected k-NN graph (or epsilon ball) of the feature distances
-// (core/embed/neighbor_graph.h); (2) geodesic distances by Dijkstra from every node, in parallel
-// (core/embed/geodesic.h); (3) classical MDS of the geodesics with the top eigenpairs from Spectra
-// (core/embed/mds.h); (4) residual variances for d = 1..5.
+// (core/neighbor_graph.h); (2) geodesic distances by Dijkstra from every node, in parallel
+// (core/geodesic.h); (3) classical MDS of the geodesics with the top eigenpairs from Spectra
+// (core/mds.h); (4) residual variances for d = 1..5.
 #pragma once
 #include <Eigen/Core>
 #include <string>
@@ -23,6 +23,12 @@ struct IsomapOptions {
 
 // Valid when coords is n x dims, geodesic n x n (symmetric, finite, zero diagonal) and
 // eigenvalues[k] belongs to coords' column k (for k < dims).
+// Where the time went (seconds; CPU is the whole process's, all threads).
+struct IsomapTimings {
+  double check_s = 0, graph_s = 0, geodesic_s = 0, mds_s = 0;
+  double check_cpu_s = 0, graph_cpu_s = 0, geodesic_cpu_s = 0, mds_cpu_s = 0;
+};
+
 struct IsomapResult {
   Eigen::MatrixXd coords;       // n x dims
   Eigen::MatrixXd geodesic;     // n x n graph distances
@@ -35,6 +41,7 @@ struct IsomapResult {
   std::vector<double> residual_variance;
   std::vector<double> eigenvalues;  // top eigenvalues of the centred Gram matrix, descending
   std::vector<std::string> notes;   // e.g. "graph had 3 components at k=5; raised k to 8"
+  IsomapTimings timings;            // mds_s includes the residual variances
 };
 
 // `distances`: n x n symmetric feature distances. Errors (one line each): fewer than
@@ -46,5 +53,9 @@ Result<IsomapResult> isomap(const Eigen::MatrixXd& distances, const IsomapOption
 // 1 - R^2 between the pairwise entries (i < j) of `geodesic` and of the Euclidean distances
 // between the rows of `coords`. 1 when either has no variance.
 double residual_variance(const Eigen::MatrixXd& geodesic, const Eigen::MatrixXd& coords);
+
+// residual_variance(geodesic, coords.leftCols(d)) for d = 1..coords.cols(), in one pass.
+std::vector<double> residual_variances(const Eigen::MatrixXd& geodesic,
+                                       const Eigen::MatrixXd& coords);
 
 }  // namespace manimo

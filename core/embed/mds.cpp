@@ -5,11 +5,18 @@
 #include <algorithm>
 #include <cmath>
 #include <string>
+#include <vector>
+
+#include "core/base/huge_pages.h"
+#include "core/base/parallel_for.h"
+#include "core/embed/simd_kernels.h"
 
 namespace manimo {
 
 Eigen::MatrixXd double_centred_gram(const Eigen::MatrixXd& distances) {
-  Eigen::MatrixXd b = distances.array().square().matrix();
+  Eigen::MatrixXd b(distances.rows(), distances.cols());
+  advise_huge_pages(b.data(), sizeof(double) * b.size());
+  b = distances.array().square().matrix();
   const Eigen::RowVectorXd col_mean = b.colwise().mean();  // = row means (symmetric)
   const double all_mean = col_mean.mean();
   b.rowwise() -= col_mean;
@@ -19,20 +26,70 @@ Eigen::MatrixXd double_centred_gram(const Eigen::MatrixXd& distances) {
 }
 
 namespace {
-// y = (B + shift I) x for Spectra, without storing the shifted matrix.
-struct ShiftedProduct {
+
+// Products with B = -1/2 J A J, A = D∘D, without forming A or B: each product reads the lower
+// triangle of D once (half the memory traffic of a stored B), squaring on the fly. The
+// columns are split in two fixed halves of equal work whose partial sums are added in a fixed
+// order, so the result does not depend on the threads.
+struct CentredGramProduct {
   using Scalar = double;
-  const Eigen::MatrixXd& b;
-  double shift;
-  Eigen::Index rows() const { return b.rows(); }
-  Eigen::Index cols() const { return b.cols(); }
+  const Eigen::MatrixXd& d;
+  double shift = 0.0;               // the solver sees B + shift I
+  int split = 0;                    // columns [0, split) and [split, n) are the two halves
+  mutable Eigen::MatrixXd partial;  // n x 2
+  mutable Eigen::VectorXd centred;
+
+  explicit CentredGramProduct(const Eigen::MatrixXd& distances) : d(distances) {
+    const Eigen::Index n = d.rows();
+    // Column j of the lower triangle has n - 1 - j entries: split the triangle's area evenly.
+    split = static_cast<int>(std::lround(static_cast<double>(n) * (1.0 - std::sqrt(0.5))));
+    partial.resize(n, 2);
+    centred.resize(n);
+  }
+  Eigen::Index rows() const { return d.rows(); }
+  Eigen::Index cols() const { return d.cols(); }
+
+  // y = A x (A symmetric, from the lower triangle of D).
+  void squared_product(const double* x_in, double* y_out) const {
+    const int n = static_cast<int>(d.rows());
+    parallel_for(2, [&](int half) {
+      double* y = partial.col(half).data();
+      std::fill(y, y + n, 0.0);
+      const int begin = half == 0 ? 0 : split, end = half == 0 ? split : n;
+      for (int j = begin; j < end; ++j)
+        y[j] += squared_column_product(d.col(j).data() + j + 1, x_in + j + 1, y + j + 1, n - 1 - j,
+                                       x_in[j]);
+    });
+    Eigen::Map<Eigen::VectorXd>(y_out, n) = partial.col(0) + partial.col(1);
+  }
+
   void perform_op(const double* x_in, double* y_out) const {
-    Eigen::Map<const Eigen::VectorXd> x(x_in, b.cols());
-    Eigen::Map<Eigen::VectorXd> y(y_out, b.rows());
-    y.noalias() = b * x;
-    y += shift * x;
+    const Eigen::Index n = d.rows();
+    Eigen::Map<const Eigen::VectorXd> x(x_in, n);
+    Eigen::Map<Eigen::VectorXd> y(y_out, n);
+    centred = x.array() - x.mean();
+    squared_product(centred.data(), y_out);
+    y = -0.5 * (y.array() - y.mean()).matrix() + shift * x;
   }
 };
+
+// |B|_F from A = D∘D without forming B: |JAJ|_F^2 = |A|_F^2 - 2 n |r|^2 + n^2 m^2, with r the
+// row means of A and m their mean. Only the solver's shift uses it.
+double centred_gram_norm(const Eigen::MatrixXd& d) {
+  const Eigen::Index n = d.rows();
+  Eigen::VectorXd r = Eigen::VectorXd::Zero(n);
+  double a2 = 0;
+  for (Eigen::Index j = 0; j < n; ++j) {
+    const auto sq = d.col(j).array().square();
+    r[j] = sq.sum();
+    a2 += sq.square().sum();
+  }
+  r /= static_cast<double>(n);
+  const double m = r.mean();
+  const double nn = static_cast<double>(n);
+  return 0.5 * std::sqrt(std::max(0.0, a2 - 2 * nn * r.squaredNorm() + nn * nn * m * m));
+}
+
 }  // namespace
 
 Result<MdsResult> classical_mds(const Eigen::MatrixXd& distances, int dims, int eigenpairs) {
@@ -44,8 +101,7 @@ Result<MdsResult> classical_mds(const Eigen::MatrixXd& distances, int dims, int 
     return Error{"classical MDS in " + std::to_string(dims) + " dimensions needs at least " +
                  std::to_string(dims + 1) + " points, got " + std::to_string(n)};
   const int nev = std::min(std::max(dims, eigenpairs), n - 1);
-  const Eigen::MatrixXd b = double_centred_gram(distances);
-  const double b_norm = b.norm();
+  const double b_norm = centred_gram_norm(distances);
   if (!(b_norm > 0)) return Error{"classical MDS: all distances are zero"};
 
   // Spectra 1.0.1's implicitly restarted Lanczos returns garbage (while reporting success)
@@ -54,15 +110,26 @@ Result<MdsResult> classical_mds(const Eigen::MatrixXd& distances, int dims, int 
   // shifted matrix is zero (trace B >= 0 rules out lambda = -|B|_F), and the order is kept.
   // Spectra: nev < ncv <= n. A generous Krylov space converges in few restarts.
   const int ncv = std::min(n, std::max(2 * nev + 1, 20));
-  ShiftedProduct op{b, b_norm};
-  Spectra::SymEigsSolver<ShiftedProduct> eigs(op, nev, ncv);
+  CentredGramProduct op(distances);
+  op.shift = b_norm;
+  Spectra::SymEigsSolver<CentredGramProduct> eigs(op, nev, ncv);
   eigs.init();
   eigs.compute(Spectra::SortRule::LargestAlge, 10000, 1e-11);
   const Eigen::MatrixXd v = eigs.eigenvectors();
   const Eigen::VectorXd lambda = eigs.eigenvalues().array() - b_norm;
   // Never trust a result blindly: the pairs must be orthonormal and satisfy B v = lambda v.
-  const double residual = (b * v - v * lambda.asDiagonal()).norm();
-  const double ortho = (v.transpose() * v - Eigen::MatrixXd::Identity(nev, nev)).norm();
+  double residual = 0;
+  if (v.cols() == nev) {
+    op.shift = 0;
+    Eigen::VectorXd bv(n);
+    for (int k = 0; k < nev; ++k) {
+      op.perform_op(v.col(k).data(), bv.data());
+      residual += (bv - lambda[k] * v.col(k)).squaredNorm();
+    }
+    residual = std::sqrt(residual);
+  }
+  const double ortho =
+      v.cols() == nev ? (v.transpose() * v - Eigen::MatrixXd::Identity(nev, nev)).norm() : 1.0;
   if (eigs.info() != Spectra::CompInfo::Successful || v.cols() != nev ||
       !(residual <= 1e-8 * b_norm) || !(ortho <= 1e-8))
     return Error{"classical MDS: the eigen-solver did not converge for " + std::to_string(n) +

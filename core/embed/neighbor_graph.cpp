@@ -40,17 +40,24 @@ NeighborGraph knn_graph(const Eigen::MatrixXd& distances, int k) {
   const int n = static_cast<int>(distances.rows());
   k = std::min(std::max(k, 1), n - 1);  // 0 for a single node: no edges
   std::vector<std::vector<int>> lists(n);
-  std::vector<int> others;
+  // The k nearest of each node in one pass over its column (= its row: the matrix is
+  // symmetric, and a column is contiguous). `best` stays sorted by (distance, index); a later
+  // index never displaces an equal distance, so ties go to the lower index.
+  std::vector<std::pair<double, int>> best;
   for (int i = 0; i < n && k > 0; ++i) {
-    others.clear();
-    for (int j = 0; j < n; ++j)
-      if (j != i) others.push_back(j);
-    auto closer = [&](int a, int b) {
-      const double da = distances(i, a), db = distances(i, b);
-      return da < db || (da == db && a < b);
-    };
-    std::nth_element(others.begin(), others.begin() + (k - 1), others.end(), closer);
-    lists[i].assign(others.begin(), others.begin() + k);
+    const double* col = distances.col(i).data();
+    best.clear();
+    for (int j = 0; j < n; ++j) {
+      if (j == i) continue;
+      const double dj = col[j];
+      if (static_cast<int>(best.size()) == k) {
+        if (!(dj < best.back().first)) continue;
+        best.pop_back();
+      }
+      auto at = std::upper_bound(best.begin(), best.end(), std::make_pair(dj, j));
+      best.insert(at, {dj, j});
+    }
+    for (const auto& b : best) lists[i].push_back(b.second);
   }
   return from_lists(distances, lists);
 }
@@ -58,9 +65,11 @@ NeighborGraph knn_graph(const Eigen::MatrixXd& distances, int k) {
 NeighborGraph epsilon_graph(const Eigen::MatrixXd& distances, double epsilon) {
   const int n = static_cast<int>(distances.rows());
   std::vector<std::vector<int>> lists(n);
-  for (int i = 0; i < n; ++i)
-    for (int j = i + 1; j < n; ++j)
-      if (distances(i, j) <= epsilon) lists[i].push_back(j);
+  for (int j = 0; j < n; ++j) {  // column by column: contiguous reads
+    const double* col = distances.col(j).data();
+    for (int i = 0; i < j; ++i)
+      if (col[i] <= epsilon) lists[i].push_back(j);
+  }
   return from_lists(distances, lists);
 }
 

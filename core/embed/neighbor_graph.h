@@ -27,6 +27,12 @@ struct NeighborGraph {
 NeighborGraph knn_graph(const Eigen::MatrixXd& distances, int k);
 NeighborGraph epsilon_graph(const Eigen::MatrixXd& distances, double epsilon);
 
+// The k-NN graph of points (rows) under Euclidean distance, through a nanoflann k-d tree, for
+// sets too large for a distance matrix (core/embed/point_neighbor_graph.cpp). The same graph
+// as knn_graph(pairwise Euclidean distances, k) except that exact distance ties may be broken
+// differently.
+NeighborGraph knn_graph_of_points(const Eigen::MatrixXd& points, int k);
+
 // Number of connected components; `labels` (optional) gets each node's component, numbered
 // in order of the components' lowest node.
 int connected_components(const NeighborGraph& graph, std::vector<int>* labels = nullptr);
