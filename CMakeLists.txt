@@ -24,6 +24,8 @@ find_package(glfw3 3.3 REQUIRED)
 find_package(glm REQUIRED)
 find_package(doctest REQUIRED)
 find_package(Threads REQUIRED)
+find_package(assimp 5 REQUIRED)    # FBX, glTF and Collada import
+find_package(TinyGLTF REQUIRED)    # glTF export
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)
 
@@ -66,7 +68,7 @@ endfunction()
 # core/: the motion library. No GL, GLFW or ImGui here.
 manimo_library(manimo_base core/base DEPS Threads::Threads)
 manimo_library(manimo_motion core/motion DEPS manimo_base Eigen3::Eigen)
-manimo_library(manimo_bvh core/bvh DEPS manimo_motion)
+manimo_library(manimo_bvh core/bvh DEPS manimo_motion assimp::assimp TinyGLTF::TinyGLTF)
 manimo_library(manimo_prep core/prep DEPS manimo_motion)
 manimo_library(manimo_embed core/embed DEPS manimo_prep Spectra::Spectra nanoflann::nanoflann)
 manimo_library(manimo_space core/space DEPS manimo_embed manimo_bvh)

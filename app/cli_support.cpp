@@ -14,10 +14,22 @@ int fail(const std::string& message) {
   return 1;
 }
 
-Result<std::vector<SourceClip>> read_clips(const std::vector<std::string>& files) {
-  std::vector<std::string> warnings;
-  auto clips = read_source_clips(files, warnings);
+void add_convention_options(CLI::App* command, ConventionArgs& args) {
+  command->add_option("--up", args.up, "Up axis of the clips: auto, y or z")->capture_default_str();
+  command->add_option("--unit", args.unit, "Length unit of the clips: auto, cm, m or in")
+      ->capture_default_str();
+}
+
+Result<std::vector<SourceClip>> read_clips(const std::vector<std::string>& files,
+                                           const ConventionArgs& convention,
+                                           const std::string& command) {
+  auto choice = parse_convention_choice(convention.up, convention.unit);
+  if (!choice) return Error{choice.error()};
+  std::vector<std::string> warnings, notes;
+  auto clips = read_source_clips(files, warnings, notes, *choice);
   for (const std::string& w : warnings) std::fprintf(stderr, "warning: %s\n", w.c_str());
+  const std::string prefix = command.empty() ? "note: " : command + ": note: ";
+  for (const std::string& n : notes) std::fprintf(stderr, "%s%s\n", prefix.c_str(), n.c_str());
   return clips;
 }
 

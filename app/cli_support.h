@@ -1,6 +1,7 @@
 // What the subcommands share: one-line failures, reading clips with their warnings, and the
 // small JSON and number helpers of their output.
 #pragma once
+#include <CLI/CLI.hpp>
 #include <Eigen/Core>
 #include <nlohmann/json.hpp>
 #include <string>
@@ -15,8 +16,18 @@ namespace manimo::app {
 // Prints `message` as one line on stderr and returns exit code 1.
 int fail(const std::string& message);
 
-// Reads clips through core (core/bvh/clip_inputs.h), printing reader warnings on stderr.
-Result<std::vector<SourceClip>> read_clips(const std::vector<std::string>& files);
+// --up auto|y|z and --unit auto|cm|m|in, checked when the command runs.
+struct ConventionArgs {
+  std::string up = "auto";
+  std::string unit = "auto";
+};
+void add_convention_options(CLI::App* command, ConventionArgs& args);
+
+// Reads clips (any format) through core (core/bvh/clip_inputs.h), printing reader warnings
+// and "<command>: note: ..." lines (conventions converted, hierarchies left out) on stderr.
+Result<std::vector<SourceClip>> read_clips(const std::vector<std::string>& files,
+                                           const ConventionArgs& convention = {},
+                                           const std::string& command = "");
 
 // Row `row` of `m` as a JSON array.
 nlohmann::json coords_json(const Eigen::MatrixXd& m, int row);

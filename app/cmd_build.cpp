@@ -25,6 +25,7 @@ struct BuildArgs {
   std::string output;
   SpaceParameters p;
   std::string cycle = "auto";
+  ConventionArgs convention;
 };
 
 int run_build(BuildArgs a) {
@@ -35,7 +36,7 @@ int run_build(BuildArgs a) {
   auto files = expand_bvh_inputs(a.inputs);
   if (!files) return fail(files.error());
   std::fprintf(stderr, "build: reading %zu files\n", files->size());
-  auto clips = read_clips(*files);
+  auto clips = read_clips(*files, a.convention, "build");
   if (!clips) return fail(clips.error());
   std::string last_stage;
   int last_percent = -10;
@@ -110,6 +111,7 @@ void add_build_command(CLI::App& cli, Action& action) {
   c->add_option("--seed", args->p.seed, "Random seed of the resampling")->capture_default_str();
   c->add_option("--passes", args->p.passes, "Resampling passes (re-embedding between them)")
       ->capture_default_str();
+  add_convention_options(c, args->convention);
   c->callback([args, &action] { action = [args] { return run_build(*args); }; });
 }
 

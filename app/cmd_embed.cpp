@@ -35,6 +35,7 @@ struct EmbedArgs {
   int frames = 0;
   std::string cycle = "auto";
   bool print_weights = false;
+  ConventionArgs convention;
 };
 
 std::string csv_number(double v) {
@@ -84,9 +85,7 @@ int run_embed(const EmbedArgs& a) {
   if (a.coords_path.empty() && !a.print_weights) return fail("embed: --coords Y.csv is required");
   auto files = expand_bvh_inputs(a.inputs);
   if (!files) return fail(files.error());
-  std::vector<std::string> warnings;
-  auto read = read_source_clips(*files, warnings);
-  for (const auto& w : warnings) std::fprintf(stderr, "warning: %s\n", w.c_str());
+  auto read = read_clips(*files, a.convention, "embed");
   if (!read) return fail(read.error());
   std::vector<SourceClip> clips = std::move(*read);
   std::fprintf(stderr, "embed: read %zu clips\n", clips.size());
@@ -166,6 +165,7 @@ void add_embed_command(CLI::App& cli, Action& action) {
       ->check(CLI::IsMember({"auto", "none"}));
   embed->add_option("--frames", a->frames, "common length L (default: the reference clip's)")
       ->check(CLI::Range(2, 1000000));
+  add_convention_options(embed, a->convention);
   embed->add_flag("--print-weights", a->print_weights,
                   "print the joint weights of the pose distance (CSV on stdout)");
   embed->callback([&action, a] { action = [a] { return run_embed(*a); }; });

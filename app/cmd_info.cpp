@@ -1,4 +1,5 @@
-// `manimo info FILE...`: one JSON line per BVH file, one JSON object per space file.
+// `manimo info FILE... [--up auto|y|z] [--unit auto|cm|m|in]`: one JSON line per clip file (any
+// format), one JSON object per space file.
 #include <cstdio>
 #include <memory>
 #include <nlohmann/json.hpp>
@@ -8,8 +9,7 @@
 #include "app/cli_support.h"
 #include "app/commands.h"
 #include "app/json_numbers.h"
-#include "core/bvh/bvh.h"
-#include "core/bvh/clip_inputs.h"
+#include "core/bvh/clip_file.h"
 #include "core/space/space_file.h"
 
 namespace manimo::app {
@@ -60,36 +60,42 @@ int print_space_info(const std::string& path) {
   return 0;
 }
 
-void print_warnings(const BvhReadResult& r) {
-  for (const std::string& w : r.warnings) std::fprintf(stderr, "warning: %s\n", w.c_str());
-}
+const char* up_option(UpAxis up) { return up == UpAxis::Z ? "z" : "y"; }
 
 // One JSON object on one line, keys in the documented order. fps is rounded to 0.001 because files
-// store the frame time with few digits (1 / 0.0333333 = 30.00003 is meant as 30).
-int print_bvh_info(const std::string& path) {
-  const Result<BvhReadResult> r = read_bvh(path);
+// store the frame time with few digits (1 / 0.0333333 = 30.00003 is meant as 30). up and unit
+// are the file's convention (detected, or as given) in --up/--unit words.
+int print_clip_info(const std::string& path, const ConventionChoice& choice) {
+  const Result<ClipFile> r = read_clip_file(path, choice);
   if (!r) {
     std::fprintf(stderr, "%s\n", r.error().c_str());
     return 1;
   }
-  print_warnings(*r);
+  for (const std::string& w : r->warnings) std::fprintf(stderr, "warning: %s\n", w.c_str());
+  for (const std::string& n : r->notes) std::fprintf(stderr, "note: %s\n", n.c_str());
   const Motion& m = r->motion;
   const nlohmann::ordered_json info = {{"file", path},
                                        {"joints", m.joint_count()},
                                        {"frames", m.frame_count},
                                        {"fps", display_fps(m.frame_time_s)},
                                        {"duration_s", round_decimals(m.duration_s(), 6)},
-                                       {"channels", m.skeleton.channel_count()}};
+                                       {"channels", m.skeleton.channel_count()},
+                                       {"format", clip_format_name(path)},
+                                       {"up", up_option(r->source.up)},
+                                       {"unit", unit_name(r->source.unit)},
+                                       {"hierarchies", r->hierarchies}};
   std::printf("%s\n",
               info.dump(-1, ' ', false, nlohmann::ordered_json::error_handler_t::replace).c_str());
   std::fflush(stdout);
   return 0;
 }
 
-int run_info(const std::vector<std::string>& files) {
+int run_info(const std::vector<std::string>& files, const ConventionArgs& convention) {
+  auto choice = parse_convention_choice(convention.up, convention.unit);
+  if (!choice) return fail(choice.error());
   int exit_code = 0;
   for (const std::string& f : files) {
-    const int rc = has_bvh_extension(f) ? print_bvh_info(f) : print_space_info(f);
+    const int rc = has_clip_extension(f) ? print_clip_info(f, *choice) : print_space_info(f);
     if (rc != 0) exit_code = 1;
   }
   return exit_code;
@@ -99,10 +105,16 @@ int run_info(const std::vector<std::string>& files) {
 
 void add_info_command(CLI::App& cli, Action& action) {
   auto files = std::make_shared<std::vector<std::string>>();
+  auto convention = std::make_shared<ConventionArgs>();
   CLI::App* info = cli.add_subcommand(
-      "info", "Print one JSON line per file: {file, joints, frames, fps, duration_s, channels}");
-  info->add_option("files", *files, "BVH files (or space files)")->required();
-  info->callback([&action, files] { action = [files] { return run_info(*files); }; });
+      "info",
+      "Print one JSON line per clip: {file, joints, frames, fps, duration_s, channels, format, up, "
+      "unit, hierarchies}");
+  info->add_option("files", *files, "Clips (BVH, FBX, glTF, Collada) or space files")->required();
+  add_convention_options(info, *convention);
+  info->callback([&action, files, convention] {
+    action = [files, convention] { return run_info(*files, *convention); };
+  });
 }
 
 }  // namespace manimo::app

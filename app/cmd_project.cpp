@@ -19,12 +19,13 @@ using nlohmann::json;
 struct ProjectArgs {
   std::string space;
   std::vector<std::string> clips;
+  ConventionArgs convention;
 };
 
 int run_project(const ProjectArgs& a) {
   auto space = load_space(a.space);
   if (!space) return fail(space.error());
-  auto clips = read_clips(a.clips);
+  auto clips = read_clips(a.clips, a.convention, "project");
   if (!clips) return fail(clips.error());
   auto projector = make_space_projector(*space);
   if (!projector) return fail(projector.error());
@@ -51,7 +52,9 @@ void add_project_command(CLI::App& cli, Action& action) {
                                    "file, coordinates, nearest source "
                                    "clip and its feature distance");
   c->add_option("SPACE", args->space, "The space file")->required();
-  c->add_option("CLIP", args->clips, "BVH clips of the space's motion type")->required();
+  c->add_option("CLIP", args->clips, "Clips (BVH, FBX, glTF, Collada) of the space's motion type")
+      ->required();
+  add_convention_options(c, args->convention);
   c->callback([args, &action] { action = [args] { return run_project(*args); }; });
 }
 

@@ -1,4 +1,5 @@
-// `manimo synth SPACE --at X,Y[,...] -o OUT.bvh [--neighbors K]`: one JSON line on stdout.
+// `manimo synth SPACE --at X,Y[,...] -o OUT.bvh|OUT.glb|OUT.gltf [--neighbors K]`: one JSON
+// line on stdout.
 #include <cstdio>
 #include <memory>
 #include <nlohmann/json.hpp>
@@ -8,7 +9,7 @@
 #include "app/cli_support.h"
 #include "app/commands.h"
 #include "app/json_numbers.h"
-#include "core/bvh/bvh.h"
+#include "core/bvh/clip_file.h"
 #include "core/space/space_file.h"
 #include "core/space/synthesis.h"
 
@@ -36,7 +37,8 @@ int run_synth(const SynthArgs& a) {
   o.neighbors = a.neighbors;
   auto r = synthesize(*space, *point, o);
   if (!r) return fail(r.error());
-  if (auto w = write_bvh(a.output, r->motion); !w) return fail(w.error());
+  if (auto w = write_clip_file(a.output, r->motion, space->source_convention); !w)
+    return fail(w.error());
   json neighbors = json::array();
   for (size_t i = 0; i < r->neighbors.size(); ++i)
     neighbors.push_back({{"index", r->neighbors[i]},
@@ -65,7 +67,9 @@ void add_synth_command(CLI::App& cli, Action& action) {
       "synth", "Synthesise the motion at a point of a space and write it as BVH");
   c->add_option("SPACE", args->space, "The space file")->required();
   c->add_option("--at", args->at, "The point: X,Y[,...] (one number per dimension)")->required();
-  c->add_option("-o,--output", args->output, "The BVH file to write")->required();
+  c->add_option("-o,--output", args->output,
+                "The file to write: .bvh (the sources' axes and unit), .glb or .gltf")
+      ->required();
   c->add_option("--neighbors", args->neighbors, "k nearest samples to blend")
       ->capture_default_str();
   c->callback([args, &action] { action = [args] { return run_synth(*args); }; });

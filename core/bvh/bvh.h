@@ -1,13 +1,14 @@
 // BVH import and export. The reader is tolerant of what real exporters write and strict
 // about structure; every failure is one line "FILE:LINE: what is wrong".
 //
-// Reading: joints come out in file order (parents first). A joint's position channels give
-// its local translation (replacing its OFFSET, which stays in Skeleton::joints[j].offset);
-// joints without them get their OFFSET as translation. Rotation channels become one
-// quaternion per joint in file order (euler_to_quat); no rotation channels = identity.
-// Tolerated: tab/space runs, CRLF and lone CR, a UTF-8 BOM, blank lines, no final newline,
-// keywords and channel names in any case, "End Site"/"End site"/"End Site NAME", joint names
-// with spaces, colons or dots (the rest of the line), a brace on the name's line, numbers in
+// Reading: joints come out in file order (parents first). A file may hold several ROOT
+// hierarchies (Blender writes one per root bone): each ROOT is a joint without a parent. A joint's
+// position channels give its local translation (replacing its OFFSET, which stays in
+// Skeleton::joints[j].offset); joints without them get their OFFSET as translation. Rotation
+// channels become one quaternion per joint in file order (euler_to_quat); no rotation channels =
+// identity. Tolerated: tab/space runs, CRLF and lone CR, a UTF-8 BOM, blank lines, no final
+// newline, keywords and channel names in any case, "End Site"/"End site"/"End Site NAME", joint
+// names with spaces, colons or dots (the rest of the line), a brace on the name's line, numbers in
 // scientific notation or with a leading '+', "Frames:"/"Frame Time:" spacing variants.
 // A declared frame count that differs from the complete frame lines present, or a cut-off
 // last frame line, loads the complete frames and adds a warning.

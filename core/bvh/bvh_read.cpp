@@ -286,7 +286,20 @@ class BvhParser {
       return failed(lex_.word_line, "expected ROOT after HIERARCHY, found " + quoted(w));
     if (!begin_joint(-1, "ROOT")) return false;
 
-    while (!stack_.empty()) {
+    while (true) {
+      if (stack_.empty()) {
+        // Another hierarchy (Blender writes one per root bone) or the end of this part.
+        const size_t save_pos = lex_.pos;
+        const int save_line = lex_.line;
+        w = lex_.next_word();
+        if (!iequals(w, "ROOT")) {
+          lex_.pos = save_pos;
+          lex_.line = save_line;
+          break;
+        }
+        if (!begin_joint(-1, "ROOT")) return false;
+        continue;
+      }
       w = lex_.next_word();
       const int line = lex_.word_line;
       if (w.empty()) {
@@ -364,8 +377,6 @@ class BvhParser {
     const int line = lex_.word_line;
     if (w.empty()) return failed(line, "missing MOTION section after the hierarchy");
     if (w == "}") return failed(line, "unbalanced braces: '}' without a matching '{'");
-    if (iequals(w, "ROOT"))
-      return failed(line, "a second ROOT (only one hierarchy per file is supported)");
     if (!iequals(w, "MOTION"))
       return failed(line, "expected MOTION after the hierarchy, found " + quoted(w));
     if (!lex_.at_line_end())

@@ -156,8 +156,9 @@ std::string bvh_write_problem(const Motion& m) {
   if (n == 0) return "the skeleton has no joints";
   for (int j = 0; j < n; ++j) {
     const Joint& joint = sk.joints[j];
-    if (j == 0 ? joint.parent != -1 : (joint.parent < 0 || joint.parent >= j))
-      return "joint '" + joint.name + "' does not come after its parent (or is a second root)";
+    // Further roots (parent -1) start further hierarchies, as in the file.
+    if (j == 0 ? joint.parent != -1 : joint.parent >= j || joint.parent < -1)
+      return "joint '" + joint.name + "' does not come after its parent";
     // The reader takes a name as the trimmed rest of its line, up to a '{'.
     const auto readable = [](const std::string& name) {
       return name.find_first_of("\r\n{") == std::string::npos &&

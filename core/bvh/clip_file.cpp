@@ -82,13 +82,12 @@ Result<ClipFile> read_clip_file(const std::string& path, const ConventionChoice&
     how = "as given";
   } else {
     how = "detected: body " + number(out.guess.height) + " " + unit_name(out.source.unit) + " tall";
-    if (!out.guess.unit_certain) how += ", which fits no unit; assumed cm, use --unit to say";
   }
+  // A clip already in the internal convention needs no word; one that fits no unit keeps
+  // it too (a chain, a prop, a tiny test rig).
   if (out.source != ClipConvention{})
     out.notes.push_back(path + ": " + convention_name(out.source) + " (" + how +
                         "); converted to " + convention_name(ClipConvention{}));
-  else if (!out.guess.unit_certain && !choice.unit)
-    out.notes.push_back(path + ": " + convention_name(out.source) + " (" + how + ")");
   convert_to_internal(out.motion, out.source);
   return out;
 }

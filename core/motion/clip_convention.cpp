@@ -24,6 +24,9 @@ double median(std::vector<double> v) {
   return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
 }
 
+// Fewer joints than a torso, two legs and a head: not a body to measure.
+constexpr int kMinBodyJoints = 8;
+
 // The first joint with two or more children (a pelvis), or joint 0.
 int body_joint(const Skeleton& sk) {
   std::vector<int> child_count(sk.joints.size(), 0);
@@ -128,8 +131,15 @@ ConventionGuess detect_convention(const Motion& motion) {
     extent_z.push_back(hi.z() - lo.z());
   }
   const double hy = median(extent_y), hz = median(extent_z);
-  guess.convention.up = hz > hy ? UpAxis::Z : UpAxis::Y;
-  guess.height = std::max(hy, hz);
+  guess.height = hy;
+  // A chain or a prop says nothing about axes or units: keep the BVH default.
+  if (sk.joint_count() < kMinBodyJoints || (body == 0 && sk.children(0).size() < 2)) {
+    guess.unit_certain = false;
+    return guess;
+  }
+  // Z-up only when the body is clearly taller along Z (a stride is well under a height).
+  guess.convention.up = hz > 1.2 * hy ? UpAxis::Z : UpAxis::Y;
+  guess.height = guess.convention.up == UpAxis::Z ? hz : hy;
   const double h = guess.height;
   // A person stands 1 to 2.5 m tall; crouches and children go lower, so the bands meet.
   if (h >= 90 && h <= 400)

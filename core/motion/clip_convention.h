@@ -40,13 +40,15 @@ std::string convention_name(const ClipConvention& c);  // "Z-up, m"
 struct ConventionGuess {
   ClipConvention convention;
   double height = 0;         // median per-frame body height along the up axis, file units
-  bool unit_certain = true;  // false when the height fits no unit (cm was assumed)
+  bool unit_certain = true;  // false when there is no body to measure or its height fits no
+                             // unit: the default (Y-up, cm) is kept
 };
 
 // Median over (up to 64 evenly spread) frames of the body's extent along Y and along Z,
 // measured over the body: the subtree of the first joint with two or more children (so a
-// static scene root far from the body does not count). Motions without frames use the
-// rest pose.
+// static scene root far from the body does not count). Z-up when the body is 1.2 times
+// taller along Z than along Y. Skeletons of fewer than 8 joints or without a branching
+// joint keep the default. Motions without frames use the rest pose.
 ConventionGuess detect_convention(const Motion& motion);
 
 // Turns source coordinates (x, y, z) into internal ones: Z-up (x, y, z) -> (x, z, -y), then

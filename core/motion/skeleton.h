@@ -29,8 +29,9 @@ struct Joint {
   bool has_rotation_channels() const;
 };
 
-// Valid when joints[0] is the root, every parent index is smaller than its child's, and
-// names are unique.
+// Valid when joints[0] is a root, every parent index is smaller than its child's, and
+// names are unique. Further joints with parent -1 are the roots of further hierarchies
+// (motion_hierarchies.h); clips a space is built from have one.
 struct Skeleton {
   std::vector<Joint> joints;
 

@@ -1,6 +1,7 @@
 #pragma once
 #include <string>
 
+#include "core/motion/clip_convention.h"
 #include "core/motion/motion.h"
 
 namespace manimo {
@@ -10,6 +11,7 @@ struct SourceClip {
   std::string name;  // file stem
   std::string file;  // path it came from ("" for generated clips)
   Motion motion;
+  ClipConvention convention;  // the file's axes and unit; `motion` is already Y-up, cm
 };
 
 }  // namespace manimo

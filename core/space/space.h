@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "core/motion/clip_convention.h"
 #include "core/motion/motion.h"
 #include "core/motion/motion_blend.h"
 #include "core/prep/preprocess.h"
@@ -71,6 +72,8 @@ struct Space {
   std::vector<double> clip_residual_variance;  // clips-only embedding, d = 1..5
   int neighbors_used = 0;                      // k of the final ISOMAP graph
   std::vector<std::string> notes;  // e.g. "graph had 2 components at k=4; raised k to 6"
+  // The first clip's file convention: synthesised clips are exported in it (BVH).
+  ClipConvention source_convention;
   // Derived (not stored): max_nearest_spacing(coords), set by the builder and on load.
   // Synthesis flags points farther than this from every sample as outside the data.
   double max_spacing = 0.0;

@@ -132,6 +132,17 @@ Result<Space> build_space(const std::vector<SourceClip>& clips, const SpaceParam
     s.samples.push_back(std::move(c.motion));
   }
   for (const std::string& n : set.notes) s.notes.push_back(n);
+  // Exports follow the sources' convention; a mixed set follows its first clip.
+  if (!clips.empty()) {
+    s.source_convention = clips[0].convention;
+    for (const SourceClip& c : clips)
+      if (c.convention != s.source_convention) {
+        s.notes.push_back("the clips use different axes or units (" + c.name + ": " +
+                          convention_name(c.convention) + "); exports use the first clip's (" +
+                          convention_name(s.source_convention) + ")");
+        break;
+      }
+  }
 
   // 2. Features and ISOMAP of the clips.
   const auto t_embed = Clock::now();

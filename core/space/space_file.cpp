@@ -206,10 +206,15 @@ std::string encode_space(const Space& s) {
   w.doubles(s.clip_residual_variance);
   w.u32(s.notes.size());
   for (const auto& n : s.notes) w.str(n);
+  const bool with_convention = s.source_convention != ClipConvention{};
+  if (with_convention) {
+    w.pod<std::uint8_t>(static_cast<std::uint8_t>(s.source_convention.up));
+    w.pod<std::uint8_t>(static_cast<std::uint8_t>(s.source_convention.unit));
+  }
 
   Writer file;
   file.out.append(kMagic, sizeof(kMagic));
-  file.pod<std::uint32_t>(kSpaceFileVersion);
+  file.pod<std::uint32_t>(with_convention ? kSpaceFileVersionWithConvention : kSpaceFileVersion);
   file.pod<std::uint64_t>(w.out.size());
   file.pod<std::uint64_t>(fnv1a64(std::string_view(w.out.data(), w.out.size()), kChecksumSeed));
   file.out += w.out;
@@ -226,10 +231,11 @@ Result<Space> decode_space(const std::string& bytes, const std::string& name) {
   std::memcpy(&version, bytes.data() + 12, 4);
   std::memcpy(&size, bytes.data() + 16, 8);
   std::memcpy(&checksum, bytes.data() + 24, 8);
-  if (version != kSpaceFileVersion)
+  if (version != kSpaceFileVersion && version != kSpaceFileVersionWithConvention)
     return Error{name + ": space file version " + std::to_string(version) +
-                 " is not supported (this build reads version " +
-                 std::to_string(kSpaceFileVersion) + ")"};
+                 " is not supported (this build reads versions " +
+                 std::to_string(kSpaceFileVersion) + " and " +
+                 std::to_string(kSpaceFileVersionWithConvention) + ")"};
   const std::uint64_t have = bytes.size() - kHeaderBytes;
   if (have < size)
     return Error{name + ": truncated space file (" + std::to_string(have) + " of " +
@@ -315,6 +321,13 @@ Result<Space> decode_space(const std::string& bytes, const std::string& name) {
   s.clip_residual_variance = r.doubles();
   const size_t notes = r.count(4);
   for (size_t i = 0; i < notes && r.ok(); ++i) s.notes.push_back(r.str());
+  if (version == kSpaceFileVersionWithConvention && r.ok()) {
+    const unsigned up = r.pod<std::uint8_t>(), unit = r.pod<std::uint8_t>();
+    if (r.ok() &&
+        (up > static_cast<unsigned>(UpAxis::Z) || unit > static_cast<unsigned>(LengthUnit::Inch)))
+      r.fail("unknown source convention " + std::to_string(up) + "/" + std::to_string(unit));
+    s.source_convention = {static_cast<UpAxis>(up), static_cast<LengthUnit>(unit)};
+  }
   if (r.ok() && r.left != 0) r.fail("unread bytes at the end of the payload");
   if (!r.ok()) return Error{name + ": corrupt space file (" + r.problem + ")"};
 

@@ -23,6 +23,10 @@
 namespace manimo {
 
 constexpr unsigned kSpaceFileVersion = 1;
+// Version 2 appends the source convention (u8 up axis, u8 unit) after the notes; it is
+// written only for spaces whose clips were not Y-up centimetres, so every other space file
+// stays byte for byte a version 1 file.
+constexpr unsigned kSpaceFileVersionWithConvention = 2;
 
 std::string encode_space(const Space& space);
 // `name` is used in messages (normally the path).

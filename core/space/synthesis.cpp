@@ -72,6 +72,13 @@ Result<SynthesisResult> synthesize(const Eigen::MatrixXd& coords,
       used_w.push_back(r.weights[i]);
     }
   blend_motions(used, used_w, body_root, r.motion);
+  // The rest pose stands where the animation starts (the sources' OFFSETs are wherever the
+  // first clip began, metres away), so a tool showing both shows one figure.
+  Motion& m = r.motion;
+  if (m.frame_count > 0)
+    for (int j = 0; j < m.joint_count(); ++j)
+      if (m.skeleton.joints[j].has_position_channels())
+        m.skeleton.joints[j].offset = m.translation(0, j);
   return r;
 }
 

@@ -39,7 +39,8 @@ TEST_CASE("info prints one JSON object per file with the documented keys") {
   REQUIRE(lines.size() == 1);
   CHECK(lines[0] == "{\"file\":\"" + test::fixture("chain.bvh") +
                         "\",\"joints\":4,\"frames\":2,\"fps\":30.0,\"duration_s\":0.066667,"
-                        "\"channels\":15}");
+                        "\"channels\":15,\"format\":\"BVH\",\"up\":\"y\",\"unit\":\"cm\","
+                        "\"hierarchies\":1}");
 }
 
 TEST_CASE("info succeeds on all 92 Bandai files: 22 joints, 30 fps each") {
@@ -182,7 +183,8 @@ TEST_CASE("info and convert on the quirky fixture (BOM, CRLF, names with spaces)
   CHECK(r.exit_code == 0);
   CHECK(r.out ==
         "{\"file\":\"" + in +
-            "\",\"joints\":2,\"frames\":3,\"fps\":120.0,\"duration_s\":0.025,\"channels\":9}\n");
+            "\",\"joints\":2,\"frames\":3,\"fps\":120.0,\"duration_s\":0.025,\"channels\":9,"
+            "\"format\":\"BVH\",\"up\":\"y\",\"unit\":\"cm\",\"hierarchies\":1}\n");
   const std::string dir = test::temp_dir("cli-quirks");
   const std::string out = dir + "/clean.bvh";
   r = test::run_manimo("convert " + q(in) + " " + q(out));

@@ -190,7 +190,8 @@ TEST_CASE("bad inputs: one line, exit 1") {
               "time-limit must not be negative");
   check_error(run_manimo("build /nonexistent/walks" + out),
               "/nonexistent/walks: no such file or folder");
-  check_error(run_manimo("build '" + dir + "'" + out), dir + ": no .bvh files in this folder");
+  check_error(run_manimo("build '" + dir + "'" + out),
+              dir + ": no clip files (.bvh, .fbx, .gltf, .glb, .dae) in this folder");
   CHECK_FALSE(fs::exists(dir + "/x.space"));
 
   const std::string space = grab_space();

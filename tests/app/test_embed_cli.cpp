@@ -150,7 +150,8 @@ TEST_CASE("embed input errors are one clear line, and no output file is left beh
   fs::create_directories(dir + "/empty");
   r = test::run_manimo("embed '" + dir + "/empty'" + coords);
   CHECK(r.exit_code == 1);
-  CHECK(last_line(r.err) == dir + "/empty: no .bvh files in this folder");
+  CHECK(last_line(r.err) ==
+        dir + "/empty: no clip files (.bvh, .fbx, .gltf, .glb, .dae) in this folder");
 
   r = test::run_manimo("embed '" + paths[0] + "' '" + paths[1] + "'" + coords);
   CHECK(r.exit_code == 1);

@@ -186,9 +186,11 @@ TEST_CASE("CHANNELS after the child joints") {
         "t.bvh:5: joint 'a' has no CHANNELS line before its End Site");
 }
 
-TEST_CASE("a second ROOT") {
+TEST_CASE("a second ROOT is a second hierarchy, held to the same rules") {
   CHECK(error_of(edit("}\nMOTION", "}\nROOT other\n{\n}\nMOTION")) ==
-        "t.bvh:16: a second ROOT (only one hierarchy per file is supported)");
+        "t.bvh:16: joint 'other' has no OFFSET");
+  CHECK(error_of(edit("}\nMOTION", "}\nROOT hips\n{\n}\nMOTION"))
+            .find("t.bvh:16: duplicate joint name 'hips'") == 0);
   CHECK(error_of(edit("\tJOINT spine", "\tROOT spine")) ==
         "t.bvh:6: ROOT inside joint 'hips' (a joint inside a joint is JOINT)");
 }

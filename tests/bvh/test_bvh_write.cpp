@@ -246,8 +246,7 @@ TEST_CASE("write_bvh refuses, in one line, a motion the file cannot represent") 
   CHECK(refused(m) == path + ": cannot write: joint 1 has a name that cannot be written: 'spine?'");
   m = good;
   m.skeleton.joints[3].parent = 3;
-  CHECK(refused(m) ==
-        path + ": cannot write: joint 'leg' does not come after its parent (or is a second root)");
+  CHECK(refused(m) == path + ": cannot write: joint 'leg' does not come after its parent");
   m = good;
   m.skeleton.joints[2].channels.pop_back();
   CHECK(refused(m) == path + ": cannot write: joint 'head' has a channel layout BVH cannot hold");

@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <limits>
 
+#include "core/bvh/clip_file.h"
 #include "ui/actions/demo_library.h"
 #include "ui/actions/editor_actions.h"
 
@@ -60,12 +61,11 @@ bool editor_open_space(EditorState& state, const Engine& engine, const std::stri
   return true;
 }
 
+// A folder, or a clip in any format the engine reads (BVH, FBX, glTF, Collada).
 bool path_is_bvh_input(const std::string& path) {
   std::error_code ec;
   if (fs::is_directory(path, ec)) return true;
-  std::string ext = fs::path(path).extension().string();
-  for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  return ext == ".bvh";
+  return has_clip_extension(path);
 }
 
 void editor_open_path(EditorState& state, const Engine& engine, const std::string& path) {
@@ -83,16 +83,12 @@ void editor_add_clips(EditorState& state, const Engine& engine, const std::strin
   std::vector<std::string> files;
   std::error_code ec;
   if (fs::is_directory(path, ec)) {
-    for (const auto& entry : fs::directory_iterator(path, ec)) {
-      std::string ext = entry.path().extension().string();
-      // Through unsigned char: ::tolower of a negative char (non-ASCII UTF-8) is undefined.
-      std::transform(ext.begin(), ext.end(), ext.begin(),
-                     [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-      if (entry.is_regular_file() && ext == ".bvh") files.push_back(entry.path().string());
-    }
+    for (const auto& entry : fs::directory_iterator(path, ec))
+      if (entry.is_regular_file() && has_clip_extension(entry.path().string()))
+        files.push_back(entry.path().string());
     std::sort(files.begin(), files.end());
     if (files.empty()) {
-      editor_error(state, path + ": the folder has no .bvh files");
+      editor_error(state, path + ": the folder has no clip files (.bvh, .fbx, .gltf, .glb, .dae)");
       return;
     }
   } else {

@@ -5,6 +5,8 @@
 #include <map>
 
 #include "core/bvh/bvh.h"
+#include "core/bvh/clip_file.h"
+#include "core/bvh/clip_inputs.h"
 #include "core/motion/body_joints.h"
 #include "core/motion/kinematics.h"
 #include "core/prep/preprocess.h"
@@ -192,7 +194,7 @@ Engine make_core_engine_unguarded() {
     return save_space(path, copy);
   };
   e.inspect_clip = [](const std::string& path) -> Result<LoadedClip> {
-    Result<BvhReadResult> r = read_bvh(path);
+    Result<ClipFile> r = read_clip_file(path, {}, true);
     if (!r) return Error{r.error()};
     const Motion& m = r->motion;
     return LoadedClip{std::filesystem::path(path).stem().string(), path, m.frame_count, m.fps(),
@@ -201,13 +203,13 @@ Engine make_core_engine_unguarded() {
   e.build_space = [](const BuildRequest& req, const BuildProgressFn& progress,
                      const std::atomic<bool>& cancel) -> Result<SpaceView> {
     std::vector<SourceClip> clips;
+    std::vector<std::string> warnings, notes;  // the space's notes carry what matters
     for (size_t i = 0; i < req.files.size(); ++i) {
       if (cancel) return Error{"build cancelled"};
       if (progress) progress(0.05 * i / req.files.size(), "reading " + req.files[i]);
-      Result<BvhReadResult> r = read_bvh(req.files[i]);
+      auto r = read_source_clips({req.files[i]}, warnings, notes);
       if (!r) return Error{r.error()};
-      clips.push_back({std::filesystem::path(req.files[i]).stem().string(), req.files[i],
-                       std::move(r->motion)});
+      clips.push_back(std::move(r->front()));
     }
     ProgressFn inner = [&progress](double f, const std::string& stage) {
       if (progress) progress(0.05 + 0.95 * f, stage);
@@ -240,17 +242,17 @@ Engine make_core_engine_unguarded() {
     if (point < 0 || point >= s->sample_count()) return Error{"no sample " + std::to_string(point)};
     return s->samples[point];
   };
+  // By extension: .bvh, or .glb/.gltf for glTF (core/bvh/clip_file.h).
   e.write_bvh = [](const std::string& path, const Motion& motion) -> Status {
-    return write_bvh(path, motion);
+    return write_clip_file(path, motion);
   };
   e.preprocess_clips = [](const std::vector<std::string>& files,
                           const BuildParams& params) -> Result<std::vector<ClipInfo>> {
     std::vector<SourceClip> clips;
-    for (const std::string& f : files) {
-      Result<BvhReadResult> r = read_bvh(f);
-      if (!r) return Error{r.error()};
-      clips.push_back({std::filesystem::path(f).stem().string(), f, std::move(r->motion)});
-    }
+    std::vector<std::string> warnings, notes;
+    auto read = read_source_clips(files, warnings, notes);
+    if (!read) return Error{read.error()};
+    clips = std::move(*read);
     PreprocessOptions options;
     options.cycle = params.cycle_auto ? CycleMode::Auto : CycleMode::None;
     options.frames = params.frames;
