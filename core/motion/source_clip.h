@@ -11,7 +11,7 @@ struct SourceClip {
   std::string name;  // file stem
   std::string file;  // path it came from ("" for generated clips)
   Motion motion;
-  ClipConvention convention;  // the file's axes and unit; `motion` is already Y-up, cm
+  ClipConvention convention = {};  // the file's axes and unit; `motion` is already Y-up, cm
 };
 
 }  // namespace manimo

@@ -53,7 +53,7 @@ TEST_CASE("info reads glTF, FBX and Collada and says the format and convention")
     const auto j = nlohmann::json::parse(r.out);
     CHECK(j["joints"] == 17);
     CHECK(j["frames"] == 30);
-    CHECK(j["fps"] == 60.0);
+    CHECK(j["fps"].get<double>() == doctest::Approx(60).epsilon(1e-4));  // BVH: 0.016667 s
     const std::string fmt = j["format"];
     const std::string up = j["up"];
     const std::string unit = j["unit"];
