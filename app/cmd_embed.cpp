@@ -40,6 +40,7 @@ struct EmbedArgs {
   int frames = 0;
   std::string cycle = "auto";
   bool print_weights = false;
+  ConventionArgs convention;
 };
 
 std::string csv_number(double v) {
@@ -92,9 +93,7 @@ int run_embed(const EmbedArgs& a) {
       if (auto w = check_writable_target(*out); !w) return fail(w.error());
   auto files = expand_bvh_inputs(a.inputs);
   if (!files) return fail(files.error());
-  std::vector<std::string> warnings;
-  auto read = read_source_clips(*files, warnings);
-  for (const auto& w : warnings) std::fprintf(stderr, "warning: %s\n", w.c_str());
+  auto read = read_clips(*files, a.convention, "embed");
   if (!read) return fail(read.error());
   std::vector<SourceClip> clips = std::move(*read);
   std::fprintf(stderr, "embed: read %zu clips\n", clips.size());
@@ -187,6 +186,7 @@ void add_embed_command(CLI::App& cli, Action& action) {
       ->check(CLI::IsMember({"auto", "none"}));
   embed->add_option("--frames", a->frames, "common length L (default: the reference clip's)")
       ->check(CLI::Range(2, kMaxSpaceFrames));
+  add_convention_options(embed, a->convention);
   embed->add_flag("--print-weights", a->print_weights,
                   "print the joint weights of the pose distance (CSV on stdout)");
   embed->callback([&action, a, m] {

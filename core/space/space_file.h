@@ -30,12 +30,17 @@
 namespace manimo {
 
 constexpr unsigned kSpaceFileVersion = 1;
+// Version 2 appends the source convention (u8 up axis, u8 unit) after the notes; it is
+// written only for spaces whose clips were not Y-up centimetres, so every other space file
+// stays byte for byte a version 1 file.
+constexpr unsigned kSpaceFileVersionWithConvention = 2;
+
 constexpr std::size_t kSpaceFileHeaderBytes = 32;
 constexpr std::uint64_t kMaxSpaceFileBytes = 128ull << 20;
 constexpr int kMaxRecipeSources = 16;  // resampling blends dims + 1 <= 11
 
 // The header (magic, version, payload size and checksum) followed by `payload`.
-std::string space_file_with_payload(std::string_view payload);
+std::string space_file_with_payload(std::string_view payload, unsigned version = kSpaceFileVersion);
 
 std::string encode_space(const Space& space);
 // `name` is used in messages (normally the path).
