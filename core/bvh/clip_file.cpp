@@ -52,17 +52,17 @@ Result<ClipFile> read_clip_file(const std::string& path, const ConventionChoice&
   out.warnings = std::move(read->warnings);
   out.motion = std::move(read->motion);
 
-  const std::vector<int> roots = hierarchy_roots(out.motion.skeleton);
+  const std::vector<int> roots = hierarchy_roots(out.motion.skeleton());
   out.hierarchies = static_cast<int>(roots.size());
   const int animated = most_animated_hierarchy(out.motion);
   if (roots.size() > 1) {
     std::string others;
     for (int r : roots)
       if (r != animated)
-        others += (others.empty() ? "'" : ", '") + out.motion.skeleton.joints[r].name + "'";
+        others += (others.empty() ? "'" : ", '") + out.motion.skeleton().joints[r].name + "'";
     if (one_hierarchy) {
       out.notes.push_back(path + ": " + std::to_string(roots.size()) + " hierarchies; using '" +
-                          out.motion.skeleton.joints[animated].name +
+                          out.motion.skeleton().joints[animated].name +
                           "' (the animated one), ignoring " + others);
       out.motion = extract_hierarchy(out.motion, animated);
     } else {

@@ -63,7 +63,7 @@ Status write_gltf(const std::string& path, const Motion& motion) {
       return Error{path + ": cannot write: glTF files end in .glb or .gltf"};
     const std::string problem = bvh_write_problem(motion);
     if (!problem.empty()) return Error{path + ": cannot write: " + problem};
-    const Skeleton& sk = motion.skeleton;
+    const Skeleton& sk = motion.skeleton();
     const int n = sk.joint_count();
 
     tinygltf::Model model;

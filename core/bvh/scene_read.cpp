@@ -332,10 +332,11 @@ Result<BvhReadResult> read_scene_clip(const std::string& path) {
     std::vector<Eigen::Quaterniond> rest_rot(joints.size());
     for (size_t j = 0; j < joints.size(); ++j) rest_rot[j] = rotation_of(rest_g[j]);
     Motion& m = out.motion;
+    Skeleton skel;  // built here, then shared by the motion
     std::vector<int> index(joints.size(), -1);
     for (int j = 0; j < n; ++j) {
       if (is_end[j]) continue;
-      index[j] = m.skeleton.joint_count();
+      index[j] = skel.joint_count();
       Joint joint;
       joint.name = joints[j].node->mName.C_Str();
       if (joint.name.empty()) joint.name = "joint" + std::to_string(index[j]);
@@ -344,11 +345,11 @@ Result<BvhReadResult> read_scene_clip(const std::string& path) {
       joint.offset = joints[j].parent < 0
                          ? p
                          : Eigen::Vector3d(p - rest_g[joints[j].parent].topRightCorner<3, 1>());
-      m.skeleton.joints.push_back(std::move(joint));
+      skel.joints.push_back(std::move(joint));
     }
     for (int j = 0; j < n; ++j) {
       if (!is_end[j]) continue;
-      Joint& owner = m.skeleton.joints[index[joints[j].parent]];
+      Joint& owner = skel.joints[index[joints[j].parent]];
       if (owner.has_end_site) continue;
       owner.has_end_site = true;
       owner.end_site_offset =
@@ -357,12 +358,13 @@ Result<BvhReadResult> read_scene_clip(const std::string& path) {
     // Duplicate names would break name lookups downstream.
     {
       std::set<std::string> seen;
-      for (const Joint& j : m.skeleton.joints)
+      for (const Joint& j : skel.joints)
         if (!seen.insert(j.name).second)
           return Error{path + ": two joints are named '" + j.name + "'"};
     }
+    m.set_skeleton(skel);  // the frames below are indexed by its joints
 
-    const int joint_count = m.skeleton.joint_count();
+    const int joint_count = skel.joint_count();
     m.frame_time_s = frame_time_s;
     m.frame_count = static_cast<int>(sample_times.size());
     m.rotations.resize(static_cast<size_t>(m.frame_count) * joint_count);
@@ -385,12 +387,15 @@ Result<BvhReadResult> read_scene_clip(const std::string& path) {
           m.rotation(f, k) = (world[p].conjugate() * world[j]).normalized();
           m.translation(f, k) = world[p].conjugate() * (pos - g[p].topRightCorner<3, 1>());
         }
-        const Eigen::Vector3d& o = m.skeleton.joints[k].offset;
-        if ((m.translation(f, k) - o).norm() > 1e-6 * std::max(1.0, o.norm())) moves[k] = 1;
+        const Eigen::Vector3d& o = skel.joints[k].offset;
+        // Above float noise of FBX/glTF/Collada files (about 1e-5 relative), far below any real
+        // bone translation: a joint whose position never leaves its OFFSET gets no position
+        // channels.
+        if ((m.translation(f, k) - o).norm() > 1e-4 * std::max(1.0, o.norm())) moves[k] = 1;
       }
     }
     for (int k = 0; k < joint_count; ++k) {
-      Joint& joint = m.skeleton.joints[k];
+      Joint& joint = skel.joints[k];
       if (joint.parent < 0 || moves[k])
         joint.channels = {Channel::Xposition, Channel::Yposition, Channel::Zposition,
                           Channel::Zrotation, Channel::Xrotation, Channel::Yrotation};
@@ -399,6 +404,7 @@ Result<BvhReadResult> read_scene_clip(const std::string& path) {
       if (!moves[k] && joint.parent >= 0)
         for (int f = 0; f < m.frame_count; ++f) m.translation(f, k) = joint.offset;
     }
+    m.set_skeleton(std::move(skel));  // with the channels found above
     for (const Eigen::Quaterniond& q : m.rotations)
       if (!q.coeffs().allFinite()) return Error{path + ": the animation has non-finite rotations"};
     for (const Eigen::Vector3d& t : m.translations)

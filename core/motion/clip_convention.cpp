@@ -40,10 +40,12 @@ int body_joint(const Skeleton& sk) {
 void apply(Motion& m, const Eigen::Matrix3d& rotation, double scale) {
   const Eigen::Quaterniond q(rotation);
   const Eigen::Quaterniond q_inv = q.conjugate();
-  for (Joint& j : m.skeleton.joints) {
+  Skeleton skeleton = m.skeleton();
+  for (Joint& j : skeleton.joints) {
     j.offset = scale * (rotation * j.offset);
     j.end_site_offset = scale * (rotation * j.end_site_offset);
   }
+  m.set_skeleton(std::move(skeleton));
   for (Eigen::Vector3d& t : m.translations) t = scale * (rotation * t);
   for (Eigen::Quaterniond& r : m.rotations) r = (q * r * q_inv).normalized();
 }
@@ -98,7 +100,7 @@ std::string convention_name(const ClipConvention& c) {
 }
 
 ConventionGuess detect_convention(const Motion& motion) {
-  const Skeleton& sk = motion.skeleton;
+  const Skeleton& sk = motion.skeleton();
   ConventionGuess guess;
   if (sk.joints.empty()) return guess;
   const int body = body_joint(sk);

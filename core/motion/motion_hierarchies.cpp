@@ -23,21 +23,23 @@ std::vector<int> hierarchy_roots(const Skeleton& skeleton) {
 }
 
 Motion extract_hierarchy(const Motion& motion, int root) {
-  const Skeleton& sk = motion.skeleton;
+  const Skeleton& sk = motion.skeleton();
   const std::vector<char> in = members(sk, root);
   std::vector<int> new_index(sk.joints.size(), -1);
   std::vector<int> kept;
   Motion out;
   out.frame_time_s = motion.frame_time_s;
   out.frame_count = motion.frame_count;
+  Skeleton out_skeleton;
   for (int j = 0; j < sk.joint_count(); ++j) {
     if (!in[j]) continue;
     new_index[j] = static_cast<int>(kept.size());
     kept.push_back(j);
     Joint joint = sk.joints[j];
     joint.parent = j == root ? -1 : new_index[joint.parent];
-    out.skeleton.joints.push_back(std::move(joint));
+    out_skeleton.joints.push_back(std::move(joint));
   }
+  out.set_skeleton(std::move(out_skeleton));
   out.rotations.reserve(kept.size() * motion.frame_count);
   out.translations.reserve(kept.size() * motion.frame_count);
   for (int f = 0; f < motion.frame_count; ++f)
@@ -49,7 +51,7 @@ Motion extract_hierarchy(const Motion& motion, int root) {
 }
 
 int most_animated_hierarchy(const Motion& motion) {
-  const Skeleton& sk = motion.skeleton;
+  const Skeleton& sk = motion.skeleton();
   const std::vector<int> roots = hierarchy_roots(sk);
   if (roots.empty()) return 0;
   int best = roots[0];

@@ -75,10 +75,13 @@ Result<SynthesisResult> synthesize(const Eigen::MatrixXd& coords,
   // The rest pose stands where the animation starts (the sources' OFFSETs are wherever the
   // first clip began, metres away), so a tool showing both shows one figure.
   Motion& m = r.motion;
-  if (m.frame_count > 0)
+  if (m.frame_count > 0) {
+    Skeleton skeleton = m.skeleton();
     for (int j = 0; j < m.joint_count(); ++j)
-      if (m.skeleton.joints[j].has_position_channels())
-        m.skeleton.joints[j].offset = m.translation(0, j);
+      if (skeleton.joints[j].has_position_channels())
+        skeleton.joints[j].offset = m.translation(0, j);
+    m.set_skeleton(std::move(skeleton));
+  }
   return r;
 }
 

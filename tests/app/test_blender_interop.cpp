@@ -63,7 +63,7 @@ double blender_vs_fk(const std::string& file, const Motion& motion, const std::s
   double worst = 0;
   int compared = 0;
   for (int k = 0; k < motion.joint_count(); ++k) {
-    const std::string& name = motion.skeleton.joints[k].name;
+    const std::string& name = motion.skeleton().joints[k].name;
     REQUIRE_MESSAGE(j["joints"].contains(name), name);
     const auto& track = j["joints"][name];
     for (int f = 0; f < motion.frame_count; ++f) {
@@ -84,8 +84,8 @@ double worst_by_name(const Motion& a, const Motion& b) {
   for (int f = 0; f < a.frame_count; ++f) {
     const WorldPose pa = forward_kinematics(a, f), pb = forward_kinematics(b, f);
     for (int j = 0; j < b.joint_count(); ++j) {
-      const int k = a.skeleton.find(b.skeleton.joints[j].name);
-      REQUIRE_MESSAGE(k >= 0, b.skeleton.joints[j].name);
+      const int k = a.skeleton().find(b.skeleton().joints[j].name);
+      REQUIRE_MESSAGE(k >= 0, b.skeleton().joints[j].name);
       worst = std::max(worst, (pa.positions[k] - pb.positions[j]).norm());
     }
   }
@@ -108,7 +108,7 @@ TEST_CASE("Blender imports Manimo's synthesised BVH and glTF onto Manimo's FK") 
   REQUIRE(motion.ok());
   const Motion& m = motion->motion;
   // The rest pose stands where the animation starts, so both coincide in Blender.
-  CHECK((m.skeleton.joints[0].offset - m.translation(0, 0)).norm() < 1e-9);
+  CHECK((m.skeleton().joints[0].offset - m.translation(0, 0)).norm() < 1e-9);
   for (const std::string& file : {bvh, glb, gltf}) {
     const double worst = blender_vs_fk(file, m, dir);
     MESSAGE(fs::path(file).filename().string() << ": Blender vs Manimo FK, worst " << worst

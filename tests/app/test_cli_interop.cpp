@@ -10,6 +10,7 @@
 #include "core/bvh/bvh.h"
 #include "core/bvh/clip_file.h"
 #include "core/motion/kinematics.h"
+#include "restyled_motion.h"
 #include "test_support.h"
 
 using namespace manimo;
@@ -30,17 +31,7 @@ const char* kTwoRoots =
     "0 90 0 0 0 0 0 0 0 50 0 0 0 0 0\n"
     "1 91 2 10 0 5 20 0 0 50 0 0 0 0 0\n";
 
-// Blender's default-import mapping: (x, y, z) -> (x, -z, y), and a scale.
-Motion restyled(Motion m, const Eigen::Matrix3d& rotation, double scale) {
-  const Eigen::Quaterniond r(rotation);
-  for (Joint& j : m.skeleton.joints) {
-    j.offset = scale * rotation * j.offset;
-    j.end_site_offset = scale * rotation * j.end_site_offset;
-  }
-  for (auto& t : m.translations) t = scale * rotation * t;
-  for (auto& x : m.rotations) x = r * x * r.conjugate();
-  return m;
-}
+using test::restyled;
 
 }  // namespace
 
@@ -87,9 +78,9 @@ TEST_CASE("convert keeps both ROOT hierarchies and turns glTF into BVH") {
   CHECK(r.out == dir + "/two_out.bvh: wrote 3 joints, 2 frames\n");
   auto back = read_bvh(dir + "/two_out.bvh");
   REQUIRE_MESSAGE(back.ok(), back.error());
-  CHECK(back->motion.skeleton.joints[0].name == "Hips");
-  CHECK(back->motion.skeleton.joints[2].name == "Prop");
-  CHECK(back->motion.skeleton.joints[2].parent == -1);
+  CHECK(back->motion.skeleton().joints[0].name == "Hips");
+  CHECK(back->motion.skeleton().joints[2].name == "Prop");
+  CHECK(back->motion.skeleton().joints[2].parent == -1);
   auto info = test::run_manimo("info " + q(two));
   CHECK(nlohmann::json::parse(info.out)["hierarchies"] == 2);
 
@@ -104,7 +95,7 @@ TEST_CASE("convert keeps both ROOT hierarchies and turns glTF into BVH") {
   const WorldPose a = forward_kinematics(src->motion, 29), b = forward_kinematics(fbx->motion, 29);
   for (int j = 0; j < src->motion.joint_count(); ++j)
     CHECK((a.positions[j] -
-           b.positions[fbx->motion.skeleton.find(src->motion.skeleton.joints[j].name)])
+           b.positions[fbx->motion.skeleton().find(src->motion.skeleton().joints[j].name)])
               .norm() < 0.01);
 
   // A BVH to glTF.
@@ -148,10 +139,10 @@ TEST_CASE("build takes Z-up clips (detected or with --up z) and synth writes Z-u
   REQUIRE(out.ok());
   // Written Z-up, like its sources: the hips stand ~88 cm up the Z axis, not the Y axis.
   const WorldPose p = forward_kinematics(out->motion, 0);
-  const int hips = out->motion.skeleton.find("Hips"), head = out->motion.skeleton.find("Head");
+  const int hips = out->motion.skeleton().find("Hips"), head = out->motion.skeleton().find("Head");
   CHECK(p.positions[hips].z() == doctest::Approx(88).epsilon(0.05));
   CHECK(p.positions[head].z() > p.positions[hips].z() + 30);
-  CHECK((out->motion.skeleton.joints[hips].offset - out->motion.translation(0, hips)).norm() <
+  CHECK((out->motion.skeleton().joints[hips].offset - out->motion.translation(0, hips)).norm() <
         1e-9);
 
   r = test::run_manimo("synth " + q(dir + "/z.space") + " --at 0,0 -o " + q(dir + "/out.glb"));

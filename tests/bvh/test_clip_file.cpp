@@ -42,8 +42,8 @@ double worst_by_name(const Motion& a, const Motion& b) {
   for (int f = 0; f < a.frame_count; ++f) {
     const WorldPose pa = forward_kinematics(a, f), pb = forward_kinematics(b, f);
     for (int j = 0; j < a.joint_count(); ++j) {
-      const int k = b.skeleton.find(a.skeleton.joints[j].name);
-      REQUIRE_MESSAGE(k >= 0, a.skeleton.joints[j].name);
+      const int k = b.skeleton().find(a.skeleton().joints[j].name);
+      REQUIRE_MESSAGE(k >= 0, a.skeleton().joints[j].name);
       worst = std::max(worst, (pa.positions[j] - pb.positions[k]).norm());
     }
   }
@@ -59,7 +59,7 @@ TEST_CASE("a BVH file with two ROOT hierarchies keeps both, or gives the animate
   REQUIRE_MESSAGE(all.ok(), all.error());
   CHECK(all->hierarchies == 2);
   CHECK(all->motion.joint_count() == 3);
-  CHECK(all->motion.skeleton.joints[2].parent == -1);
+  CHECK(all->motion.skeleton().joints[2].parent == -1);
   REQUIRE(all->notes.size() == 1);
   CHECK(all->notes[0] == path + ": 2 hierarchies, all kept");
 
@@ -77,7 +77,7 @@ TEST_CASE("a BVH file with two ROOT hierarchies keeps both, or gives the animate
   auto one = read_clip_file(path, {}, true);
   REQUIRE(one.ok());
   CHECK(one->motion.joint_count() == 2);
-  CHECK(one->motion.skeleton.joints[0].name == "Hips");
+  CHECK(one->motion.skeleton().joints[0].name == "Hips");
   REQUIRE(one->notes.size() == 1);
   CHECK(one->notes[0] ==
         path + ": 2 hierarchies; using 'Hips' (the animated one), ignoring 'Prop'");
@@ -102,10 +102,10 @@ TEST_CASE("glTF written by Manimo reads back with the same world positions and E
     CHECK(back->motion.frame_count == src->motion.frame_count);
     CHECK(back->motion.frame_time_s == src->motion.frame_time_s);
     CHECK(worst_by_name(src->motion, back->motion) < 1e-4);  // 32-bit floats in the file
-    const int head = back->motion.skeleton.find("Head");
+    const int head = back->motion.skeleton().find("Head");
     REQUIRE(head >= 0);
-    CHECK(back->motion.skeleton.joints[head].has_end_site);
-    CHECK(back->motion.skeleton.joint_count() == src->motion.skeleton.joint_count());
+    CHECK(back->motion.skeleton().joints[head].has_end_site);
+    CHECK(back->motion.skeleton().joint_count() == src->motion.skeleton().joint_count());
   }
   CHECK(write_clip_file(dir + "/walk.fbx", src->motion).error() ==
         dir + "/walk.fbx: cannot write '.fbx' files (Manimo writes .bvh, .glb and .gltf)");

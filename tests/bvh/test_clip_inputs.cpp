@@ -59,7 +59,8 @@ TEST_CASE("a missing path and a folder without .bvh files are one-line errors na
   write_text(dir + "/empty/readme.txt", "no clips here");
   auto empty = expand_bvh_inputs({dir + "/empty"});
   REQUIRE_FALSE(empty.ok());
-  CHECK(empty.error() == dir + "/empty: no .bvh files in this folder");
+  CHECK(empty.error() ==
+        dir + "/empty: no clip files (.bvh, .fbx, .gltf, .glb, .dae) in this folder");
 }
 
 TEST_CASE("clips are named by their file stem and keep their path and motion") {

@@ -31,7 +31,7 @@ TEST_CASE("Blender's FBX, glTF, Collada and Z-up BVH copies read within 0.01 cm 
     for (int f = 0; f < r->motion.frame_count; ++f) {
       const WorldPose a = forward_kinematics(src->motion, f), b = forward_kinematics(r->motion, f);
       for (int j = 0; j < src->motion.joint_count(); ++j) {
-        const int k = r->motion.skeleton.find(src->motion.skeleton.joints[j].name);
+        const int k = r->motion.skeleton().find(src->motion.skeleton().joints[j].name);
         REQUIRE(k >= 0);
         worst = std::max(worst, (a.positions[j] - b.positions[k]).norm());
       }

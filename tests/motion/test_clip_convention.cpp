@@ -8,6 +8,7 @@
 #include "core/bvh/bvh.h"
 #include "core/motion/clip_convention.h"
 #include "core/motion/kinematics.h"
+#include "restyled_motion.h"
 #include "test_support.h"
 
 using namespace manimo;
@@ -20,17 +21,7 @@ Motion demo_walk() {
   return r->motion;
 }
 
-// Rotates the whole clip by `rotation` and scales it, the way another tool would store it.
-Motion restyled(Motion m, const Eigen::Matrix3d& rotation, double scale) {
-  const Eigen::Quaterniond q(rotation);
-  for (Joint& j : m.skeleton.joints) {
-    j.offset = scale * rotation * j.offset;
-    j.end_site_offset = scale * rotation * j.end_site_offset;
-  }
-  for (auto& t : m.translations) t = scale * rotation * t;
-  for (auto& r : m.rotations) r = q * r * q.conjugate();
-  return m;
-}
+using test::restyled;
 
 const Eigen::Matrix3d kBlenderZUp =
     Eigen::AngleAxisd(M_PI / 2, Eigen::Vector3d::UnitX()).toRotationMatrix();
@@ -92,7 +83,7 @@ TEST_CASE("Z-up, metre and inch copies are detected and come back to the source"
     CHECK(worst_distance(source, copy) < 1e-9);
     // The rest pose stays a rest pose: OFFSETs come back too, not only world positions.
     for (int j = 0; j < source.joint_count(); ++j)
-      CHECK((copy.skeleton.joints[j].offset - source.skeleton.joints[j].offset).norm() < 1e-9);
+      CHECK((copy.skeleton().joints[j].offset - source.skeleton().joints[j].offset).norm() < 1e-9);
     // And back out in the source's convention.
     convert_from_internal(copy, c.expected);
     CHECK(worst_distance(restyled(source, c.rotation, c.scale), copy) < 1e-9);

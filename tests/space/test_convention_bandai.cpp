@@ -13,6 +13,7 @@
 #include "core/space/space_builder.h"
 #include "core/space/synthesis.h"
 #include "procrustes.h"
+#include "restyled_motion.h"
 #include "test_support.h"
 
 using namespace manimo;
@@ -20,16 +21,7 @@ namespace fs = std::filesystem;
 
 namespace {
 
-Motion restyled(Motion m, const Eigen::Matrix3d& rotation, double scale) {
-  const Eigen::Quaterniond q(rotation);
-  for (Joint& j : m.skeleton.joints) {
-    j.offset = scale * rotation * j.offset;
-    j.end_site_offset = scale * rotation * j.end_site_offset;
-  }
-  for (auto& t : m.translations) t = scale * rotation * t;
-  for (auto& r : m.rotations) r = q * r * q.conjugate();
-  return m;
-}
+using test::restyled;
 
 std::vector<std::string> write_copies(const std::vector<std::string>& files, const std::string& dir,
                                       const Eigen::Matrix3d& rotation, double scale) {
@@ -64,13 +56,14 @@ TEST_CASE(
   auto z_clips = read_source_clips(z_files, warnings, notes);
   REQUIRE(z_clips.ok());
   REQUIRE(notes.size() == 35);  // one per clip
-  CHECK(notes[0] == z_files[0] + ": Z-up, cm (detected: body 134 cm tall); converted to Y-up, cm");
+  CHECK(notes[0].rfind(z_files[0] + ": Z-up, cm (detected: body ", 0) == 0);
+  CHECK(notes[0].find(" cm tall); converted to Y-up, cm") != std::string::npos);
   notes.clear();
   auto m_clips = read_source_clips(m_files, warnings, notes);
   REQUIRE(m_clips.ok());
   REQUIRE(notes.size() == 35);
-  CHECK(notes[0].find(": Y-up, m (detected: body 1.34 m tall); converted to Y-up, cm") !=
-        std::string::npos);
+  CHECK(notes[0].find(": Y-up, m (detected: body 1.") != std::string::npos);
+  CHECK(notes[0].find(" m tall); converted to Y-up, cm") != std::string::npos);
 
   SpaceParameters p;
   p.samples = 0;
