@@ -38,7 +38,15 @@ std::vector<QuantityColumnValues> quantity_columns(const SpaceQuantities& quanti
         col.values.push_back(v);
         if (std::isfinite(v)) lo = std::min(lo, v), hi = std::max(hi, v);
       }
-      col.constant = !(hi - lo >= 0.01);
+      // Constant: it varies by less than half the error a target of it may have (the
+      // grabs' turn rate wobbles by a fraction of a degree per second).
+      double mean = 0;
+      int finite = 0;
+      for (double v : col.values)
+        if (std::isfinite(v)) mean += v, ++finite;
+      mean = finite ? mean / finite : 0;
+      const double tol = info.relative ? info.tolerance * std::abs(mean) : info.tolerance;
+      col.constant = !(hi - lo >= 0.5 * std::max(tol, 1e-3));
       columns.push_back(std::move(col));
     }
   return columns;

@@ -20,8 +20,9 @@ struct SpaceQuantities {
 SpaceQuantities measure_space_quantities(const Space& space);
 
 // One scalar column per quantity component ("wrist_peak.x", ..., "root_speed"), one value per
-// sample, in the catalogue's order; a column is `constant` when it varies by less than a
-// hundredth of its unit over the space (the wrist of the step-overs) or has no finite value.
+// sample, in the catalogue's order; a column is `constant` when it varies over the space by
+// less than half a target's tolerance (the wrist height of the step-overs, the cadence of
+// time-normalised walks) or has no finite value.
 struct QuantityColumnValues {
   std::string name;
   std::string unit;
