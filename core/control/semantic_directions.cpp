@@ -8,6 +8,16 @@
 
 namespace manimo {
 
+namespace {
+// argmin |a x - b| through the normal equations (a has a few columns), with an SVD so a
+// degenerate neighbourhood (samples on a line) gives the minimum-norm answer, not NaN.
+Eigen::MatrixXd least_squares(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b) {
+  const Eigen::JacobiSVD<Eigen::MatrixXd, Eigen::NoQRPreconditioner> svd(
+      a.transpose() * a, Eigen::ComputeFullU | Eigen::ComputeFullV);
+  return svd.solve(a.transpose() * b);
+}
+}  // namespace
+
 Eigen::VectorXd quantity_gradient(const Eigen::MatrixXd& coords, const std::vector<double>& values,
                                   const Eigen::VectorXd& point, int neighbors) {
   const int d = static_cast<int>(coords.cols());
@@ -29,7 +39,7 @@ Eigen::VectorXd quantity_gradient(const Eigen::MatrixXd& coords, const std::vect
     a.row(r) << w, w * (coords.row(rows[r]) - point.transpose());
     b(r) = w * values[rows[r]];
   }
-  const Eigen::VectorXd x = a.colPivHouseholderQr().solve(b);
+  const Eigen::VectorXd x = least_squares(a, b);
   return x.tail(d);
 }
 
@@ -76,25 +86,27 @@ std::vector<SemanticDirection> principal_directions(
     scale[c] = std::sqrt((v.array() - mean).square().mean());
     b.col(c) = (v.array() - mean) / std::max(scale[c], 1e-12);
   }
-  const Eigen::MatrixXd slope = a.colPivHouseholderQr().solve(b).bottomRows(d);  // d x C
-  // slope^T maps a space step to standardised column changes; its right singular vectors
-  // are the space directions, the left ones the column mixes they change.
-  Eigen::JacobiSVD<Eigen::MatrixXd> svd(slope.transpose(),
-                                        Eigen::ComputeThinU | Eigen::ComputeThinV);
-  const int count = std::min<int>({d, 2, static_cast<int>(svd.singularValues().size())});
-  for (int i = 0; i < count; ++i) {
-    if (svd.singularValues()(i) <= 1e-12) break;
+  const Eigen::MatrixXd slope = least_squares(a, b).bottomRows(d);  // d x C
+  // slope^T maps a space step to standardised column changes. Its right singular vectors
+  // (the eigenvectors of slope slope^T, strongest first) are the space directions; slope^T v
+  // is the column mix each changes.
+  const Eigen::JacobiSVD<Eigen::MatrixXd, Eigen::NoQRPreconditioner> eig(
+      slope * slope.transpose(), Eigen::ComputeFullU | Eigen::ComputeFullV);
+  const int count = std::min(d, 2);
+  for (int e = 0; e < count; ++e) {  // singular values descend
+    const double strength = std::sqrt(std::max(0.0, eig.singularValues()(e)));
+    if (strength <= 1e-12) break;
+    const Eigen::VectorXd mix = slope.transpose() * eig.matrixV().col(e);
     SemanticDirection s;
-    s.direction = svd.matrixV().col(i);
-    s.strength = svd.singularValues()(i);
+    s.direction = eig.matrixV().col(e);
+    s.strength = strength;
     // Label by the column this direction changes most that no stronger direction claimed.
     int best = -1;
     for (int c = 0; c < static_cast<int>(used.size()); ++c) {
       const bool taken = std::any_of(out.begin(), out.end(), [&](const SemanticDirection& o) {
         return o.quantity == used[c]->name;
       });
-      if (!taken && (best < 0 || std::abs(svd.matrixU()(c, i)) > std::abs(svd.matrixU()(best, i))))
-        best = c;
+      if (!taken && (best < 0 || std::abs(mix(c)) > std::abs(mix(best)))) best = c;
     }
     if (best < 0) break;
     const double change = (slope.transpose().row(best) * s.direction)(0) * scale[best];
