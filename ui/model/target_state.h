@@ -1,0 +1,34 @@
+// The editor's wrist target (the Target row of the point panel): what the user asks for
+// and what the last solve gave. Editing the value re-solves at once, so dragging it moves
+// the solved point live.
+#pragma once
+#include <array>
+#include <string>
+#include <vector>
+
+namespace manimo::ui {
+
+struct TargetState {
+  bool enabled = false;
+  int quantity = 1;  // 0 = wrist_peak, 1 = wrist_end
+  std::array<double, 3> value{-20, 120, 40};  // cm, the body frame at the motion's start
+  bool exact = false;  // finish with the two-bone IK correction
+
+  // The last solve (valid when solved): the point it chose and what remained.
+  bool solved = false;
+  std::string text;  // the target as --target writes it ("wrist_end=-20,120,40")
+  std::vector<double> point;
+  double error_cm = 0;         // after the correction when exact
+  double error_before_cm = 0;  // the solver's own error (== error_cm without exact)
+  double max_joint_change_deg = 0;
+  bool outside = false;  // the space does not reach the target within 2 cm
+  std::array<double, 3> world{};  // the target in the 3D view's world space (its marker)
+  int solves = 0;        // tests count them
+};
+
+// "wrist_peak" or "wrist_end".
+const char* target_quantity_name(int quantity);
+// The --target text of the state's value: "wrist_end=-20,120,40".
+std::string target_text(const TargetState& target);
+
+}  // namespace manimo::ui
