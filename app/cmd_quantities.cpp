@@ -8,8 +8,8 @@
 #include <string>
 #include <vector>
 
+#include "app/cli_support.h"
 #include "app/commands.h"
-#include "app/point_text.h"
 #include "app/quantity_json.h"
 #include "core/bvh/bvh.h"
 #include "core/bvh/clip_inputs.h"
@@ -28,11 +28,6 @@ struct QuantitiesArgs {
   int neighbors = 4;
 };
 
-int fail(const std::string& message) {
-  std::fprintf(stderr, "%s\n", message.c_str());
-  return 1;
-}
-
 int run_quantities(const QuantitiesArgs& a) {
   const bool space_input = a.inputs.size() == 1 && !has_bvh_extension(a.inputs[0]);
   if (!a.at.empty() && !space_input)
@@ -49,17 +44,17 @@ int run_quantities(const QuantitiesArgs& a) {
       }
       return 0;
     }
-    auto point = parse_point_list(a.at, "--at");
+    auto point = parse_point(a.at);
     if (!point) return fail(point.error());
-    if (static_cast<int>(point->size()) != space->dims())
+    if (point->size() != space->dims())
       return fail("--at: the space has " + std::to_string(space->dims()) + " dimensions, got " +
                   std::to_string(point->size()) + " coordinates");
     SynthesisOptions o;
     o.neighbors = a.neighbors;
-    Eigen::VectorXd p = Eigen::Map<const Eigen::VectorXd>(point->data(), space->dims());
-    auto r = synthesize(*space, p, o);
+    auto r = synthesize(*space, *point, o);
     if (!r) return fail(r.error());
-    json line = {{"motion", a.inputs[0]}, {"point", *point}};
+    const std::vector<double> at(point->data(), point->data() + point->size());
+    json line = {{"motion", a.inputs[0]}, {"point", at}};
     line.update(quantities_json(measure_quantities(r->motion, q.joints, q.options)));
     std::printf("%s\n", line.dump().c_str());
     return 0;

@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "app/cli_support.h"
 #include "app/commands.h"
 #include "app/quantity_json.h"
 #include "core/bvh/bvh.h"
@@ -29,11 +30,6 @@ struct SolveArgs {
   bool exact = false;
   int neighbors = 4;
 };
-
-int fail(const std::string& message) {
-  std::fprintf(stderr, "%s\n", message.c_str());
-  return 1;
-}
 
 int run_solve(const SolveArgs& a) {
   std::vector<QuantityTarget> targets;

@@ -8,8 +8,8 @@
 #include <string>
 #include <vector>
 
+#include "app/cli_support.h"
 #include "app/commands.h"
-#include "app/point_text.h"
 #include "app/quantity_json.h"
 #include "core/bvh/bvh.h"
 #include "core/control/semantic_directions.h"
@@ -29,24 +29,19 @@ struct StripArgs {
   int neighbors = 4;
 };
 
-int fail(const std::string& message) {
-  std::fprintf(stderr, "%s\n", message.c_str());
-  return 1;
-}
-
 int run_strip(const StripArgs& a) {
   if (a.count < 1 || a.count > 1000)
     return fail("--count must be 1 to 1000 (got " + std::to_string(a.count) + ")");
   if (a.neighbors < 1)
     return fail("--neighbors must be at least 1 (got " + std::to_string(a.neighbors) + ")");
-  auto from = parse_point_list(a.from, "--from");
-  if (!from) return fail(from.error());
-  auto to = parse_point_list(a.to, "--to");
-  if (!to) return fail(to.error());
+  auto from = parse_point(a.from);
+  if (!from) return fail("--from" + from.error().substr(from.error().find(':')));
+  auto to = parse_point(a.to);
+  if (!to) return fail("--to" + to.error().substr(to.error().find(':')));
   auto space = load_space(a.space);
   if (!space) return fail(space.error());
   for (const auto* p : {&*from, &*to})
-    if (static_cast<int>(p->size()) != space->dims())
+    if (p->size() != space->dims())
       return fail("--from/--to: the space has " + std::to_string(space->dims()) +
                   " dimensions, got " + std::to_string(p->size()) + " coordinates");
   std::error_code ec;
@@ -55,9 +50,7 @@ int run_strip(const StripArgs& a) {
   const SpaceQuantities q = measure_space_quantities(*space);
   SynthesisOptions o;
   o.neighbors = a.neighbors;
-  const auto points =
-      strip_points(Eigen::Map<const Eigen::VectorXd>(from->data(), space->dims()),
-                   Eigen::Map<const Eigen::VectorXd>(to->data(), space->dims()), a.count);
+  const auto points = strip_points(*from, *to, a.count);
   for (size_t i = 0; i < points.size(); ++i) {
     auto r = synthesize(*space, points[i], o);
     if (!r) return fail(r.error());

@@ -4,7 +4,7 @@
 #include <memory>
 #include <string>
 
-#include "ui/engine.h"
+#include "ui/model/engine.h"
 
 namespace manimo {
 struct Space;

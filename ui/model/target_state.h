@@ -10,9 +10,9 @@ namespace manimo::ui {
 
 struct TargetState {
   bool enabled = false;
-  int quantity = 1;  // 0 = wrist_peak, 1 = wrist_end
+  int quantity = 1;                           // 0 = wrist_peak, 1 = wrist_end
   std::array<double, 3> value{-20, 120, 40};  // cm, the body frame at the motion's start
-  bool exact = false;  // finish with the two-bone IK correction
+  bool exact = false;                         // finish with the two-bone IK correction
 
   // The last solve (valid when solved): the point it chose and what remained.
   bool solved = false;
@@ -21,9 +21,10 @@ struct TargetState {
   double error_cm = 0;         // after the correction when exact
   double error_before_cm = 0;  // the solver's own error (== error_cm without exact)
   double max_joint_change_deg = 0;
-  bool outside = false;  // the space does not reach the target within 2 cm
+  bool outside = false;           // the space does not reach the target within 2 cm
   std::array<double, 3> world{};  // the target in the 3D view's world space (its marker)
-  int solves = 0;        // tests count them
+  int solves = 0;                 // tests count them
+  bool layout_logged = false;     // the fields' screen positions went to the log (`layout ...`)
 };
 
 // "wrist_peak" or "wrist_end".

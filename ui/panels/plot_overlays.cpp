@@ -47,7 +47,8 @@ void draw_control_overlays(ImDrawList* dl, const SpaceView& s, const PlotState& 
   if (plot.show_directions && planar && !s.directions.empty() && !s.points.empty()) {
     double x0 = s.points[0].x, x1 = x0, y0 = s.points[0].y, y1 = y0;
     for (const PlotPoint& p : s.points)
-      x0 = std::min(x0, p.x), x1 = std::max(x1, p.x), y0 = std::min(y0, p.y), y1 = std::max(y1, p.y);
+      x0 = std::min(x0, p.x), x1 = std::max(x1, p.x), y0 = std::min(y0, p.y),
+      y1 = std::max(y1, p.y);
     const Vec2d centre = space_to_screen(plot.view, rect, {0.5 * (x0 + x1), 0.5 * (y0 + y1)});
     const char* names[] = {"1", "2"};
     for (size_t i = 0; i < s.directions.size() && i < 2; ++i) {
