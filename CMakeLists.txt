@@ -26,6 +26,7 @@ find_package(doctest REQUIRED)
 find_package(Threads REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)
+pkg_check_modules(NLOPT REQUIRED IMPORTED_TARGET nlopt)
 
 add_compile_options(-Wall -Wextra)
 
@@ -71,8 +72,10 @@ manimo_library(manimo_prep core/prep DEPS manimo_motion)
 manimo_library(manimo_embed core/embed DEPS manimo_prep Spectra::Spectra nanoflann::nanoflann)
 manimo_library(manimo_space core/space DEPS manimo_embed manimo_bvh)
 manimo_library(manimo_demo core/demo DEPS manimo_space nlohmann_json::nlohmann_json)
+# Physical quantities of motions and solving a space for targets (docs/control.md).
+manimo_library(manimo_control core/control DEPS manimo_space PkgConfig::NLOPT)
 add_library(manimo_core INTERFACE)  # all of core/, for the command line, tests and benchmarks
-target_link_libraries(manimo_core INTERFACE manimo_demo)
+target_link_libraries(manimo_core INTERFACE manimo_demo manimo_control)
 
 # render/: OpenGL 3.3 drawing of the scene contract (render/scene/, header-only). No ImGui.
 manimo_library(manimo_scene render/scene DEPS manimo_motion)
@@ -81,7 +84,7 @@ manimo_library(manimo_render render DEPS manimo_scene glad glm::glm)
 # ui/: plain UI state (model), the engine seam's adapter and jobs (engine), the actions on the
 # editor state (actions), and the ImGui panels (panels). No raw GL.
 manimo_library(manimo_ui_model ui/model DEPS manimo_motion nlohmann_json::nlohmann_json)
-manimo_library(manimo_ui_engine ui/engine DEPS manimo_ui_model manimo_space)
+manimo_library(manimo_ui_engine ui/engine DEPS manimo_ui_model manimo_space manimo_control)
 manimo_library(manimo_ui_actions ui/actions DEPS manimo_ui_engine manimo_scene manimo_demo)
 manimo_library(manimo_ui_panels ui/panels DEPS manimo_ui_actions PkgConfig::IMGUI)
 

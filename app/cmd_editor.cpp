@@ -20,6 +20,7 @@
 #include "app/platform/screenshot.h"
 #include "app/platform/ui_compositor.h"
 #include "app/platform/window.h"
+#include "core/control/target.h"
 #include "render/view_renderer.h"
 #include "ui/actions/editor_actions.h"
 #include "ui/actions/space_cache.h"
@@ -39,6 +40,7 @@ struct EditorOptions {
   std::vector<std::string> paths;
   bool log = false;
   std::string screenshot_path;
+  std::string target;  // --target wrist_end=X,Y,Z: the wrist target, solved on opening
   int screenshot_frames =
       10;  // frames after start-up builds finish: the layout settles, the plot fits
   int bench_frames = 0;
@@ -110,6 +112,20 @@ int run(const EditorOptions& o) {
   compositor.direct = !o.full_redraw && back_buffer_is_preserved([&] { window_swap(window); });
   ui::EditorState state;
   ui::editor_init(state, settings, o.log);
+  if (!o.target.empty()) {
+    Result<QuantityTarget> t = parse_quantity_target(o.target);
+    if (!t || (t->id != QuantityId::wrist_peak && t->id != QuantityId::wrist_end) ||
+        t->component >= 0) {
+      std::fprintf(stderr, "manimo: %s\n",
+                   t ? "--target takes wrist_peak=X,Y,Z or wrist_end=X,Y,Z in the editor"
+                     : t.error().c_str());
+      window_destroy(window);
+      return 1;
+    }
+    state.target.enabled = true;
+    state.target.quantity = t->id == QuantityId::wrist_peak ? 0 : 1;
+    state.target.value = {t->value[0], t->value[1], t->value[2]};
+  }
   if (!scripted) {
     state.pins_path = ui::pins_path();                // scripted runs leave saved pins alone too
     state.built_spaces_dir = ui::built_spaces_dir();  // and keep no builds
@@ -218,6 +234,9 @@ int run_editor(int argc, char** argv) {
   EditorOptions o;
   cli.add_option("paths", o.paths, "a space file, or BVH files and folders");
   cli.add_flag("--log", o.log, "print each user action as one line on stdout");
+  cli.add_option("--target", o.target,
+                 "a wrist target to solve for on opening: wrist_peak=X,Y,Z or wrist_end=X,Y,Z "
+                 "(cm, the body frame at the motion's start)");
   cli.add_option("--screenshot", o.screenshot_path,
                  "draw the first frames, save the window as PNG, exit");
   cli.add_option("--screenshot-frames", o.screenshot_frames,

@@ -18,6 +18,9 @@ void add_build_command(CLI::App& cli, Action& action);          // build
 void add_embed_command(CLI::App& cli, Action& action);          // embed
 void add_synth_command(CLI::App& cli, Action& action);          // synth
 void add_project_command(CLI::App& cli, Action& action);        // project
+void add_quantities_command(CLI::App& cli, Action& action);     // quantities
+void add_solve_command(CLI::App& cli, Action& action);          // solve
+void add_strip_command(CLI::App& cli, Action& action);          // strip
 
 // The editor (`manimo`, `manimo SPACE`, `manimo FILES/FOLDERS...`); returns the exit code.
 int run_editor(int argc, char** argv);

@@ -34,6 +34,9 @@ int main(int argc, char** argv) {
   manimo::app::add_embed_command(cli, action);
   manimo::app::add_synth_command(cli, action);
   manimo::app::add_project_command(cli, action);
+  manimo::app::add_quantities_command(cli, action);
+  manimo::app::add_solve_command(cli, action);
+  manimo::app::add_strip_command(cli, action);
   try {
     cli.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

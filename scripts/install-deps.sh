@@ -6,7 +6,7 @@ packages=(
   cmake g++ make pkg-config ccache clang-format python3
   libglfw3-dev libimgui-dev libglm-dev libeigen3-dev python3-glad doctest-dev
   libspectra-dev libnanoflann-dev libcli11-dev nlohmann-json3-dev libstb-dev
-  libbenchmark-dev
+  libbenchmark-dev libnlopt-dev
   xvfb xauth xdotool libgl1-mesa-dri
   python3-numpy python3-sklearn
 )

@@ -30,6 +30,12 @@ if(XVFB_RUN)
              COMMAND ${XVFB_RUN} ${XVFB_ARGS} bash ${CMAKE_SOURCE_DIR}/scripts/gui_test_pins.sh
                      $<TARGET_FILE:manimo> ${CMAKE_CURRENT_BINARY_DIR}/gui_pins)
     set_tests_properties(gui_editor_pins PROPERTIES RESOURCE_LOCK xvfb TIMEOUT 120)
+    # The wrist target: real mouse drags on its fields re-solve; the log and a screenshot.
+    add_test(NAME gui_editor_target
+             COMMAND ${XVFB_RUN} ${XVFB_ARGS} bash ${CMAKE_SOURCE_DIR}/scripts/gui_test_target.sh
+                     $<TARGET_FILE:manimo> $<TARGET_FILE:gui_png_check> ${CMAKE_CURRENT_BINARY_DIR}/gui_target
+                     ${CMAKE_SOURCE_DIR})
+    set_tests_properties(gui_editor_target PROPERTIES RESOURCE_LOCK xvfb TIMEOUT 120)
   endif()
 else()
   message(STATUS "xvfb-run not found: the real-window editor tests are not registered")

@@ -227,7 +227,9 @@ TEST_CASE("the editor builds the demo library as three spaces; from the cache in
   CHECK(grabs.clips.size() == 9);
   CHECK(grabs.point_names[0].rfind("grab_", 0) == 0);
   CHECK(grabs.quantities.size() >= 1);
-  CHECK(grabs.quantities[0].name == "right wrist end height (cm)");
+  // The colour list: the physical quantities (core/control/quantities.h), a column each.
+  CHECK(grabs.quantities[0].name == "wrist_peak.x");
+  CHECK(grabs.quantities[4].name == "wrist_end.y");
   CHECK(grabs.quantities[0].values.size() == grabs.points.size());
   CHECK(state.spaces[0].view.points.size() == cold.spaces[0].view.points.size());
 
@@ -242,8 +244,8 @@ TEST_CASE("the editor builds the demo library as three spaces; from the cache in
   // The right wrist end heights span the grab grid's low..high targets.
   double lo = 1e9, hi = -1e9;
   for (int i = 0; i < 9; ++i)
-    lo = std::min(lo, grabs.quantities[0].values[i]),
-    hi = std::max(hi, grabs.quantities[0].values[i]);
+    lo = std::min(lo, grabs.quantities[4].values[i]),
+    hi = std::max(hi, grabs.quantities[4].values[i]);
   MESSAGE("grab clips' right wrist end height: " << lo << " .. " << hi << " cm");
   CHECK(hi - lo > 20);
 

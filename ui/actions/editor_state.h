@@ -20,6 +20,7 @@
 #include "ui/model/plot_view.h"
 #include "ui/model/settings.h"
 #include "ui/model/shortcuts.h"
+#include "ui/model/target_state.h"
 
 namespace manimo::ui {
 
@@ -32,7 +33,8 @@ struct PlotState {
   bool fitted = false;      // fit-to-data once the canvas size is known
   bool configured = false;  // the colour mode has been chosen for this space's data
   ColorMode color_mode = ColorMode::Label;
-  int quantity = 0;  // index into SpaceView::quantities
+  int quantity = 0;              // index into SpaceView::quantities
+  bool show_directions = false;  // gradient arrows of the colour quantity, principal directions
   bool show_dense = true;
   bool show_influence = false;        // each sample's region of influence (nearest-sample cells)
   int hovered = -1;                   // point under the mouse, -1 for none
@@ -179,6 +181,7 @@ struct EditorState {
   std::vector<LoadedSpace> spaces;
   int active_space = -1;
   SynthesisState synth;
+  TargetState target;  // the wrist target (ui/model/target_state.h)
   PreviewState preview;
   Playback playback;
   LibraryState library;

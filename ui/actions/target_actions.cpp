@@ -43,7 +43,8 @@ bool editor_solve_target(EditorState& state, const Engine& engine) {
   t.world = r->target_world;
   std::string point;
   for (size_t i = 0; i < r->point.size(); ++i) point += (i ? "," : "") + log_number(r->point[i]);
-  log_line(state.log, "solve target=" + text + " point=" + point + " error=" + log_number(r->error));
+  log_line(state.log,
+           "solve target=" + text + " point=" + point + " error=" + log_number(r->error));
   char status[160];
   if (t.exact)
     std::snprintf(status, sizeof status,

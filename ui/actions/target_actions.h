@@ -3,7 +3,7 @@
 //   solve target=wrist_end=-20,120,40 point=0.1,-0.2 error=0.42
 #pragma once
 #include "ui/actions/editor_state.h"
-#include "ui/engine.h"
+#include "ui/model/engine.h"
 
 namespace manimo::ui {
 

@@ -72,8 +72,8 @@ void add_control_view(const Space& space, SpaceView& view) {
     if (!c.constant && space.dims() >= 2) {
       const GradientField f = gradient_field(space.coords, c.values, 9);
       for (size_t i = 0; i < f.points.size(); ++i)
-        col.arrows.push_back({f.points[i].x(), f.points[i].y(), f.gradients[i].x(),
-                              f.gradients[i].y()});
+        col.arrows.push_back(
+            {f.points[i].x(), f.points[i].y(), f.gradients[i].x(), f.gradients[i].y()});
     }
     view.quantities.push_back(std::move(col));
   }

@@ -11,6 +11,7 @@
 #include "core/space/space_builder.h"
 #include "core/space/space_file.h"
 #include "core/space/synthesis.h"
+#include "ui/engine/engine_control.h"
 
 namespace manimo::ui {
 
@@ -76,10 +77,6 @@ SpaceView make_space_view(std::shared_ptr<const Space> space, const std::string&
       v.labels.push_back(c.label);
     }
   const int n = s.sample_count();
-  const int wrist = right_wrist_joint(s.skeleton);
-  QuantityColumn height{"right wrist end height (cm)", {}}, reach{"right wrist end reach (cm)", {}};
-  QuantityColumn travel{"root travel (cm)", {}};
-  WorldPose first, last;
   v.dims = static_cast<int>(s.coords.cols());
   v.coords.reserve(static_cast<size_t>(n) * v.dims);
   for (int i = 0; i < n; ++i) {
@@ -92,27 +89,8 @@ SpaceView make_space_view(std::shared_ptr<const Space> space, const std::string&
     if (clip >= 0 && !s.clips[clip].label.empty()) p.label = label_index[s.clips[clip].label];
     v.points.push_back(p);
     v.point_names.push_back(i < s.clip_count() ? s.clips[i].name : "sample " + std::to_string(i));
-    const Motion& m = s.samples[i];
-    if (m.frame_count == 0) {
-      height.values.push_back(NAN), reach.values.push_back(NAN), travel.values.push_back(NAN);
-      continue;
-    }
-    forward_kinematics(m, 0, first);
-    forward_kinematics(m, m.frame_count - 1, last);
-    const int root = s.body_root < m.joint_count() ? s.body_root : 0;
-    Eigen::Vector3d d = last.positions[root] - first.positions[root];
-    d.y() = 0;
-    travel.values.push_back(d.norm());
-    if (wrist >= 0) {
-      const Eigen::Vector3d end =
-          m.skeleton.joints[wrist].has_end_site ? last.end_sites[wrist] : last.positions[wrist];
-      height.values.push_back(end.y());
-      reach.values.push_back(end.z());
-    }
   }
-  if (wrist >= 0)
-    v.quantities.push_back(std::move(height)), v.quantities.push_back(std::move(reach));
-  v.quantities.push_back(std::move(travel));
+  add_control_view(s, v);  // the physical quantities, their gradients, the semantic directions
   for (const SpaceClip& c : s.clips) {
     ClipInfo info;
     info.name = c.name, info.file = c.file;
@@ -159,6 +137,9 @@ Engine make_core_engine() {
   g.preprocess_clips =
       guarded<Result<std::vector<ClipInfo>>(const std::vector<std::string>&, const BuildParams&)>(
           e.preprocess_clips);
+  g.solve_target =
+      guarded<Result<TargetSolveOutput>(const SpaceView&, const std::string&, bool, int)>(
+          e.solve_target);
   return g;
 }
 
@@ -243,6 +224,7 @@ Engine make_core_engine_unguarded() {
   e.write_bvh = [](const std::string& path, const Motion& motion) -> Status {
     return write_bvh(path, motion);
   };
+  e.solve_target = core_solve_target;
   e.preprocess_clips = [](const std::vector<std::string>& files,
                           const BuildParams& params) -> Result<std::vector<ClipInfo>> {
     std::vector<SourceClip> clips;

@@ -3,6 +3,7 @@
 // and the real one (make_core_engine) is a thin adapter over core/space*.h, core/bvh/bvh.h.
 // Every hook returns errors as values; the editor shows them and keeps its state intact.
 #pragma once
+#include <array>
 #include <atomic>
 #include <cstdint>
 #include <functional>
@@ -38,10 +39,23 @@ struct PlotPoint {
   int label = -1;
 };
 
-// A per-point measured quantity for colouring (e.g. the right wrist's end height).
+// A per-point measured quantity for colouring: one component of a physical quantity
+// (core/control/quantities.h: "wrist_end.y", "foot_clearance_left", ...).
 struct QuantityColumn {
   std::string name;
   std::vector<double> values;  // one per SpaceView::points
+  std::string unit;
+  bool constant = false;  // it does not vary over the space (the colour list says so)
+  // Its gradient on a lattice over the plot's first two axes: {x, y, dq/dx, dq/dy} each.
+  std::vector<std::array<double, 4>> arrows;
+};
+
+// One of the space's two principal directions (on the first two axes), labelled with the
+// quantity column it changes most (the paper's H/V and L/R).
+struct SemanticAxis {
+  double dx = 0, dy = 0;  // unit, pointing where `quantity` increases
+  std::string quantity;
+  double change_per_unit = 0;  // of the quantity, per space unit
 };
 
 // A source clip as the library and per-clip panel show it.
@@ -71,6 +85,7 @@ struct SpaceView {
   std::vector<std::string> point_names;
   std::vector<std::string> labels;
   std::vector<QuantityColumn> quantities;
+  std::vector<SemanticAxis> directions;
   std::vector<ClipInfo> clips;
   std::vector<double> residual_variance;  // d = 1..5
   BuildParams params;
@@ -88,6 +103,18 @@ struct SynthesisOutput {
   std::vector<double> weights;  // same length, sum 1
   double nearest_distance = 0;  // to the nearest sample, in space units
   bool outside = false;         // far outside the data (flagged, still valid)
+};
+
+// What solving for a target gives (Engine::solve_target): the point, its motion (with the
+// exact correction applied when asked), the error left and before the correction, and
+// whether the space reaches the target at all.
+struct TargetSolveOutput {
+  std::vector<double> point;  // one coordinate per dimension
+  Motion motion;
+  double error = 0, error_before = 0;  // in the target quantity's unit (cm)
+  double max_joint_change_deg = 0;     // of the exact correction
+  bool outside = false;
+  std::array<double, 3> target_world{};  // the target in the motion's world space
 };
 
 // A BVH file listed by the library panel.
@@ -138,6 +165,11 @@ struct Engine {
   std::function<Result<std::vector<ClipInfo>>(const std::vector<std::string>& files,
                                               const BuildParams& params)>
       preprocess_clips;
+  // Solving for a target (`manimo solve`): `target` as --target takes it
+  // ("wrist_end=-20,120,40"); `exact` adds the two-bone IK correction; k as synthesis.
+  std::function<Result<TargetSolveOutput>(const SpaceView& space, const std::string& target,
+                                          bool exact, int k)>
+      solve_target;
 };
 
 }  // namespace manimo::ui

@@ -256,6 +256,7 @@ SceneRequest editor_frame(EditorState& state, const Engine& engine,
   if (ImGui::Begin("Semantic space", nullptr,
                    ImGuiWindowFlags_NoScrollbar | ImGuiWindowFlags_NoScrollWithMouse)) {
     point_panel(state, engine);
+    target_panel(state, engine);
     plot_panel(state, engine);
   }
   ImGui::End();
@@ -350,7 +351,8 @@ SpaceView make_benchmark_space(int points, std::uint64_t seed) {
   v.labels = {"a", "b", "c"};
   std::mt19937_64 rng(seed);
   std::normal_distribution<double> g(0, 1);
-  QuantityColumn q{"radius", {}};
+  QuantityColumn q;
+  q.name = "radius";
   for (int i = 0; i < points; ++i) {
     PlotPoint p;
     p.x = g(rng), p.y = g(rng);

@@ -10,6 +10,7 @@
 
 #include "core/embed/influence_radii.h"
 #include "ui/actions/editor_actions.h"
+#include "ui/panels/plot_overlays.h"
 
 namespace manimo::ui {
 
@@ -253,6 +254,7 @@ void plot_panel(EditorState& state, const Engine& engine) {
                       pin.selected ? IM_COL32(255, 90, 200, 255) : IM_COL32(160, 90, 140, 255));
     dl->AddText(ImVec2(p.x + 8, p.y - 7), IM_COL32(255, 190, 230, 255), pin.name.c_str());
   }
+  draw_control_overlays(dl, s, plot, rect, state.target);
   // The synthesis marker, lines and rings at its k neighbours (thicker = heavier), and a
   // box listing their weights beside the marker (neighbours are often too close together
   // for labels on the lines).

@@ -97,7 +97,9 @@ void point_panel(EditorState& state, const Engine& engine) {
             : "choose";
     if (ImGui::BeginCombo("##quantity", current)) {
       for (size_t i = 0; i < space->view.quantities.size(); ++i)
-        if (ImGui::Selectable(space->view.quantities[i].name.c_str(),
+        if (ImGui::Selectable((space->view.quantities[i].name +
+                               (space->view.quantities[i].constant ? " (constant)" : ""))
+                                  .c_str(),
                               plot.quantity == static_cast<int>(i)))
           plot.quantity = static_cast<int>(i);
       ImGui::EndCombo();
@@ -107,6 +109,8 @@ void point_panel(EditorState& state, const Engine& engine) {
   ImGui::Checkbox("dense", &plot.show_dense);
   same_line_if_fits(checkbox_width("influence"));
   ImGui::Checkbox("influence", &plot.show_influence);
+  same_line_if_fits(checkbox_width("directions"));
+  ImGui::Checkbox("directions", &plot.show_directions);
   same_line_if_fits(button_width("Fit"));
   if (ImGui::Button("Fit")) plot.fitted = false;
   same_line_if_fits(checkbox_width("trails"));
