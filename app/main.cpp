@@ -6,8 +6,8 @@
 #include "app/commands.h"
 
 namespace {
-const char* const kSubcommands[] = {"info",  "convert", "generate-demo", "build",
-                                    "embed", "synth",   "project"};
+const char* const kSubcommands[] = {"info",  "convert", "generate-demo", "build", "embed",
+                                    "synth", "project", "quantities",    "solve", "strip"};
 
 bool names_subcommand(int argc, char** argv) {
   if (argc < 2) return false;
