@@ -3,6 +3,7 @@
 // wrist target solves to a point that the synthesis then shows, with its --log line.
 #include <doctest/doctest.h>
 
+#include <algorithm>
 #include <regex>
 
 #include "test_support.h"
@@ -64,6 +65,14 @@ TEST_CASE("a wrist target solves to a point: synthesis there, a log line, the re
   REQUIRE(!state.log.lines.empty());
   CHECK(std::regex_match(state.log.lines.back(), line));
   CHECK(state.messages.status.find("error 0.00 cm") != std::string::npos);
+  // Drawn in a frame, the Target row logs where its fields are (for real-mouse scripts)
+  // once, and does not solve again while nothing changes.
+  test::editor_step(state, engine);
+  test::editor_step(state, engine);
+  CHECK(state.target.solves == 1);
+  CHECK(std::count_if(state.log.lines.begin(), state.log.lines.end(), [](const std::string& l) {
+          return l.rfind("layout target_x=", 0) == 0;
+        }) == 1);
 
   // Moving the target moves the point; with exact the wrist meets it.
   const std::vector<double> before = state.target.point;
