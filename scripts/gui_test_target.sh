@@ -31,7 +31,9 @@ tx=$(echo "$layout" | sed -E 's/.*target_x=([0-9]+),([0-9]+).*/\1 \2/')
 ty=$(echo "$layout" | sed -E 's/.*target_y=([0-9]+),([0-9]+).*/\1 \2/')
 drag() {  # x y dx: press, move in small steps like a hand, release
   local x=$1 y=$2 dx=$3 step
-  xdotool mousemove --window "$wid" "$x" "$y" mousedown 1
+  # Hover first and hold the press a moment: ImGui sees the mouse once per frame.
+  xdotool mousemove --window "$wid" "$x" "$y"; sleep 0.3
+  xdotool mousedown 1; sleep 0.2
   for step in $(seq 1 10); do
     xdotool mousemove --window "$wid" $((x + dx * step / 10)) "$y"; sleep 0.03
   done
