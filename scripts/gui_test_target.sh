@@ -39,8 +39,13 @@ drag() {  # x y dx: press, move in small steps like a hand, release
   done
   xdotool mouseup 1
 }
-drag $tx 40   # X: +10 cm (0.25 cm a pixel)
-sleep 0.5
+# X: +10 cm (0.25 cm a pixel). The first press into a freshly opened window can go to
+# focusing it, so a drag that changed nothing is repeated (at most 3 times).
+for _ in 1 2 3; do
+  drag $tx 40
+  sleep 0.5
+  grep '^solve ' "$log" | grep -vq '^solve target=wrist_end=-20,' && break
+done
 drag $ty -40  # Y: -10 cm
 sleep 0.5
 mapfile -t lines < <(grep '^solve ' "$log")
