@@ -12,6 +12,9 @@ void add_commands(CLI::App& cli, Action& action) {
   add_embed_command(cli, action);
   add_synth_command(cli, action);
   add_project_command(cli, action);
+  add_quantities_command(cli, action);
+  add_solve_command(cli, action);
+  add_strip_command(cli, action);
 }
 
 }  // namespace manimo::app

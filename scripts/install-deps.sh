@@ -6,7 +6,7 @@ packages=(
   cmake g++ make pkg-config ccache clang-format python3
   libglfw3-dev libimgui-dev libglm-dev libeigen3-dev python3-glad doctest-dev
   libspectra-dev libnanoflann-dev libxtensor-dev libcli11-dev nlohmann-json3-dev libstb-dev
-  libbenchmark-dev libassimp-dev libtinygltf-dev
+  libbenchmark-dev libassimp-dev libtinygltf-dev libnlopt-dev
   blender
   clang libclang-rt-14-dev llvm-14
   xvfb xauth xdotool libgl1-mesa-dri
