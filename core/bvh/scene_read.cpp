@@ -64,10 +64,9 @@ struct Track {
         std::upper_bound(keys, keys + n, t, [](double v, const Key& k) { return v < k.mTime; });
     return it == keys ? 0 : static_cast<size_t>(it - keys - 1);
   }
-  bool position(double t, Eigen::Vector3d& out) const {
-    if (!anim || anim->mNumPositionKeys == 0) return false;
-    const aiVectorKey* k = anim->mPositionKeys;
-    const unsigned n = anim->mNumPositionKeys;
+  // Linear interpolation of vector keys (positions or scales) at t; false without keys.
+  static bool vector_at(const aiVectorKey* k, unsigned n, double t, Eigen::Vector3d& out) {
+    if (n == 0) return false;
     const size_t i = segment(k, n, t);
     const aiVector3D& a = k[i].mValue;
     if (i + 1 >= n || t <= k[i].mTime) {
@@ -78,6 +77,9 @@ struct Track {
     const double w = alpha(t, k[i].mTime, k[i + 1].mTime);
     out = (1 - w) * Eigen::Vector3d(a.x, a.y, a.z) + w * Eigen::Vector3d(b.x, b.y, b.z);
     return true;
+  }
+  bool position(double t, Eigen::Vector3d& out) const {
+    return anim && vector_at(anim->mPositionKeys, anim->mNumPositionKeys, t, out);
   }
   bool rotation(double t, Eigen::Quaterniond& out) const {
     if (!anim || anim->mNumRotationKeys == 0) return false;
@@ -96,19 +98,7 @@ struct Track {
     return true;
   }
   bool scaling(double t, Eigen::Vector3d& out) const {
-    if (!anim || anim->mNumScalingKeys == 0) return false;
-    const aiVectorKey* k = anim->mScalingKeys;
-    const unsigned n = anim->mNumScalingKeys;
-    const size_t i = segment(k, n, t);
-    const aiVector3D& a = k[i].mValue;
-    if (i + 1 >= n || t <= k[i].mTime) {
-      out = {a.x, a.y, a.z};
-      return true;
-    }
-    const aiVector3D& b = k[i + 1].mValue;
-    const double w = alpha(t, k[i].mTime, k[i + 1].mTime);
-    out = (1 - w) * Eigen::Vector3d(a.x, a.y, a.z) + w * Eigen::Vector3d(b.x, b.y, b.z);
-    return true;
+    return anim && vector_at(anim->mScalingKeys, anim->mNumScalingKeys, t, out);
   }
 };
 
