@@ -18,17 +18,38 @@ endif()
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(spectra REQUIRED)
 find_package(nanoflann REQUIRED)
+find_package(xtensor REQUIRED)  # header-only; its .npy reader for `manimo embed --from-distances`
 find_package(nlohmann_json 3 REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(glfw3 3.3 REQUIRED)
 find_package(glm REQUIRED)
 find_package(doctest REQUIRED)
 find_package(Threads REQUIRED)
+find_package(assimp 5 REQUIRED)    # FBX, glTF and Collada import
+find_package(TinyGLTF REQUIRED)    # glTF export
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)
 pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
+pkg_check_modules(NLOPT REQUIRED IMPORTED_TARGET nlopt)
 
 add_compile_options(-Wall -Wextra)
+
+# Reliability builds (docs/RELIABILITY.md; scripts/sanitize_configure.sh makes build-asan with
+# both): everything under AddressSanitizer + UndefinedBehaviorSanitizer, any report fatal;
+# and libFuzzer coverage on everything plus the fuzz targets of tests/fuzz (clang only).
+option(MANIMO_SANITIZE "Build with -fsanitize=address,undefined" OFF)
+option(MANIMO_FUZZ "Build the libFuzzer targets (clang)" OFF)
+if(MANIMO_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined
+                      -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+if(MANIMO_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "MANIMO_FUZZ needs clang: configure with CC=clang CXX=clang++")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link)
+endif()
 
 # --- glad: the OpenGL 3.3 core loader, generated at build time (never committed).
 set(GLAD_DIR ${CMAKE_BINARY_DIR}/glad)
@@ -67,15 +88,17 @@ endfunction()
 # core/: the motion library. No GL, GLFW or ImGui here.
 manimo_library(manimo_base core/base DEPS Threads::Threads)
 manimo_library(manimo_motion core/motion DEPS manimo_base Eigen3::Eigen)
-manimo_library(manimo_bvh core/bvh DEPS manimo_motion)
+manimo_library(manimo_bvh core/bvh DEPS manimo_motion assimp::assimp TinyGLTF::TinyGLTF)
 manimo_library(manimo_prep core/prep DEPS manimo_motion)
-manimo_library(manimo_embed core/embed DEPS manimo_prep Spectra::Spectra nanoflann::nanoflann)
+manimo_library(manimo_embed core/embed DEPS manimo_prep Spectra::Spectra nanoflann::nanoflann xtensor)
 manimo_library(manimo_space core/space DEPS manimo_embed manimo_bvh)
 manimo_library(manimo_demo core/demo DEPS manimo_space nlohmann_json::nlohmann_json)
 # core/eval/: `manimo eval`'s measurement, report and PNG chart (stb).
 manimo_library(manimo_eval core/eval DEPS manimo_space nlohmann_json::nlohmann_json PkgConfig::STB)
+# Physical quantities of motions and solving a space for targets (docs/control.md).
+manimo_library(manimo_control core/control DEPS manimo_space PkgConfig::NLOPT)
 add_library(manimo_core INTERFACE)  # all of core/, for the command line, tests and benchmarks
-target_link_libraries(manimo_core INTERFACE manimo_demo manimo_eval)
+target_link_libraries(manimo_core INTERFACE manimo_demo manimo_control manimo_eval)
 
 # render/: OpenGL 3.3 drawing of the scene contract (render/scene/, header-only). No ImGui.
 manimo_library(manimo_scene render/scene DEPS manimo_motion)
@@ -83,8 +106,8 @@ manimo_library(manimo_render render DEPS manimo_scene glad glm::glm)
 
 # ui/: plain UI state (model), the engine seam's adapter and jobs (engine), the actions on the
 # editor state (actions), and the ImGui panels (panels). No raw GL.
-manimo_library(manimo_ui_model ui/model DEPS manimo_motion nlohmann_json::nlohmann_json)
-manimo_library(manimo_ui_engine ui/engine DEPS manimo_ui_model manimo_space)
+manimo_library(manimo_ui_model ui/model DEPS manimo_space nlohmann_json::nlohmann_json)
+manimo_library(manimo_ui_engine ui/engine DEPS manimo_ui_model manimo_space manimo_control)
 manimo_library(manimo_ui_actions ui/actions DEPS manimo_ui_engine manimo_scene manimo_demo)
 manimo_library(manimo_ui_panels ui/panels DEPS manimo_ui_actions PkgConfig::IMGUI)
 
@@ -103,6 +126,9 @@ target_compile_definitions(manimo PRIVATE MANIMO_ASSETS_DIR="${CMAKE_SOURCE_DIR}
 
 enable_testing()
 add_subdirectory(tests)
+if(MANIMO_FUZZ)
+  add_subdirectory(tests/fuzz)
+endif()
 if(EXISTS ${CMAKE_SOURCE_DIR}/bench/CMakeLists.txt)
   add_subdirectory(bench)
 endif()

@@ -14,10 +14,22 @@ int fail(const std::string& message) {
   return 1;
 }
 
-Result<std::vector<SourceClip>> read_clips(const std::vector<std::string>& files) {
-  std::vector<std::string> warnings;
-  auto clips = read_source_clips(files, warnings);
+void add_convention_options(CLI::App* command, ConventionArgs& args) {
+  command->add_option("--up", args.up, "Up axis of the clips: auto, y or z")->capture_default_str();
+  command->add_option("--unit", args.unit, "Length unit of the clips: auto, cm, m or in")
+      ->capture_default_str();
+}
+
+Result<std::vector<SourceClip>> read_clips(const std::vector<std::string>& files,
+                                           const ConventionArgs& convention,
+                                           const std::string& command) {
+  auto choice = parse_convention_choice(convention.up, convention.unit);
+  if (!choice) return Error{choice.error()};
+  std::vector<std::string> warnings, notes;
+  auto clips = read_source_clips(files, warnings, notes, *choice);
   for (const std::string& w : warnings) std::fprintf(stderr, "warning: %s\n", w.c_str());
+  const std::string prefix = command.empty() ? "note: " : command + ": note: ";
+  for (const std::string& n : notes) std::fprintf(stderr, "%s%s\n", prefix.c_str(), n.c_str());
   return clips;
 }
 
@@ -38,15 +50,12 @@ Result<Eigen::VectorXd> parse_point(const std::string& text) {
     const size_t comma = text.find(',', start);
     const std::string part =
         text.substr(start, comma == std::string::npos ? std::string::npos : comma - start);
-    size_t used = 0;
-    double x = 0;
-    try {
-      x = std::stod(part, &used);
-    } catch (...) {
-      used = 0;
-    }
-    if (part.empty() || used != part.size() || !std::isfinite(x))
+    // strtod, not stod: a subnormal such as 1e-320 is a number (stod calls it out of range).
+    char* end = nullptr;
+    const double x = part.empty() ? 0.0 : std::strtod(part.c_str(), &end);
+    if (part.empty() || end != part.c_str() + part.size() || std::isnan(x))
       return Error{"--at: '" + part + "' is not a number (expected X,Y[,...])"};
+    if (!std::isfinite(x)) return Error{"--at: '" + part + "' is not a finite number"};
     v.push_back(x);
     if (comma == std::string::npos) break;
     start = comma + 1;

@@ -1,8 +1,10 @@
 // `manimo embed INPUT... --coords Y.csv [--distances D.csv] [--dims 2] [--neighbors K]
 // [--cycle auto|none] [--frames L] [--print-weights]`: ISOMAP of the input clips alone (no
-// dense resampling). Read -> preprocess -> features -> feature distances -> ISOMAP; writes
-// the coordinates and, on request, the distance matrix that was fed to ISOMAP, so an
-// independent ISOMAP (scripts/isomap_reference.py) can be run on exactly the same input.
+// dense resampling). With --from-distances D.npy|D.csv or --from-points X.npy|X.csv instead
+// of clips: ISOMAP (or landmark ISOMAP, --landmarks M) of that matrix (app/embed_matrix.h). Read ->
+// preprocess -> features -> feature distances -> ISOMAP; writes the coordinates and, on request,
+// the distance matrix that was fed to ISOMAP, so an independent ISOMAP
+// (scripts/isomap_reference.py) can be run on exactly the same input.
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -13,12 +15,15 @@
 
 #include "app/cli_support.h"
 #include "app/commands.h"
+#include "app/embed_matrix.h"
 #include "core/base/atomic_file.h"
+#include "core/base/output_path.h"
 #include "core/bvh/bvh.h"
 #include "core/bvh/clip_inputs.h"
 #include "core/embed/features.h"
 #include "core/embed/isomap.h"
 #include "core/prep/preprocess.h"
+#include "core/space/space_limits.h"
 
 namespace manimo::app {
 
@@ -35,6 +40,7 @@ struct EmbedArgs {
   int frames = 0;
   std::string cycle = "auto";
   bool print_weights = false;
+  ConventionArgs convention;
 };
 
 std::string csv_number(double v) {
@@ -82,11 +88,12 @@ int run_embed(const EmbedArgs& a) {
   using clock = std::chrono::steady_clock;
   const auto t0 = clock::now();
   if (a.coords_path.empty() && !a.print_weights) return fail("embed: --coords Y.csv is required");
+  for (const std::string* out : {&a.coords_path, &a.distances_path})
+    if (!out->empty())
+      if (auto w = check_writable_target(*out); !w) return fail(w.error());
   auto files = expand_bvh_inputs(a.inputs);
   if (!files) return fail(files.error());
-  std::vector<std::string> warnings;
-  auto read = read_source_clips(*files, warnings);
-  for (const auto& w : warnings) std::fprintf(stderr, "warning: %s\n", w.c_str());
+  auto read = read_clips(*files, a.convention, "embed");
   if (!read) return fail(read.error());
   std::vector<SourceClip> clips = std::move(*read);
   std::fprintf(stderr, "embed: read %zu clips\n", clips.size());
@@ -145,12 +152,25 @@ int run_embed(const EmbedArgs& a) {
 
 void add_embed_command(CLI::App& cli, Action& action) {
   auto a = std::make_shared<EmbedArgs>();
+  auto m = std::make_shared<EmbedMatrixArgs>();
   CLI::App* embed = cli.add_subcommand(
       "embed", "ISOMAP of the input clips alone (no resampling): write their coordinates as CSV");
+  embed->add_option("inputs", a->inputs,
+                    "BVH files or folders of them (folders: their .bvh files, sorted)");
+  embed->add_option("--from-distances", m->distances_path,
+                    "instead of clips: ISOMAP of this N x N distance matrix (.npy or .csv)");
+  embed->add_option("--from-points", m->points_path,
+                    "instead of clips: ISOMAP of these N points (rows of a .npy or .csv), "
+                    "Euclidean distances");
+  embed->add_option("--epsilon", m->epsilon, "with --from-*: epsilon-ball graph instead of k-NN")
+      ->check(CLI::PositiveNumber);
   embed
-      ->add_option("inputs", a->inputs,
-                   "BVH files or folders of them (folders: their .bvh files, sorted)")
-      ->required();
+      ->add_option("--landmarks", m->landmarks,
+                   "with --from-*: landmark ISOMAP with M landmarks (de Silva & Tenenbaum 2003)")
+      ->check(CLI::Range(2, 100000000));
+  embed->add_flag("--json", m->json,
+                  "with --from-*: print the stage timings as JSON (load, graph, geodesic, mds, "
+                  "total; seconds, and under \"cpu\" the process CPU time)");
   embed->add_option("--coords", a->coords_path,
                     "output CSV: name,x1,x2,... one row per clip in input order");
   embed->add_option("--distances", a->distances_path,
@@ -165,10 +185,24 @@ void add_embed_command(CLI::App& cli, Action& action) {
                    "auto: cut one cycle of cyclic motions; none: keep clips whole")
       ->check(CLI::IsMember({"auto", "none"}));
   embed->add_option("--frames", a->frames, "common length L (default: the reference clip's)")
-      ->check(CLI::Range(2, 1000000));
+      ->check(CLI::Range(2, kMaxSpaceFrames));
+  add_convention_options(embed, a->convention);
   embed->add_flag("--print-weights", a->print_weights,
                   "print the joint weights of the pose distance (CSV on stdout)");
-  embed->callback([&action, a] { action = [a] { return run_embed(*a); }; });
+  embed->callback([&action, a, m] {
+    if (!m->distances_path.empty() || !m->points_path.empty()) {
+      if (!a->inputs.empty())
+        throw CLI::ValidationError("embed",
+                                   "give BVH inputs or --from-distances/--from-points, not both");
+      m->coords_path = a->coords_path;
+      m->dims = a->dims;
+      m->neighbors = a->neighbors;
+      action = [m] { return run_embed_matrix(*m); };
+      return;
+    }
+    if (a->inputs.empty()) throw CLI::RequiredError("inputs (BVH files or folders)");
+    action = [a] { return run_embed(*a); };
+  });
 }
 
 }  // namespace manimo::app

@@ -8,6 +8,7 @@
 #include "app/cli_support.h"
 #include "app/commands.h"
 #include "app/json_numbers.h"
+#include "app/json_output.h"
 #include "core/space/space_file.h"
 #include "core/space/space_projection.h"
 
@@ -19,15 +20,16 @@ using nlohmann::json;
 struct ProjectArgs {
   std::string space;
   std::vector<std::string> clips;
+  ConventionArgs convention;
 };
 
 int run_project(const ProjectArgs& a) {
   auto space = load_space(a.space);
   if (!space) return fail(space.error());
-  auto clips = read_clips(a.clips);
+  auto clips = read_clips(a.clips, a.convention, "project");
   if (!clips) return fail(clips.error());
   auto projector = make_space_projector(*space);
-  if (!projector) return fail(projector.error());
+  if (!projector) return fail(a.space + ": " + projector.error());
   for (const SourceClip& c : *clips) {
     auto p = project_clip(*space, *projector, c);
     if (!p) return fail(p.error());
@@ -37,7 +39,7 @@ int run_project(const ProjectArgs& a) {
                  {"coordinates", coords},
                  {"nearest", space->clips[p->nearest_clip].name},
                  {"distance", p->nearest_distance}};
-    std::printf("%s\n", line.dump().c_str());
+    print_json_line(line, "project");
   }
   return 0;
 }
@@ -51,7 +53,9 @@ void add_project_command(CLI::App& cli, Action& action) {
                                    "file, coordinates, nearest source "
                                    "clip and its feature distance");
   c->add_option("SPACE", args->space, "The space file")->required();
-  c->add_option("CLIP", args->clips, "BVH clips of the space's motion type")->required();
+  c->add_option("CLIP", args->clips, "Clips (BVH, FBX, glTF, Collada) of the space's motion type")
+      ->required();
+  add_convention_options(c, args->convention);
   c->callback([args, &action] { action = [args] { return run_project(*args); }; });
 }
 

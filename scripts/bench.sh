@@ -5,6 +5,7 @@
 #   --quick           1 repetition instead of 3 (a fast look, noisier)
 # Environment: MANIMO_BUILD_DIR (default build/), MANIMO_BENCH_OUT (results folder, default
 # BUILD/bench-results), MANIMO_BANDAI_DIR (default ../shared/data/bandai), BENCH_FRAMES (300),
+# SWISS_SIZES (swiss-roll sizes for the ISOMAP comparison, default 500,1000,2000,4000),
 # MANIMO_EDITOR_EXE (the manimo whose --bench-frames is timed; default BUILD/manimo).
 # Without the Bandai data, the benchmarks that need it say so and their rows read "skipped".
 set -euo pipefail
@@ -41,6 +42,11 @@ MANIMO_BENCH_OUT="$out" MANIMO_BANDAI_DIR="$bandai" "$build/bench/manimo_bench" 
 echo "== Python references ($py)" >&2
 "$py" "$root/bench/sklearn_reference.py" "$out" >"$out/reference.json" || cat "$out/reference.json" >&2
 
+echo "== ISOMAP on swiss rolls: manimo embed --from-distances beside scikit-learn ($py)" >&2
+"$py" "$root/bench/swiss_roll.py" "$build/manimo" "$out/swiss" --sizes "${SWISS_SIZES:-500,1000,2000,4000}" \
+  >"$out/swiss_roll.json" || cat "$out/swiss_roll.json" >&2
+rm -f "$out"/swiss/*.npy  # up to 128 MB each
+
 echo "== manimo build, 35 Bandai walks, --samples 2000" >&2
 walks=()
 [ -d "$bandai" ] && walks=("$bandai"/dataset-2_walk_*.bvh)
@@ -55,14 +61,19 @@ echo "== editor frame time" >&2
 frames="${BENCH_FRAMES:-300}"
 editor="${MANIMO_EDITOR_EXE:-$build/manimo}"
 if ! grep -qa -- '--bench-frames' "$editor"; then
-  echo "skipped: $editor has no --bench-frames option (it comes with the editor, branch render)" >"$out/editor_frames.txt"
+  echo "skipped: $editor has no --bench-frames option (an editor built without it)" >"$out/editor_frames.txt"
 elif ! command -v xvfb-run >/dev/null; then
   echo "skipped: xvfb-run is not installed" >"$out/editor_frames.txt"
 else
   : >"$out/editor_frames.txt"
+  : >"$out/editor_frames_build.txt"
   for _ in $(seq "$reps"); do
     xvfb-run -a -s "-screen 0 1280x800x24" "$editor" --bench-frames "$frames" >>"$out/editor_frames.txt" 2>&1 ||
       echo "skipped: $editor --bench-frames failed" >>"$out/editor_frames.txt"
+    # The same frames while a space builds on the worker thread.
+    xvfb-run -a -s "-screen 0 1280x800x24" "$editor" --bench-frames "$frames" --bench-build \
+      >>"$out/editor_frames_build.txt" 2>&1 ||
+      echo "skipped: $editor --bench-frames --bench-build failed" >>"$out/editor_frames_build.txt"
   done
 fi
 

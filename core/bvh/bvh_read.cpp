@@ -12,8 +12,10 @@
 #include <unordered_map>
 
 #include "core/base/atomic_file.h"
+#include "core/base/number_text.h"
 #include "core/bvh/bvh.h"
 #include "core/bvh/bvh_lexer.h"
+#include "core/motion/frame_time.h"
 #include "core/motion/rotation.h"
 
 namespace manimo {
@@ -88,6 +90,7 @@ class BvhParser {
   Result<BvhReadResult> run() {
     if (!lex_.skip_to_content()) return fail(lex_.line, "empty file");
     if (!parse_hierarchy()) return Error{error_};
+    out_.motion.set_skeleton(std::move(skeleton_));
     if (!parse_motion_header()) return Error{error_};
     if (!parse_frames()) return Error{error_};
     return std::move(out_);
@@ -106,7 +109,9 @@ class BvhParser {
   long long declared_frames_ = 0;
   int frames_line_ = 0;
 
-  Skeleton& skeleton() { return out_.motion.skeleton; }
+  Skeleton skeleton_;  // built by the hierarchy, then shared by the motion
+
+  Skeleton& skeleton() { return skeleton_; }  // only while reading the hierarchy
 
   Error fail(int line, const std::string& what) {
     error_ = name_ + ":" + std::to_string(line) + ": " + what;
@@ -286,7 +291,20 @@ class BvhParser {
       return failed(lex_.word_line, "expected ROOT after HIERARCHY, found " + quoted(w));
     if (!begin_joint(-1, "ROOT")) return false;
 
-    while (!stack_.empty()) {
+    while (true) {
+      if (stack_.empty()) {
+        // Another hierarchy (Blender writes one per root bone) or the end of this part.
+        const size_t save_pos = lex_.pos;
+        const int save_line = lex_.line;
+        w = lex_.next_word();
+        if (!iequals(w, "ROOT")) {
+          lex_.pos = save_pos;
+          lex_.line = save_line;
+          break;
+        }
+        if (!begin_joint(-1, "ROOT")) return false;
+        continue;
+      }
       w = lex_.next_word();
       const int line = lex_.word_line;
       if (w.empty()) {
@@ -364,8 +382,6 @@ class BvhParser {
     const int line = lex_.word_line;
     if (w.empty()) return failed(line, "missing MOTION section after the hierarchy");
     if (w == "}") return failed(line, "unbalanced braces: '}' without a matching '{'");
-    if (iequals(w, "ROOT"))
-      return failed(line, "a second ROOT (only one hierarchy per file is supported)");
     if (!iequals(w, "MOTION"))
       return failed(line, "expected MOTION after the hierarchy, found " + quoted(w));
     if (!lex_.at_line_end())
@@ -375,7 +391,12 @@ class BvhParser {
     std::string_view value;
     if (!read_label_line("frames", "Frames:", value, frames_line_)) return false;
     out_.frames_line = frames_line_;
-    if (!parse_int(value, declared_frames_) || declared_frames_ < 0 || declared_frames_ > INT_MAX)
+    const bool digits = !value.empty() && std::all_of(value.begin(), value.end(),
+                                                      [](char c) { return c >= '0' && c <= '9'; });
+    if (digits && (!parse_int(value, declared_frames_) || declared_frames_ > INT_MAX))
+      return failed(frames_line_, "frame count " + quoted(value) + " is too large (at most " +
+                                      std::to_string(INT_MAX) + ")");
+    if (!parse_int(value, declared_frames_) || declared_frames_ < 0)
       return failed(frames_line_,
                     "frame count " + quoted(value) + " is not a non-negative integer");
     int time_line = 0;
@@ -387,6 +408,10 @@ class BvhParser {
     if (s == NumberStatus::not_finite || dt <= 0)
       return failed(time_line,
                     "frame time " + quoted(value) + " must be a positive number of seconds");
+    if (dt < kMinFrameTimeS || dt > kMaxFrameTimeS)
+      return failed(time_line, "frame time " + quoted(value) + " is out of range (" +
+                                   number_text(kMinFrameTimeS) + " to " +
+                                   number_text(kMaxFrameTimeS) + " seconds)");
     out_.motion.frame_time_s = dt;
     return true;
   }
@@ -394,7 +419,7 @@ class BvhParser {
   // Appends one frame's rotations and translations from its channel values.
   void store_frame(const std::vector<double>& v) {
     Motion& m = out_.motion;
-    const Skeleton& sk = m.skeleton;
+    const Skeleton& sk = m.skeleton();
     for (int j = 0; j < sk.joint_count(); ++j) {
       const ChannelLayout& lay = layout_[j];
       if (lay.has_rot)

@@ -6,8 +6,10 @@
 #include <cmath>
 
 #include "core/base/atomic_file.h"
+#include "core/base/number_text.h"
 #include "core/bvh/bvh.h"
 #include "core/bvh/bvh_lexer.h"
+#include "core/motion/frame_time.h"
 #include "core/motion/rotation.h"
 
 namespace manimo {
@@ -108,7 +110,7 @@ void append_hierarchy(std::string& out, const Skeleton& sk) {
 }  // namespace
 
 std::string format_bvh(const Motion& motion) {
-  const Skeleton& sk = motion.skeleton;
+  const Skeleton& sk = motion.skeleton();
   std::string out;
   out.reserve(4096 + static_cast<size_t>(motion.frame_count) * sk.channel_count() * 12);
   append_hierarchy(out, sk);
@@ -151,13 +153,14 @@ std::string format_bvh(const Motion& motion) {
 }
 
 std::string bvh_write_problem(const Motion& m) {
-  const Skeleton& sk = m.skeleton;
+  const Skeleton& sk = m.skeleton();
   const int n = sk.joint_count();
   if (n == 0) return "the skeleton has no joints";
   for (int j = 0; j < n; ++j) {
     const Joint& joint = sk.joints[j];
-    if (j == 0 ? joint.parent != -1 : (joint.parent < 0 || joint.parent >= j))
-      return "joint '" + joint.name + "' does not come after its parent (or is a second root)";
+    // Further roots (parent -1) start further hierarchies, as in the file.
+    if (j == 0 ? joint.parent != -1 : joint.parent >= j || joint.parent < -1)
+      return "joint '" + joint.name + "' does not come after its parent";
     // The reader takes a name as the trimmed rest of its line, up to a '{'.
     const auto readable = [](const std::string& name) {
       return name.find_first_of("\r\n{") == std::string::npos &&
@@ -178,6 +181,9 @@ std::string bvh_write_problem(const Motion& m) {
   }
   if (!(m.frame_time_s > 0) || !std::isfinite(m.frame_time_s))
     return "the frame time is not a positive number of seconds";
+  if (m.frame_time_s < kMinFrameTimeS || m.frame_time_s > kMaxFrameTimeS)
+    return "the frame time " + number_text(m.frame_time_s) + " s is out of range (" +
+           number_text(kMinFrameTimeS) + " to " + number_text(kMaxFrameTimeS) + " seconds)";
   const size_t expected = static_cast<size_t>(m.frame_count) * n;
   if (m.frame_count < 0 || m.rotations.size() != expected || m.translations.size() != expected)
     return "the motion's arrays do not match its frame and joint counts";

@@ -103,7 +103,7 @@ BodyFramePositions body_frame_positions(const Motion& motion, const BodyRoot& bo
                                         int end) {
   if (end < 0) end = motion.frame_count;
   BodyFramePositions out;
-  const std::vector<int> joints = subtree(motion.skeleton, body.joint);
+  const std::vector<int> joints = subtree(motion.skeleton(), body.joint);
   out.frames = std::max(0, end - begin);
   out.joints = static_cast<int>(joints.size());
   out.positions.resize(static_cast<size_t>(out.frames) * out.joints);
@@ -159,7 +159,7 @@ double mean_joint_acceleration(const BodyFramePositions& p, double frame_time_s,
 
 double mean_world_joint_acceleration(const Motion& motion, const BodyRoot& body, int begin, int end,
                                      bool loop) {
-  const std::vector<int> joints = subtree(motion.skeleton, body.joint);
+  const std::vector<int> joints = subtree(motion.skeleton(), body.joint);
   BodyFramePositions p;
   p.frames = std::max(0, end - begin);
   p.joints = static_cast<int>(joints.size());

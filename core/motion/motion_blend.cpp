@@ -42,7 +42,7 @@ void blend_motions(const std::vector<const Motion*>& motions, const std::vector<
     }
   }
   const int frames = first.frame_count, joints = first.joint_count();
-  if (out.joint_count() != joints) out.skeleton = first.skeleton;
+  out.set_skeleton(first.shared_skeleton());
   // Eq. (5) applied to time: the blend lasts the weighted mean of its sources' durations.
   out.frame_time_s = 0.0;
   for (int i = 0; i < k; ++i) out.frame_time_s += w[i] * motions[i]->frame_time_s;

@@ -56,6 +56,14 @@ Eigen::MatrixXd pose_distance_matrix_sq(const PoseTrack& a, const PoseTrack& b) 
   return d.cwiseMax(0.0);  // rounding can make tiny distances negative
 }
 
+Eigen::MatrixXd pose_distance_matrix(const PoseTrack& a, const PoseTrack& b) {
+  Eigen::MatrixXd d(a.frames.cols(), b.frames.cols());
+  for (Eigen::Index j = 0; j < b.frames.cols(); ++j)
+    for (Eigen::Index i = 0; i < a.frames.cols(); ++i)
+      d(i, j) = (a.frames.col(i) - b.frames.col(j)).norm();
+  return d;
+}
+
 PoseTrack resample_track_uniform(const PoseTrack& track, int samples, bool cyclic) {
   PoseTrack out;
   const int n = track.frame_count();

@@ -37,6 +37,11 @@ double pose_distance_sq(const PoseTrack& a, int frame_a, const PoseTrack& b, int
 // All squared distances between the frames of a (rows) and of b (columns).
 Eigen::MatrixXd pose_distance_matrix_sq(const PoseTrack& a, const PoseTrack& b);
 
+// All distances (not squared) from frame differences, so equal poses are 0 to rounding
+// (the squared matrix above subtracts norms: about 1e-7 of noise after the square root,
+// which decides DTW paths through held poses).
+Eigen::MatrixXd pose_distance_matrix(const PoseTrack& a, const PoseTrack& b);
+
 // The track linearly resampled to `samples` columns spread over [0, frame_count - 1] (or,
 // with `cyclic`, over [0, frame_count) wrapping to column 0). Used to compare clips of
 // different lengths cheaply.

@@ -2,6 +2,7 @@
 // order), so a single forward pass visits every parent before its children.
 #pragma once
 #include <Eigen/Core>
+#include <memory>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -29,8 +30,9 @@ struct Joint {
   bool has_rotation_channels() const;
 };
 
-// Valid when joints[0] is the root, every parent index is smaller than its child's, and
-// names are unique.
+// Valid when joints[0] is a root, every parent index is smaller than its child's, and
+// names are unique. Further joints with parent -1 are the roots of further hierarchies
+// (motion_hierarchies.h); clips a space is built from have one.
 struct Skeleton {
   std::vector<Joint> joints;
 
@@ -40,6 +42,12 @@ struct Skeleton {
   int depth(int joint) const;             // 0 for the root
   std::vector<int> children(int joint) const;
 };
+
+// Motions hold their skeleton through this (see motion.h).
+using SharedSkeleton = std::shared_ptr<const Skeleton>;
+SharedSkeleton share_skeleton(Skeleton skeleton);
+// One shared empty skeleton, the skeleton of a default-constructed motion.
+const SharedSkeleton& empty_skeleton();
 
 // "" when the two skeletons have the same joints, parents and channel layouts; otherwise a
 // short description of the first difference (names the joint). Offsets are not compared.

@@ -14,7 +14,7 @@ BodyRootVote vote_body_root(const std::vector<const Motion*>& motions) {
     vote.per_clip.push_back(find_body_root({m}));
     ++count[vote.per_clip.back()];
   }
-  const Skeleton& s = motions[0]->skeleton;
+  const Skeleton& s = motions[0]->skeleton();
   int best = vote.per_clip[0];
   for (const auto& [joint, n] : count)
     if (n > count[best] || (n == count[best] && s.depth(joint) < s.depth(best))) best = joint;
@@ -23,7 +23,7 @@ BodyRootVote vote_body_root(const std::vector<const Motion*>& motions) {
 }
 
 bool fold_into_body_root(Motion& m, int body_root) {
-  const Skeleton& s = m.skeleton;
+  const Skeleton& s = m.skeleton();
   std::vector<int> chain;  // the joints above the body root, topmost first
   for (int p = s.joints[body_root].parent; p >= 0; p = s.joints[p].parent)
     chain.insert(chain.begin(), p);

@@ -33,7 +33,7 @@ Status validate(const std::vector<SourceClip>& clips, const PreprocessOptions& o
   }
   for (size_t i = 1; i < clips.size(); ++i) {
     const std::string diff =
-        skeleton_difference(clips[0].motion.skeleton, clips[i].motion.skeleton);
+        skeleton_difference(clips[0].motion.skeleton(), clips[i].motion.skeleton());
     if (!diff.empty())
       return Error{"skeletons differ between " + label(clips[0]) + " and " + label(clips[i]) +
                    ": " + diff};
@@ -87,7 +87,7 @@ const std::vector<SourceClip>& with_majority_body_root(const std::vector<SourceC
   std::vector<const Motion*> motions;
   for (const SourceClip& c : clips) motions.push_back(&c.motion);
   const BodyRootVote vote = vote_body_root(motions);
-  const Skeleton& s = clips[0].motion.skeleton;
+  const Skeleton& s = clips[0].motion.skeleton();
   const std::string root_name = s.joints[vote.body_root].name;
   bool any = false;
   for (size_t i = 0; i < clips.size(); ++i) {
@@ -126,7 +126,8 @@ Result<PreparedSet> preprocess(const std::vector<SourceClip>& input_clips,
   std::vector<const Motion*> motions;
   for (const SourceClip& c : clips) motions.push_back(&c.motion);
   const BodyLayout body = analyse_body(motions);
-  const std::vector<double> weights = pose_joint_weights(clips[0].motion.skeleton, body.body_root);
+  const std::vector<double> weights =
+      pose_joint_weights(clips[0].motion.skeleton(), body.body_root);
   const std::vector<Eigen::Quaterniond> refs = hemisphere_references(clips[0].motion, 0);
   std::vector<PoseTrack> tracks(count);
   for (int i = 0; i < count; ++i)
@@ -134,7 +135,7 @@ Result<PreparedSet> preprocess(const std::vector<SourceClip>& input_clips,
 
   PreparedSet set;
   set.notes = body_notes;
-  set.skeleton = clips[0].motion.skeleton;
+  set.skeleton = clips[0].motion.skeleton();
   set.body_root = body.body_root;
   set.body_forward_local = body.forward_local;
   set.notes.push_back("body root '" + set.skeleton.joints[body.body_root].name +
@@ -217,13 +218,17 @@ Result<PreparedSet> preprocess(const std::vector<SourceClip>& input_clips,
   set.clips.resize(count);
   for (int step = 0; step < count; ++step) {
     const int i = order[step];
-    const PoseTrack seg = segment(i);
-    const Eigen::MatrixXd dist = pose_distance_matrix_sq(ref_seg, seg).cwiseSqrt();
-    const WarpPath path = dtw_align(dist);
-    WarpFitOptions fit;
-    fit.loop = is_cut(i);
-    const std::vector<double> warp_ref =
-        fit_smooth_warp(warp_from_path(path, ref_seg.frame_count()), fit);
+    // The reference keeps its own timing (DTW of a clip with itself can wander through
+    // held poses, and the smooth fit would follow it).
+    std::vector<double> warp_ref(ref_seg.frame_count());
+    for (int k = 0; k < ref_seg.frame_count(); ++k) warp_ref[k] = k;
+    if (i != r) {
+      const PoseTrack seg = segment(i);
+      const Eigen::MatrixXd dist = pose_distance_matrix(ref_seg, seg);
+      WarpFitOptions fit;
+      fit.loop = is_cut(i);
+      warp_ref = fit_smooth_warp(warp_from_path(dtw_align(dist), ref_seg.frame_count()), fit);
+    }
     PreparedClip& out = set.clips[i];
     out.name = clips[i].name;
     out.file = clips[i].file;
@@ -258,7 +263,7 @@ Result<PreparedClip> prepare_like(const SourceClip& clip, const Motion& referenc
     return Error{label(clip) + ": clip has " + std::to_string(src.frame_count) +
                  (src.frame_count == 1 ? " frame" : " frames") +
                  "; preprocessing needs at least 2"};
-  const std::string diff = skeleton_difference(reference.skeleton, src.skeleton);
+  const std::string diff = skeleton_difference(reference.skeleton(), src.skeleton());
   if (!diff.empty()) return Error{label(clip) + ": its skeleton differs from the set's: " + diff};
   if (reference.frame_count < 2) return Error{"the set's reference motion has fewer than 2 frames"};
 
@@ -272,7 +277,7 @@ Result<PreparedClip> prepare_like(const SourceClip& clip, const Motion& referenc
   BodyLayout body = analyse_body({&own});  // feet and sides of this clip...
   body.body_root = body_root;              // ...in the set's body frame
   body.forward_local = body_forward_local;
-  const std::vector<double> weights = pose_joint_weights(own.skeleton, body_root);
+  const std::vector<double> weights = pose_joint_weights(own.skeleton(), body_root);
   const std::vector<Eigen::Quaterniond> refs = hemisphere_references(reference, 0);
   const PoseTrack track = make_pose_track(own, weights, refs, 0, own.frame_count);
 
@@ -302,10 +307,8 @@ Result<PreparedClip> prepare_like(const SourceClip& clip, const Motion& referenc
                                        out.cycle_end - out.cycle_begin + (out.cut_cycle ? 1 : 0));
   WarpFitOptions fit;
   fit.loop = out.cut_cycle;
-  const std::vector<double> warp_ref =
-      fit_smooth_warp(warp_from_path(dtw_align(pose_distance_matrix_sq(ref_seg, seg).cwiseSqrt()),
-                                     ref_seg.frame_count()),
-                      fit);
+  const std::vector<double> warp_ref = fit_smooth_warp(
+      warp_from_path(dtw_align(pose_distance_matrix(ref_seg, seg)), ref_seg.frame_count()), fit);
   out.warp.resize(frames);
   for (int k = 0; k < frames; ++k) out.warp[k] = out.cycle_begin + warp_ref[k];
   const double own_frame_time_s =

@@ -58,6 +58,10 @@ WarpPath dtw_align(const Eigen::MatrixXd& d) {
     return i < 0 || j < 0 ? kInf : g[static_cast<size_t>(i) * m + j];
   };
   const bool limited = (n - 1) <= 2 * (m - 1) && (m - 1) <= 2 * (n - 1);
+  // A move leaves the diagonal only if it is cheaper by more than rounding: through held
+  // poses every path costs the same, and the diagonal keeps the clip's own timing there.
+  const double tie = 1e-9 * (d.size() > 0 ? d.cwiseAbs().maxCoeff() : 0.0);
+  auto better = [tie](double c, double best) { return c < best - tie * (1.0 + std::abs(c)); };
   at(0, 0) = 2 * d(0, 0);
   for (int i = 0; i < n; ++i)
     for (int j = 0; j < m; ++j) {
@@ -71,19 +75,19 @@ WarpPath dtw_align(const Eigen::MatrixXd& d) {
         if (diag < best) best = diag, s = kDiag;
         if (i >= 1 && j >= 2) {
           const double c = get(i - 1, j - 2) + 2 * d(i, j - 1) + d(i, j);
-          if (c < best) best = c, s = kDiagThenClip;
+          if (better(c, best)) best = c, s = kDiagThenClip;
         }
         if (i >= 2 && j >= 1) {
           const double c = get(i - 2, j - 1) + 2 * d(i - 1, j) + d(i, j);
-          if (c < best) best = c, s = kDiagThenRef;
+          if (better(c, best)) best = c, s = kDiagThenRef;
         }
       } else {
         const double diag = get(i - 1, j - 1) + 2 * d(i, j);
         if (diag < best) best = diag, s = kDiag;
         const double clip = get(i, j - 1) + d(i, j);
-        if (clip < best) best = clip, s = kClip;
+        if (better(clip, best)) best = clip, s = kClip;
         const double ref = get(i - 1, j) + d(i, j);
-        if (ref < best) best = ref, s = kRef;
+        if (better(ref, best)) best = ref, s = kRef;
       }
       at(i, j) = best;
       step[static_cast<size_t>(i) * m + j] = s;
@@ -121,8 +125,8 @@ double sample_warp(const std::vector<double>& warp, double u) {
 
 Motion resample_motion(const Motion& motion, const std::vector<double>& source_frames,
                        double frame_time_s) {
-  Motion out =
-      make_rest_motion(motion.skeleton, static_cast<int>(source_frames.size()), frame_time_s);
+  Motion out = make_rest_motion(motion.shared_skeleton(), static_cast<int>(source_frames.size()),
+                                frame_time_s);
   const int jc = motion.joint_count();
   const int last = motion.frame_count - 1;
   for (int k = 0; k < out.frame_count; ++k) {

@@ -2,13 +2,14 @@
 // [0, clips.size()) are the preprocessed source clips; the rest are the dense samples made
 // by resampling (paper section 3.1), each a blend of earlier samples given by its recipe.
 // `coords` is the final space (the ISOMAP re-embedding of all samples) where synthesis
-// happens. Owner: the space engine.
+// happens.
 #pragma once
 #include <Eigen/Core>
 #include <cstdint>
 #include <string>
 #include <vector>
 
+#include "core/motion/clip_convention.h"
 #include "core/motion/motion.h"
 #include "core/motion/motion_blend.h"
 #include "core/prep/preprocess.h"
@@ -71,6 +72,8 @@ struct Space {
   std::vector<double> clip_residual_variance;  // clips-only embedding, d = 1..5
   int neighbors_used = 0;                      // k of the final ISOMAP graph
   std::vector<std::string> notes;  // e.g. "graph had 2 components at k=4; raised k to 6"
+  // The first clip's file convention: synthesised clips are exported in it (BVH).
+  ClipConvention source_convention;
   // Derived (not stored): max_nearest_spacing(coords), set by the builder and on load.
   // Synthesis flags points farther than this from every sample as outside the data.
   double max_spacing = 0.0;

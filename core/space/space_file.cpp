@@ -1,18 +1,26 @@
 #include "core/space/space_file.h"
 
+#include <sys/stat.h>
+
+#include <cerrno>
 #include <cmath>
 #include <cstdint>
+#include <cstdio>
 #include <cstring>
 #include <type_traits>
 
 #include "core/base/atomic_file.h"
 #include "core/base/fnv1a.h"
+#include "core/base/number_text.h"
+#include "core/motion/frame_time.h"
+#include "core/space/space_limits.h"
 
 namespace manimo {
 namespace {
 
 constexpr char kMagic[12] = {'M', 'A', 'N', 'I', 'M', 'O', '-', 'S', 'P', 'A', 'C', 'E'};
-constexpr size_t kHeaderBytes = 12 + 4 + 8 + 8;
+constexpr size_t kHeaderBytes = kSpaceFileHeaderBytes;
+static_assert(kHeaderBytes == 12 + 4 + 8 + 8, "magic, version, size, checksum");
 // The payload checksum is FNV-1a 64 seeded with this value (the standard offset basis with
 // its last digit lost when the format was written); it is part of the format, so it stays.
 constexpr std::uint64_t kChecksumSeed = 1469598103934665603ull;
@@ -44,6 +52,14 @@ struct Writer {
   }
 };
 
+// A name from the file as an error message shows it: control bytes (a newline would break
+// the one-line message) become '?'.
+std::string shown(std::string name) {
+  for (char& c : name)
+    if (static_cast<unsigned char>(c) < 0x20 || c == 0x7f) c = '?';
+  return name;
+}
+
 // Every read is bounds-checked; the first failure sticks and reads return zeros after it.
 struct Reader {
   const char* p;
@@ -68,10 +84,11 @@ struct Reader {
     return v;
   }
   int i32() { return pod<std::int32_t>(); }
-  // A count whose elements take at least `min_bytes` each, so it cannot exceed the data.
-  size_t count(size_t min_bytes) {
+  // A count whose elements take at least `min_bytes` each, so it cannot exceed the data
+  // (compared by division: n * min_bytes may not fit in 64 bits).
+  size_t count(std::uint64_t min_bytes) {
     const std::uint32_t n = pod<std::uint32_t>();
-    if (ok() && static_cast<std::uint64_t>(n) * min_bytes > left) fail("a count exceeds the data");
+    if (ok() && min_bytes > 0 && n > left / min_bytes) fail("a count exceeds the data");
     return ok() ? n : 0;
   }
   double f64() {
@@ -100,8 +117,14 @@ struct Reader {
   Eigen::MatrixXd matrix() {
     const size_t rows = count(0);
     const size_t cols = count(0);
-    if (ok() && static_cast<std::uint64_t>(rows) * cols * 8 > left)
-      fail("a matrix exceeds the data");
+    // rows * cols * 8 may wrap around 2^64 (2^31 x 2^30 does): compare by division.
+    if (ok() && cols > 0 && rows > left / 8 / cols)
+      fail("a matrix of " + std::to_string(rows) + " x " + std::to_string(cols) +
+           " exceeds the data");
+    // An empty dimension passes the data check; 4e9 x 0 would still loop 4e9 times.
+    if (ok() && (rows > static_cast<size_t>(kMaxSpaceSamples) || cols > 16))
+      fail("a matrix of " + std::to_string(rows) + " x " + std::to_string(cols) +
+           " is larger than any space's");
     if (!ok()) return {};
     Eigen::MatrixXd m(rows, cols);
     for (size_t r = 0; r < rows; ++r)
@@ -134,10 +157,10 @@ Skeleton read_skeleton(Reader& r) {
     j.parent = r.i32();
     if (r.ok() && (j.parent < -1 || j.parent >= static_cast<int>(i) || (i > 0 && j.parent < 0) ||
                    (i == 0 && j.parent != -1)))
-      r.fail("joint '" + j.name + "' has a bad parent index");
+      r.fail("joint '" + shown(j.name) + "' has a bad parent index");
     j.offset = r.vec3();
     const size_t channels = r.count(1);
-    if (channels > 6) r.fail("joint '" + j.name + "' has more than 6 channels");
+    if (channels > 6) r.fail("joint '" + shown(j.name) + "' has more than 6 channels");
     for (size_t c = 0; c < channels && r.ok(); ++c) {
       const auto v = r.pod<std::uint8_t>();
       if (v > static_cast<std::uint8_t>(Channel::Zrotation)) r.fail("bad channel code");
@@ -207,13 +230,20 @@ std::string encode_space(const Space& s) {
   w.doubles(s.clip_residual_variance);
   w.u32(s.notes.size());
   for (const auto& n : s.notes) w.str(n);
+  w.pod<std::uint8_t>(static_cast<std::uint8_t>(s.source_convention.up));
+  w.pod<std::uint8_t>(static_cast<std::uint8_t>(s.source_convention.unit));
 
+  return space_file_with_payload(w.out, kSpaceFileVersion);
+}
+
+std::string space_file_with_payload(std::string_view payload, unsigned version) {
   Writer file;
+  file.out.reserve(kHeaderBytes + payload.size());
   file.out.append(kMagic, sizeof(kMagic));
-  file.pod<std::uint32_t>(kSpaceFileVersion);
-  file.pod<std::uint64_t>(w.out.size());
-  file.pod<std::uint64_t>(fnv1a64(std::string_view(w.out.data(), w.out.size()), kChecksumSeed));
-  file.out += w.out;
+  file.pod<std::uint32_t>(version);
+  file.pod<std::uint64_t>(payload.size());
+  file.pod<std::uint64_t>(fnv1a64(payload, kChecksumSeed));
+  file.out += payload;
   return file.out;
 }
 
@@ -227,10 +257,13 @@ Result<Space> decode_space(const std::string& bytes, const std::string& name) {
   std::memcpy(&version, bytes.data() + 12, 4);
   std::memcpy(&size, bytes.data() + 16, 8);
   std::memcpy(&checksum, bytes.data() + 24, 8);
-  if (version != kSpaceFileVersion)
+  if (version < kSpaceFileVersionFirst || version > kSpaceFileVersionClipFrameTimes)
     return Error{name + ": space file version " + std::to_string(version) +
-                 " is not supported (this build reads version " +
-                 std::to_string(kSpaceFileVersion) + ")"};
+                 " is not supported (this build reads versions " +
+                 std::to_string(kSpaceFileVersionFirst) + " to " +
+                 std::to_string(kSpaceFileVersionClipFrameTimes) + ")"};
+  const bool clip_frame_times = version >= kSpaceFileVersionClipFrameTimes;
+  const bool with_convention = version >= kSpaceFileVersionWithConvention;
   const std::uint64_t have = bytes.size() - kHeaderBytes;
   if (have < size)
     return Error{name + ": truncated space file (" + std::to_string(have) + " of " +
@@ -238,6 +271,10 @@ Result<Space> decode_space(const std::string& bytes, const std::string& name) {
   if (have > size)
     return Error{name + ": corrupt space file (" + std::to_string(have - size) +
                  " unexpected bytes after the payload)"};
+  if (size > kMaxSpaceFileBytes)
+    return Error{name + ": " + std::to_string(bytes.size()) +
+                 " bytes is larger than any space file (at most " +
+                 std::to_string(kMaxSpaceFileBytes) + ")"};
   const char* payload = bytes.data() + kHeaderBytes;
   if (fnv1a64(std::string_view(payload, size), kChecksumSeed) != checksum)
     return Error{name + ": corrupt space file (checksum mismatch; the file was damaged)"};
@@ -262,7 +299,13 @@ Result<Space> decode_space(const std::string& bytes, const std::string& name) {
     r.fail("bad build parameters");
 
   s.frame_time_s = r.f64();
+  if (r.ok() && !(s.frame_time_s >= kMinFrameTimeS && s.frame_time_s <= kMaxFrameTimeS))
+    r.fail("frame time " + number_text(s.frame_time_s) + " s is out of range (" +
+           number_text(kMinFrameTimeS) + " to " + number_text(kMaxFrameTimeS) + " seconds)");
   s.frames = r.i32();
+  if (r.ok() && s.frames > kMaxSpaceFrames)
+    r.fail(std::to_string(s.frames) + " frames; a space holds at most " +
+           std::to_string(kMaxSpaceFrames));
   s.body_root = r.i32();
   s.body_forward_local = r.vec3();
   s.reference = r.i32();
@@ -272,10 +315,22 @@ Result<Space> decode_space(const std::string& bytes, const std::string& name) {
   s.neighbors_used = r.i32();
   s.skeleton = read_skeleton(r);
   const int joints = s.skeleton.joint_count();
+  const SharedSkeleton skeleton = share_skeleton(s.skeleton);  // one for every sample
   if (r.ok() && (s.frames < 1 || joints < 1)) r.fail("no frames or no joints");
-  const size_t per_clip = static_cast<size_t>(std::max(s.frames, 0)) * joints * 7 * 8;
+  // A clip's bytes in the file: names (>= 12), 3 ints, a warp count, and 7 doubles per
+  // joint frame. In 64 bits: frames <= kMaxSpaceFrames and joints < 2^32, so it cannot wrap.
+  const std::uint64_t per_clip_in_file =
+      static_cast<std::uint64_t>(std::max(s.frames, 0)) * static_cast<std::uint64_t>(joints) * 56 +
+      28;
+  // Refuses a space whose decoded motions would pass the limit, before allocating them.
+  auto check_decoded_size = [&](std::uint64_t samples) {
+    if (!r.ok()) return;
+    const std::string problem = space_size_problem(samples, s.frames, joints);
+    if (!problem.empty()) r.fail(problem);
+  };
 
-  const size_t clips = r.count(per_clip + 36);
+  const size_t clips = r.count(per_clip_in_file + (clip_frame_times ? 8 : 0));
+  check_decoded_size(clips);
   for (size_t i = 0; i < clips && r.ok(); ++i) {
     SpaceClip c;
     c.name = r.str();
@@ -285,11 +340,12 @@ Result<Space> decode_space(const std::string& bytes, const std::string& name) {
     c.cycle_begin = r.i32();
     c.cycle_end = r.i32();
     c.warp = r.doubles();
-    const double frame_time_s = r.f64();
-    if (r.ok() && !(frame_time_s > 0.0 && std::isfinite(frame_time_s)))
-      r.fail("bad clip frame time");
+    const double frame_time_s = clip_frame_times ? r.f64() : s.frame_time_s;
+    if (r.ok() && !(frame_time_s >= kMinFrameTimeS && frame_time_s <= kMaxFrameTimeS))
+      r.fail("clip " + std::to_string(i) + "'s frame time " + number_text(frame_time_s) +
+             " s is out of range");
     Motion m;
-    m.skeleton = s.skeleton;
+    m.set_skeleton(skeleton);
     m.frame_time_s = frame_time_s;
     m.frame_count = s.frames;
     m.rotations.resize(static_cast<size_t>(s.frames) * joints);
@@ -303,9 +359,13 @@ Result<Space> decode_space(const std::string& bytes, const std::string& name) {
     s.samples.push_back(std::move(m));
   }
   const size_t recipes = r.count(4);
+  check_decoded_size(static_cast<std::uint64_t>(clips) + recipes);
   for (size_t i = 0; i < recipes && r.ok(); ++i) {
     SampleRecipe rec;
     const size_t k = r.count(12);
+    if (k > static_cast<size_t>(kMaxRecipeSources))
+      r.fail("a recipe blends " + std::to_string(k) + " samples; at most " +
+             std::to_string(kMaxRecipeSources));
     for (size_t j = 0; j < k && r.ok(); ++j) {
       rec.sources.push_back(r.i32());
       rec.weights.push_back(r.f64());
@@ -319,12 +379,25 @@ Result<Space> decode_space(const std::string& bytes, const std::string& name) {
   s.clip_residual_variance = r.doubles();
   const size_t notes = r.count(4);
   for (size_t i = 0; i < notes && r.ok(); ++i) s.notes.push_back(r.str());
+  if (with_convention && r.ok()) {
+    const unsigned up = r.pod<std::uint8_t>(), unit = r.pod<std::uint8_t>();
+    if (r.ok() &&
+        (up > static_cast<unsigned>(UpAxis::Z) || unit > static_cast<unsigned>(LengthUnit::Inch)))
+      r.fail("unknown source convention " + std::to_string(up) + "/" + std::to_string(unit));
+    s.source_convention = {static_cast<UpAxis>(up), static_cast<LengthUnit>(unit)};
+  }
   if (r.ok() && r.left != 0) r.fail("unread bytes at the end of the payload");
   if (!r.ok()) return Error{name + ": corrupt space file (" + r.problem + ")"};
 
   // Validate before replaying recipes (they index samples); dense samples are still empty.
   s.samples.resize(s.clips.size() + s.recipes.size());
-  const std::string problem = space_problem(s);
+  std::string problem = space_problem(s);
+  // k of the ISOMAP graph, which projection rebuilds (0 only for an epsilon graph).
+  const int n = s.sample_count();
+  const int k_min = p.epsilon > 0 ? 0 : 1;
+  if (problem.empty() && (s.neighbors_used < k_min || s.neighbors_used > n - 1))
+    problem = "neighbors_used " + std::to_string(s.neighbors_used) + " is not between " +
+              std::to_string(k_min) + " and " + std::to_string(n - 1);
   if (!problem.empty()) return Error{name + ": corrupt space file (" + problem + ")"};
   rebuild_dense_samples(s);
   s.max_spacing = max_nearest_spacing(s.coords);
@@ -336,6 +409,12 @@ Status save_space(const std::string& path, const Space& space) {
 }
 
 Result<Space> load_space(const std::string& path) {
+  struct stat st;
+  if (::stat(path.c_str(), &st) == 0 && S_ISREG(st.st_mode) &&
+      static_cast<std::uint64_t>(st.st_size) > kMaxSpaceFileBytes)
+    return Error{path + ": " + std::to_string(st.st_size) +
+                 " bytes is larger than any space file (at most " +
+                 std::to_string(kMaxSpaceFileBytes) + ")"};
   auto bytes = read_file(path);
   if (!bytes) return Error{bytes.error()};
   return decode_space(*bytes, path);

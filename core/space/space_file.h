@@ -14,16 +14,35 @@
 // bit in a few tens of milliseconds.
 // Writing is atomic. Reading checks magic, version, size and checksum, then every count
 // and value, so a truncated or corrupt file gives one clear line, never a crash or NaN.
+// Limits (docs/RELIABILITY.md), all checked without overflow before anything is allocated:
+// the file size, the frame time (core/motion/motion.h), the frame and sample counts and the
+// memory the decoded motions take (core/space/space.h), the sources of one recipe. A file
+// past one is refused with its numbers.
 #pragma once
+#include <cstddef>
+#include <cstdint>
 #include <string>
+#include <string_view>
 
 #include "core/base/result.h"
 #include "core/space/space.h"
 
 namespace manimo {
 
-// 2: each clip stores its own frame time (clips keep their cycle duration).
-constexpr unsigned kSpaceFileVersion = 2;
+// Versions this build reads: 1 (the first layout); 2 (1 + the source convention, u8 up
+// axis and u8 unit, after the notes); 3 (2 + each clip's own frame time before its
+// frames, as clips keep their cycle duration). It writes version 3.
+constexpr unsigned kSpaceFileVersionFirst = 1;
+constexpr unsigned kSpaceFileVersionWithConvention = 2;
+constexpr unsigned kSpaceFileVersionClipFrameTimes = 3;
+constexpr unsigned kSpaceFileVersion = kSpaceFileVersionClipFrameTimes;  // written
+
+constexpr std::size_t kSpaceFileHeaderBytes = 32;
+constexpr std::uint64_t kMaxSpaceFileBytes = 128ull << 20;
+constexpr int kMaxRecipeSources = 16;  // resampling blends dims + 1 <= 11
+
+// The header (magic, version, payload size and checksum) followed by `payload`.
+std::string space_file_with_payload(std::string_view payload, unsigned version = kSpaceFileVersion);
 
 std::string encode_space(const Space& space);
 // `name` is used in messages (normally the path).

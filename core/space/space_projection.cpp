@@ -30,7 +30,7 @@ void procrustes_fit(const Eigen::MatrixXd& from, const Eigen::MatrixXd& to,
 
 Result<Motion> prepare_clip_for_space(const Space& s, const SourceClip& clip) {
   const std::string who = clip.file.empty() ? clip.name : clip.file;
-  const std::string diff = skeleton_difference(s.skeleton, clip.motion.skeleton);
+  const std::string diff = skeleton_difference(s.skeleton, clip.motion.skeleton());
   if (!diff.empty()) return Error{who + ": its skeleton differs from the space's: " + diff};
   const int n = clip.motion.frame_count;
   if (n < 2)
@@ -60,7 +60,7 @@ Result<Motion> prepare_clip_for_space(const Space& s, const SourceClip& clip) {
   PoseTrack seg;
   seg.frames = track.frames.middleCols(begin, end - begin);
   const PoseTrack ref_track = make_pose_track(ref, weights, refs, 0, s.frames);
-  const WarpPath path = dtw_align(pose_distance_matrix_sq(ref_track, seg).cwiseSqrt());
+  const WarpPath path = dtw_align(pose_distance_matrix(ref_track, seg));
   const std::vector<double> warp_ref = fit_smooth_warp(warp_from_path(path, s.frames));
   std::vector<double> warp(s.frames);
   for (int k = 0; k < s.frames; ++k) warp[k] = begin + warp_ref[k];

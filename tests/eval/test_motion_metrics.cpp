@@ -12,7 +12,7 @@ using namespace manimo;
 namespace {
 BodyRoot gait_body(const Motion& m) {
   // Heading = yaw of the Hips orientation times its local forward axis (body +Z).
-  return BodyRoot(m.skeleton.find("Hips"),
+  return BodyRoot(m.skeleton().find("Hips"),
                   test::hips_base().conjugate() * Eigen::Vector3d::UnitZ());
 }
 test::GaitParams steady() {
@@ -88,7 +88,7 @@ TEST_CASE("acceleration, speed, seam and skating of a steady analytic walk") {
   CHECK(held_acc > 1.5 * smooth_acc);
   CHECK(mean_world_joint_acceleration(m, body, 33, 66, true) > 0);
   // The synthetic feet slide (no contact model), so skating is positive but finite.
-  const int toe = m.skeleton.find("Toes_L");
+  const int toe = m.skeleton().find("Toes_L");
   const double skate = foot_skating_speed(m, toe, 0, m.frame_count);
   CHECK(std::isfinite(skate));
   CHECK(foot_skating_speed(m, -1, 0, m.frame_count) == 0);

@@ -13,11 +13,11 @@ namespace {
 // The same walk with the Hips translation moved onto joint_Root (world poses unchanged).
 Motion odd_clip(const test::GaitParams& p) {
   Motion m = test::make_gait(p);
-  const int root = m.skeleton.find("joint_Root"), hips = m.skeleton.find("Hips");
+  const int root = m.skeleton().find("joint_Root"), hips = m.skeleton().find("Hips");
   for (int f = 0; f < m.frame_count; ++f) {
-    Eigen::Vector3d t = m.translation(f, hips) - m.skeleton.joints[hips].offset;
+    Eigen::Vector3d t = m.translation(f, hips) - m.skeleton().joints[hips].offset;
     t.y() = 0;
-    m.translation(f, root) = m.skeleton.joints[root].offset + t;
+    m.translation(f, root) = m.skeleton().joints[root].offset + t;
     m.translation(f, hips) -= t;
   }
   return m;
@@ -27,7 +27,7 @@ Motion odd_clip(const test::GaitParams& p) {
 TEST_CASE("the body root is the joint most clips move, not any clip's topmost") {
   test::GaitParams p;
   const Motion a = test::make_gait(p), b = test::make_gait(p), odd = odd_clip(p);
-  const int hips = a.skeleton.find("Hips"), root = a.skeleton.find("joint_Root");
+  const int hips = a.skeleton().find("Hips"), root = a.skeleton().find("joint_Root");
   const BodyRootVote v = vote_body_root({&a, &odd, &b});
   CHECK(v.body_root == hips);
   REQUIRE(v.per_clip.size() == 3);
@@ -41,14 +41,14 @@ TEST_CASE("folding the top joint's motion into the body root keeps every world p
   p.frames = 60;
   const Motion before = odd_clip(p);
   Motion after = before;
-  const int hips = before.skeleton.find("Hips"), root = before.skeleton.find("joint_Root");
+  const int hips = before.skeleton().find("Hips"), root = before.skeleton().find("joint_Root");
   CHECK(fold_into_body_root(after, hips));
   CHECK(vote_body_root({&after}).body_root == hips);
   for (int f = 0; f < before.frame_count; f += 7) {
     const WorldPose x = forward_kinematics(before, f), y = forward_kinematics(after, f);
     for (int j = 0; j < before.joint_count(); ++j)
       if (j != root) CHECK((x.positions[j] - y.positions[j]).norm() < 1e-9);
-    CHECK(after.translation(f, root) == before.skeleton.joints[root].offset);
+    CHECK(after.translation(f, root) == before.skeleton().joints[root].offset);
   }
   Motion plain = test::make_gait(p);
   CHECK_FALSE(fold_into_body_root(plain, hips));  // joint_Root is already at rest

@@ -4,7 +4,6 @@
 #pragma once
 #include <chrono>
 #include <cstdint>
-#include <future>
 #include <memory>
 #include <string>
 #include <vector>
@@ -12,6 +11,7 @@
 #include "core/motion/motion.h"
 #include "core/motion/root_motion.h"
 #include "ui/engine/build_job.h"
+#include "ui/engine/job.h"
 #include "ui/model/action_log.h"
 #include "ui/model/engine.h"
 #include "ui/model/pin_store.h"
@@ -20,6 +20,7 @@
 #include "ui/model/plot_view.h"
 #include "ui/model/settings.h"
 #include "ui/model/shortcuts.h"
+#include "ui/model/target_state.h"
 
 namespace manimo::ui {
 
@@ -32,7 +33,8 @@ struct PlotState {
   bool fitted = false;      // fit-to-data once the canvas size is known
   bool configured = false;  // the colour mode has been chosen for this space's data
   ColorMode color_mode = ColorMode::Label;
-  int quantity = 0;  // index into SpaceView::quantities
+  int quantity = 0;              // index into SpaceView::quantities
+  bool show_directions = false;  // gradient arrows of the colour quantity, principal directions
   bool show_dense = true;
   bool show_influence = false;        // each sample's region of influence (nearest-sample cells)
   int hovered = -1;                   // point under the mouse, -1 for none
@@ -128,7 +130,7 @@ struct ParkedBuild {
 };
 
 struct BuildPanelState {
-  BuildParams params;
+  SpaceParameters params = editor_default_parameters();
   std::string name = "space";
   std::unique_ptr<BuildJob> job;  // the build the user started (Build panel, Rebuild)
   std::vector<QueuedBuild> queue;
@@ -145,8 +147,8 @@ struct BuildPanelState {
 
 // The per-clip panel's preprocessing inspection, computed off the UI thread.
 struct PreprocessView {
-  std::future<Result<std::vector<ClipInfo>>> pending;
-  std::string space_name;  // the space whose clips it describes
+  std::unique_ptr<Job<std::vector<ClipInfo>>> job;  // null when none is pending
+  std::string space_name;                           // the space whose clips it describes
 };
 
 struct ExportState {
@@ -179,6 +181,7 @@ struct EditorState {
   std::vector<LoadedSpace> spaces;
   int active_space = -1;
   SynthesisState synth;
+  TargetState target;  // the wrist target (ui/model/target_state.h)
   PreviewState preview;
   Playback playback;
   LibraryState library;

@@ -5,12 +5,15 @@
 #include <map>
 
 #include "core/bvh/bvh.h"
+#include "core/bvh/clip_file.h"
+#include "core/bvh/clip_inputs.h"
 #include "core/motion/body_joints.h"
 #include "core/motion/kinematics.h"
 #include "core/prep/preprocess.h"
 #include "core/space/space_builder.h"
 #include "core/space/space_file.h"
 #include "core/space/synthesis.h"
+#include "ui/engine/engine_control.h"
 
 namespace manimo::ui {
 
@@ -44,30 +47,13 @@ Result<SynthesisOutput> synthesize_on(const Space& s, const Eigen::VectorXd& p, 
 }
 }  // namespace
 
-BuildParams build_params_from(const SpaceParameters& p) {
-  BuildParams b;
-  b.dims = p.dims, b.neighbors = p.neighbors, b.samples = p.samples, b.lambda = p.lambda;
-  b.time_limit_s = p.time_limit_s, b.frames = p.frames, b.cycle_auto = p.cycle == CycleMode::Auto,
-  b.seed = p.seed;
-  return b;
-}
-
-SpaceParameters space_parameters_from(const BuildParams& b) {
-  SpaceParameters p;
-  p.dims = b.dims, p.neighbors = b.neighbors, p.samples = b.samples, p.lambda = b.lambda;
-  p.time_limit_s = b.time_limit_s, p.frames = b.frames,
-  p.cycle = b.cycle_auto ? CycleMode::Auto : CycleMode::None;
-  p.seed = b.seed;
-  return p;
-}
-
 SpaceView make_space_view(std::shared_ptr<const Space> space, const std::string& name) {
   SpaceView v;
   const Space& s = *space;
   v.name = name;
   v.frames = s.frames;
   v.frame_time_s = s.frame_time_s;
-  v.params = build_params_from(s.parameters);
+  v.params = s.parameters;
   v.residual_variance = s.residual_variance;
   std::map<std::string, int> label_index;
   for (const SpaceClip& c : s.clips)
@@ -76,10 +62,6 @@ SpaceView make_space_view(std::shared_ptr<const Space> space, const std::string&
       v.labels.push_back(c.label);
     }
   const int n = s.sample_count();
-  const int wrist = right_wrist_joint(s.skeleton);
-  QuantityColumn height{"right wrist end height (cm)", {}}, reach{"right wrist end reach (cm)", {}};
-  QuantityColumn travel{"root travel (cm)", {}};
-  WorldPose first, last;
   v.dims = static_cast<int>(s.coords.cols());
   v.coords.reserve(static_cast<size_t>(n) * v.dims);
   for (int i = 0; i < n; ++i) {
@@ -92,27 +74,8 @@ SpaceView make_space_view(std::shared_ptr<const Space> space, const std::string&
     if (clip >= 0 && !s.clips[clip].label.empty()) p.label = label_index[s.clips[clip].label];
     v.points.push_back(p);
     v.point_names.push_back(i < s.clip_count() ? s.clips[i].name : "sample " + std::to_string(i));
-    const Motion& m = s.samples[i];
-    if (m.frame_count == 0) {
-      height.values.push_back(NAN), reach.values.push_back(NAN), travel.values.push_back(NAN);
-      continue;
-    }
-    forward_kinematics(m, 0, first);
-    forward_kinematics(m, m.frame_count - 1, last);
-    const int root = s.body_root < m.joint_count() ? s.body_root : 0;
-    Eigen::Vector3d d = last.positions[root] - first.positions[root];
-    d.y() = 0;
-    travel.values.push_back(d.norm());
-    if (wrist >= 0) {
-      const Eigen::Vector3d end =
-          m.skeleton.joints[wrist].has_end_site ? last.end_sites[wrist] : last.positions[wrist];
-      height.values.push_back(end.y());
-      reach.values.push_back(end.z());
-    }
   }
-  if (wrist >= 0)
-    v.quantities.push_back(std::move(height)), v.quantities.push_back(std::move(reach));
-  v.quantities.push_back(std::move(travel));
+  add_control_view(s, v);  // the physical quantities, their gradients, the semantic directions
   for (const SpaceClip& c : s.clips) {
     ClipInfo info;
     info.name = c.name, info.file = c.file;
@@ -156,9 +119,11 @@ Engine make_core_engine() {
           e.synthesize_point);
   g.sample_motion = guarded<Result<Motion>(const SpaceView&, int)>(e.sample_motion);
   g.write_bvh = guarded<Status(const std::string&, const Motion&)>(e.write_bvh);
-  g.preprocess_clips =
-      guarded<Result<std::vector<ClipInfo>>(const std::vector<std::string>&, const BuildParams&)>(
-          e.preprocess_clips);
+  g.preprocess_clips = guarded<Result<std::vector<ClipInfo>>(
+      const std::vector<std::string>&, const SpaceParameters&)>(e.preprocess_clips);
+  g.solve_target =
+      guarded<Result<TargetSolveOutput>(const SpaceView&, const std::string&, bool, int)>(
+          e.solve_target);
   return g;
 }
 
@@ -192,7 +157,7 @@ Engine make_core_engine_unguarded() {
     return save_space(path, copy);
   };
   e.inspect_clip = [](const std::string& path) -> Result<LoadedClip> {
-    Result<BvhReadResult> r = read_bvh(path);
+    Result<ClipFile> r = read_clip_file(path, {}, true);
     if (!r) return Error{r.error()};
     const Motion& m = r->motion;
     return LoadedClip{std::filesystem::path(path).stem().string(), path, m.frame_count, m.fps(),
@@ -201,18 +166,18 @@ Engine make_core_engine_unguarded() {
   e.build_space = [](const BuildRequest& req, const BuildProgressFn& progress,
                      const std::atomic<bool>& cancel) -> Result<SpaceView> {
     std::vector<SourceClip> clips;
+    std::vector<std::string> warnings, notes;  // the space's notes carry what matters
     for (size_t i = 0; i < req.files.size(); ++i) {
       if (cancel) return Error{"build cancelled"};
       if (progress) progress(0.05 * i / req.files.size(), "reading " + req.files[i]);
-      Result<BvhReadResult> r = read_bvh(req.files[i]);
+      auto r = read_source_clips({req.files[i]}, warnings, notes);
       if (!r) return Error{r.error()};
-      clips.push_back({std::filesystem::path(req.files[i]).stem().string(), req.files[i],
-                       std::move(r->motion)});
+      clips.push_back(std::move(r->front()));
     }
     ProgressFn inner = [&progress](double f, const std::string& stage) {
       if (progress) progress(0.05 + 0.95 * f, stage);
     };
-    Result<Space> s = build_space(clips, space_parameters_from(req.params), inner, &cancel);
+    Result<Space> s = build_space(clips, req.params, inner, &cancel);
     if (!s) return Error{s.error()};
     return make_space_view(std::make_shared<const Space>(std::move(s.value())), req.name);
   };
@@ -240,19 +205,20 @@ Engine make_core_engine_unguarded() {
     if (point < 0 || point >= s->sample_count()) return Error{"no sample " + std::to_string(point)};
     return s->samples[point];
   };
+  // By extension: .bvh, or .glb/.gltf for glTF (core/bvh/clip_file.h).
   e.write_bvh = [](const std::string& path, const Motion& motion) -> Status {
-    return write_bvh(path, motion);
+    return write_clip_file(path, motion);
   };
+  e.solve_target = core_solve_target;
   e.preprocess_clips = [](const std::vector<std::string>& files,
-                          const BuildParams& params) -> Result<std::vector<ClipInfo>> {
+                          const SpaceParameters& params) -> Result<std::vector<ClipInfo>> {
     std::vector<SourceClip> clips;
-    for (const std::string& f : files) {
-      Result<BvhReadResult> r = read_bvh(f);
-      if (!r) return Error{r.error()};
-      clips.push_back({std::filesystem::path(f).stem().string(), f, std::move(r->motion)});
-    }
+    std::vector<std::string> warnings, notes;
+    auto read = read_source_clips(files, warnings, notes);
+    if (!read) return Error{read.error()};
+    clips = std::move(*read);
     PreprocessOptions options;
-    options.cycle = params.cycle_auto ? CycleMode::Auto : CycleMode::None;
+    options.cycle = params.cycle;
     options.frames = params.frames;
     Result<PreparedSet> set = preprocess(clips, options);
     if (!set) return Error{set.error()};

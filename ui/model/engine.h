@@ -3,6 +3,7 @@
 // and the real one (make_core_engine) is a thin adapter over core/space*.h, core/bvh/bvh.h.
 // Every hook returns errors as values; the editor shows them and keeps its state intact.
 #pragma once
+#include <array>
 #include <atomic>
 #include <cstdint>
 #include <functional>
@@ -12,20 +13,18 @@
 
 #include "core/base/result.h"
 #include "core/motion/motion.h"
+#include "core/space/space.h"
 
 namespace manimo::ui {
 
-// The engine's build parameters as the build panel edits them (mirrors `manimo build`).
-struct BuildParams {
-  int dims = 2;
-  int neighbors = 0;  // 0 = chosen from the set size
-  int samples = 1000;
-  double lambda = 1.0;  // valid 0.5 .. 3
-  double time_limit_s = 10.0;
-  int frames = 0;  // 0 = the reference clip's length
-  bool cycle_auto = true;
-  std::uint64_t seed = 1;
-};
+// The build panel edits core's SpaceParameters itself (no copy that could drift); the
+// editor starts from these defaults (denser and quicker than `manimo build`'s).
+inline SpaceParameters editor_default_parameters() {
+  SpaceParameters p;
+  p.samples = 1000;
+  p.time_limit_s = 10.0;
+  return p;
+}
 
 // What one plotted point is.
 enum class PointKind : std::uint8_t { SourceClip, DenseSample };
@@ -38,10 +37,23 @@ struct PlotPoint {
   int label = -1;
 };
 
-// A per-point measured quantity for colouring (e.g. the right wrist's end height).
+// A per-point measured quantity for colouring: one component of a physical quantity
+// (core/control/quantities.h: "wrist_end.y", "foot_clearance_left", ...).
 struct QuantityColumn {
   std::string name;
   std::vector<double> values;  // one per SpaceView::points
+  std::string unit;
+  bool constant = false;  // it does not vary over the space (the colour list says so)
+  // Its gradient on a lattice over the plot's first two axes: {x, y, dq/dx, dq/dy} each.
+  std::vector<std::array<double, 4>> arrows;
+};
+
+// One of the space's two principal directions (on the first two axes), labelled with the
+// quantity column it changes most (the paper's H/V and L/R).
+struct SemanticAxis {
+  double dx = 0, dy = 0;  // unit, pointing where `quantity` increases
+  std::string quantity;
+  double change_per_unit = 0;  // of the quantity, per space unit
 };
 
 // A source clip as the library and per-clip panel show it.
@@ -71,9 +83,10 @@ struct SpaceView {
   std::vector<std::string> point_names;
   std::vector<std::string> labels;
   std::vector<QuantityColumn> quantities;
+  std::vector<SemanticAxis> directions;
   std::vector<ClipInfo> clips;
   std::vector<double> residual_variance;  // d = 1..5
-  BuildParams params;
+  SpaceParameters params;
   std::vector<std::string> build_files;  // the inputs it was built from (for rebuild)
   int frames = 0;
   double frame_time_s = 1.0 / 30.0;
@@ -90,6 +103,18 @@ struct SynthesisOutput {
   bool outside = false;         // far outside the data (flagged, still valid)
 };
 
+// What solving for a target gives (Engine::solve_target): the point, its motion (with the
+// exact correction applied when asked), the error left and before the correction, and
+// whether the space reaches the target at all.
+struct TargetSolveOutput {
+  std::vector<double> point;  // one coordinate per dimension
+  Motion motion;
+  double error = 0, error_before = 0;  // in the target quantity's unit (cm)
+  double max_joint_change_deg = 0;     // of the exact correction
+  bool outside = false;
+  std::array<double, 3> target_world{};  // the target in the motion's world space
+};
+
 // A BVH file listed by the library panel.
 struct LoadedClip {
   std::string name, file;
@@ -102,7 +127,7 @@ struct LoadedClip {
 struct BuildRequest {
   std::string name;
   std::vector<std::string> files;
-  BuildParams params;
+  SpaceParameters params = editor_default_parameters();
   bool activate = true;    // false: a background build (demo start-up) that becomes active
                            // only if no space is active when it finishes
   std::string cache_path;  // non-empty: the worker saves the built space there (a start-up cache)
@@ -136,8 +161,13 @@ struct Engine {
   // Preprocessing alone (cycle cut and time warp per clip), for the per-clip panel. Runs
   // off the UI thread like build_space.
   std::function<Result<std::vector<ClipInfo>>(const std::vector<std::string>& files,
-                                              const BuildParams& params)>
+                                              const SpaceParameters& params)>
       preprocess_clips;
+  // Solving for a target (`manimo solve`): `target` as --target takes it
+  // ("wrist_end=-20,120,40"); `exact` adds the two-bone IK correction; k as synthesis.
+  std::function<Result<TargetSolveOutput>(const SpaceView& space, const std::string& target,
+                                          bool exact, int k)>
+      solve_target;
 };
 
 }  // namespace manimo::ui
