@@ -74,6 +74,10 @@ struct Space {
   std::vector<std::string> notes;  // e.g. "graph had 2 components at k=4; raised k to 6"
   // The first clip's file convention: synthesised clips are exported in it (BVH).
   ClipConvention source_convention;
+  // The last `placed_samples` samples fill holes in the hull after the final ISOMAP
+  // (space_coverage.h): their coordinates are placed, not embedded, so projecting a clip
+  // into the space uses the samples before them.
+  int placed_samples = 0;
   // Derived (not stored): max_nearest_spacing(coords), set by the builder and on load.
   // Synthesis flags points farther than this from every sample as outside the data.
   double max_spacing = 0.0;

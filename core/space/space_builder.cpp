@@ -233,13 +233,24 @@ Result<Space> build_space(const std::vector<SourceClip>& clips, const SpaceParam
   }
   s.max_spacing = max_nearest_spacing(s.coords);
   if (resample) {
-    const Coverage coverage = space_coverage(s);
-    if (coverage.uncovered > 0) {
-      char share[32];
-      std::snprintf(share, sizeof share, "%.1f", 100.0 * coverage.fraction());
-      s.notes.push_back("dense set: " + std::string(share) +
-                        " % of a 200 x 200 grid over the clips' hull is farther than the outside "
-                        "threshold from every sample (synthesis there is flagged outside)");
+    // Re-embedding leaves parts of the hull without samples: fill them (space_coverage.h).
+    const Coverage holes = space_coverage(s);
+    if (holes.uncovered > 0) {
+      const int room = static_cast<int>(std::max<std::int64_t>(
+          0, static_cast<std::int64_t>(kMaxSpaceSamples) - s.sample_count()));
+      const int added = fill_coverage_holes(s, 4, 200, std::min(room, 4 * std::max(1, p.samples)));
+      const Coverage left = space_coverage(s);
+      char share[96];
+      std::snprintf(share, sizeof share, "%.2f %% of a 200 x 200 grid over the clips' hull",
+                    100.0 * holes.fraction());
+      std::string note = "dense set: " + std::string(share) +
+                         " was farther than the outside threshold from every sample; added " +
+                         std::to_string(added) + " samples there";
+      if (left.uncovered > 0) {
+        std::snprintf(share, sizeof share, "%.1f %%", 100.0 * left.fraction());
+        note += " (" + std::string(share) + " still uncovered: synthesis there is flagged outside)";
+      }
+      s.notes.push_back(note);
     }
   }
   if (progress) progress(1.0, "done");

@@ -3,12 +3,18 @@
 #include <algorithm>
 #include <limits>
 
+#include "core/motion/motion_blend.h"
+#include "core/space/synthesis.h"
+
 namespace manimo {
 
-Coverage space_coverage(const Space& space, int grid) {
-  Coverage c;
-  c.threshold = space.max_spacing;
-  if (space.dims() != 2 || space.clip_count() < 3 || grid < 2) return c;
+namespace {
+
+// The points of a grid x grid lattice over the clips' bounding box that lie inside the clips'
+// convex hull (2-D spaces with at least 3 clips; otherwise none).
+std::vector<Eigen::Vector2d> hull_grid(const Space& space, int grid) {
+  std::vector<Eigen::Vector2d> inside_points;
+  if (space.dims() != 2 || space.clip_count() < 3 || grid < 2) return inside_points;
   // The clips' convex hull (Andrew's monotone chain), counter-clockwise.
   std::vector<Eigen::Vector2d> p;
   for (int i = 0; i < space.clip_count(); ++i) p.push_back(space.coords.row(i).transpose());
@@ -31,7 +37,6 @@ Coverage space_coverage(const Space& space, int grid) {
   hull.resize(k - 1);
   const Eigen::Vector2d lo = space.coords.topRows(space.clip_count()).colwise().minCoeff();
   const Eigen::Vector2d hi = space.coords.topRows(space.clip_count()).colwise().maxCoeff();
-  const double t2 = c.threshold * c.threshold;
   for (int gy = 0; gy < grid; ++gy)
     for (int gx = 0; gx < grid; ++gx) {
       const Eigen::Vector2d q(lo.x() + (hi.x() - lo.x()) * gx / (grid - 1),
@@ -39,14 +44,82 @@ Coverage space_coverage(const Space& space, int grid) {
       bool inside = true;
       for (size_t i = 0; i < hull.size() && inside; ++i)
         inside = cross(hull[i], hull[(i + 1) % hull.size()], q) >= 0;
-      if (!inside) continue;
-      ++c.grid_points;
-      double best = std::numeric_limits<double>::infinity();
-      for (int s = 0; s < space.sample_count() && best > t2; ++s)
-        best = std::min(best, (space.coords.row(s).transpose() - q).squaredNorm());
-      if (best > t2) ++c.uncovered;
+      if (inside) inside_points.push_back(q);
     }
+  return inside_points;
+}
+
+}  // namespace
+
+Coverage space_coverage(const Space& space, int grid) {
+  Coverage c;
+  c.threshold = space.max_spacing;
+  const double t2 = c.threshold * c.threshold;
+  for (const Eigen::Vector2d& q : hull_grid(space, grid)) {
+    ++c.grid_points;
+    double best = std::numeric_limits<double>::infinity();
+    for (int s = 0; s < space.sample_count() && best > t2; ++s)
+      best = std::min(best, (space.coords.row(s).transpose() - q).squaredNorm());
+    if (best > t2) ++c.uncovered;
+  }
   return c;
+}
+
+int fill_coverage_holes(Space& space, int neighbors, int grid, int max_added) {
+  const std::vector<Eigen::Vector2d> points = hull_grid(space, grid);
+  if (points.empty() || space.sample_count() == 0) return 0;
+  const int before = space.sample_count();
+  // Per grid point: the nearest sample and its squared distance, updated as samples come.
+  std::vector<double> d2(points.size(), std::numeric_limits<double>::infinity());
+  std::vector<int> near(points.size(), -1);
+  auto account = [&](int s) {
+    const Eigen::Vector2d p = space.coords.row(s).transpose();
+    for (size_t g = 0; g < points.size(); ++g) {
+      const double e = (points[g] - p).squaredNorm();
+      if (e < d2[g]) d2[g] = e, near[g] = s;
+    }
+  };
+  for (int s = 0; s < before; ++s) account(s);
+  std::vector<int> idx;
+  std::vector<double> dist;
+  for (int round = 0; round < 8; ++round) {
+    const double threshold = space.max_spacing;
+    if (!(threshold > 0)) break;
+    const double t2 = threshold * threshold;
+    while (space.sample_count() - before < max_added) {
+      size_t hole = points.size();
+      for (size_t g = 0; g < points.size(); ++g)
+        if (d2[g] > t2 && (hole == points.size() || d2[g] < d2[hole])) hole = g;
+      if (hole == points.size()) break;
+      const Eigen::Vector2d from = space.coords.row(near[hole]).transpose();
+      const Eigen::Vector2d to = points[hole];
+      const Eigen::Vector2d at = from + (to - from) * (0.99 * threshold / std::sqrt(d2[hole]));
+      nearest_samples(space.coords, at, neighbors, idx, dist);
+      const std::vector<double> w = interpolation_weights(dist);
+      SampleRecipe recipe;
+      std::vector<const Motion*> sources;
+      for (size_t i = 0; i < idx.size(); ++i)
+        if (w[i] > 0.0) {
+          recipe.sources.push_back(idx[i]);
+          recipe.weights.push_back(w[i]);
+          sources.push_back(&space.samples[idx[i]]);
+        }
+      Motion m;
+      blend_motions(sources, recipe.weights, space.body(), m);
+      space.samples.push_back(std::move(m));
+      space.recipes.push_back(std::move(recipe));
+      const Eigen::Index row = space.coords.rows();
+      space.coords.conservativeResize(row + 1, Eigen::NoChange);
+      space.coords.row(row) = at.transpose();
+      space.resample_coords.conservativeResize(row + 1, Eigen::NoChange);
+      space.resample_coords.row(row) = at.transpose();
+      account(static_cast<int>(row));
+    }
+    space.max_spacing = max_nearest_spacing(space.coords);
+    if (space_coverage(space, grid).uncovered == 0) break;
+  }
+  space.placed_samples += space.sample_count() - before;
+  return space.sample_count() - before;
 }
 
 }  // namespace manimo

@@ -17,4 +17,14 @@ struct Coverage {
 // or have fewer than 3 clips, give an empty Coverage.
 Coverage space_coverage(const Space& space, int grid = 200);
 
+// Fills the holes space_coverage finds (after re-embedding, dense samples crowd some parts of
+// the hull and leave others empty). While a grid point inside the hull is farther than the
+// threshold (max_spacing) from every sample, the uncovered point nearest to the samples is
+// taken, and a sample is added on the way from its nearest sample to it, at 0.99 of the
+// threshold from that sample (so no sample's nearest-neighbour spacing exceeds the threshold
+// and the threshold stays): the synthesis there (eqs. 4-5, `neighbors` nearest samples),
+// stored as a recipe over those samples, at that point. Repeats if max_spacing shrank. At
+// most `max_added` samples. Returns the number added (0 for spaces space_coverage skips).
+int fill_coverage_holes(Space& space, int neighbors = 4, int grid = 200, int max_added = 4000);
+
 }  // namespace manimo

@@ -232,6 +232,7 @@ std::string encode_space(const Space& s) {
   for (const auto& n : s.notes) w.str(n);
   w.pod<std::uint8_t>(static_cast<std::uint8_t>(s.source_convention.up));
   w.pod<std::uint8_t>(static_cast<std::uint8_t>(s.source_convention.unit));
+  w.i32(s.placed_samples);
 
   return space_file_with_payload(w.out, kSpaceFileVersion);
 }
@@ -385,6 +386,13 @@ Result<Space> decode_space(const std::string& bytes, const std::string& name) {
         (up > static_cast<unsigned>(UpAxis::Z) || unit > static_cast<unsigned>(LengthUnit::Inch)))
       r.fail("unknown source convention " + std::to_string(up) + "/" + std::to_string(unit));
     s.source_convention = {static_cast<UpAxis>(up), static_cast<LengthUnit>(unit)};
+  }
+  if (clip_frame_times && r.ok()) {
+    s.placed_samples = r.i32();
+    if (r.ok() &&
+        (s.placed_samples < 0 || static_cast<size_t>(s.placed_samples) > s.recipes.size()))
+      r.fail(std::to_string(s.placed_samples) + " placed samples but " +
+             std::to_string(s.recipes.size()) + " dense samples");
   }
   if (r.ok() && r.left != 0) r.fail("unread bytes at the end of the payload");
   if (!r.ok()) return Error{name + ": corrupt space file (" + r.problem + ")"};

@@ -31,7 +31,8 @@ namespace manimo {
 
 // Versions this build reads: 1 (the first layout); 2 (1 + the source convention, u8 up
 // axis and u8 unit, after the notes); 3 (2 + each clip's own frame time before its
-// frames, as clips keep their cycle duration). It writes version 3.
+// frames, as clips keep their cycle duration, and an i32 count of placed samples, the
+// trailing ones that fill holes in the hull, after the convention). It writes version 3.
 constexpr unsigned kSpaceFileVersionFirst = 1;
 constexpr unsigned kSpaceFileVersionWithConvention = 2;
 constexpr unsigned kSpaceFileVersionClipFrameTimes = 3;

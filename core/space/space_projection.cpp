@@ -77,8 +77,10 @@ Result<Motion> prepare_clip_for_space(const Space& s, const SourceClip& clip) {
 Result<SpaceProjector> make_space_projector(const Space& s) {
   SpaceProjector p;
   p.basis = space_feature_basis(s);
+  // The embedded samples: those placed after the ISOMAP to fill holes have no ISOMAP place.
+  const int embedded = s.sample_count() - std::clamp(s.placed_samples, 0, s.sample_count());
   std::vector<const Motion*> ptrs;
-  for (const Motion& m : s.samples) ptrs.push_back(&m);
+  for (int i = 0; i < embedded; ++i) ptrs.push_back(&s.samples[i]);
   p.features = feature_matrix(ptrs, p.basis);
   IsomapOptions o;
   o.dims = s.dims();
@@ -90,10 +92,11 @@ Result<SpaceProjector> make_space_projector(const Space& s) {
   auto iso = isomap(pairwise_distances(p.features), o);
   if (!iso) return Error{"cannot rebuild the space's ISOMAP for projection: " + iso.error()};
   p.model = make_projection_model(*iso);
-  procrustes_fit(iso->coords, s.coords, p.from_mean, p.to_mean, p.rotation);
+  const Eigen::MatrixXd stored = s.coords.topRows(embedded);
+  procrustes_fit(iso->coords, stored, p.from_mean, p.to_mean, p.rotation);
   const Eigen::MatrixXd mapped =
       ((iso->coords.rowwise() - p.from_mean) * p.rotation).rowwise() + p.to_mean;
-  p.fit_error = (mapped - s.coords).rowwise().norm().maxCoeff();
+  p.fit_error = (mapped - stored).rowwise().norm().maxCoeff();
   return p;
 }
 

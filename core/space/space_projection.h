@@ -23,7 +23,7 @@ Result<Motion> prepare_clip_for_space(const Space& space, const SourceClip& clip
 
 // What projection needs of a space, computed once (features and geodesics of all samples).
 struct SpaceProjector {
-  Eigen::MatrixXd features;  // one row per sample
+  Eigen::MatrixXd features;  // one row per embedded sample (Space::placed_samples)
   FeatureBasis basis;
   ProjectionModel model;
   // Maps the re-computed embedding onto space.coords: x_space = (x - from_mean) * rotation +

@@ -270,7 +270,8 @@ TEST_CASE("the committed prebuilt spaces: keys match the clips, clip files are r
     REQUIRE_MESSAGE(space.ok(), (space.ok() ? "" : space.error()));
     CHECK(space->clips.size() == spec.files.size());
     for (size_t i = 0; i < space->clips.size(); ++i) CHECK(space->clips[i].file == spec.files[i]);
-    CHECK(space->sample_count() == spec.parameters.samples);
+    // --samples counts the resampled set; the builder may add placed samples to fill holes.
+    CHECK(space->sample_count() - space->placed_samples == spec.parameters.samples);
     CHECK(space->parameters.time_limit_s == spec.parameters.time_limit_s);
     CHECK(space->parameters.seed == spec.parameters.seed);
   }

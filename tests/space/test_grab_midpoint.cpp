@@ -119,7 +119,7 @@ TEST_CASE("midpoint synthesis on the demo grabs, with and without dense resampli
   p.seed = 1;
   auto dense = build_space(clips, p);
   REQUIRE_MESSAGE(dense.ok(), dense.error());
-  CHECK(dense->sample_count() == 1000);
+  CHECK(dense->sample_count() - dense->placed_samples == 1000);
 
   auto describe = [](const char* what, const MidpointStats& st) {
     char line[300];

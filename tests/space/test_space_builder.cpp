@@ -9,6 +9,7 @@
 #include <set>
 
 #include "core/space/space_builder.h"
+#include "core/space/space_coverage.h"
 #include "read_clips.h"
 
 using namespace manimo;
@@ -29,7 +30,9 @@ TEST_CASE("builder: reproducible, reports progress, can be cancelled") {
   auto b = build_space(clips, p);
   REQUIRE_MESSAGE(a.ok(), a.error());
   REQUIRE(b.ok());
-  CHECK(a->sample_count() == 300);
+  // --samples counts the resampled set; placed samples fill holes after it (space_coverage.h).
+  CHECK(a->sample_count() - a->placed_samples == 300);
+  CHECK(space_coverage(*a).uncovered == 0);
   CHECK(a->coords == b->coords);
   CHECK(a->resample_coords == b->resample_coords);
   CHECK(std::is_sorted(fractions.begin(), fractions.end()));
@@ -40,7 +43,8 @@ TEST_CASE("builder: reproducible, reports progress, can be cancelled") {
   p.passes = 2;
   auto two = build_space(clips, p);
   REQUIRE(two.ok());
-  CHECK(two->sample_count() == 300);
+  CHECK(two->sample_count() - two->placed_samples == 300);
+  CHECK(space_coverage(*two).uncovered == 0);
 
   std::atomic<bool> cancel{true};
   auto cancelled = build_space(clips, p, {}, &cancel);
@@ -63,9 +67,9 @@ TEST_CASE("a built space keeps its clips first, in order, and every sample is va
   REQUIRE_MESSAGE(s.ok(), s.error());
   CHECK(space_problem(*s) == "");
   CHECK(s->clip_count() == 9);
-  CHECK(s->sample_count() == 60);
-  CHECK(s->recipes.size() == 51u);
-  CHECK(s->coords.rows() == 60);
+  CHECK(s->sample_count() - s->placed_samples == 60);
+  CHECK(s->recipes.size() - s->placed_samples == 51u);
+  CHECK(s->coords.rows() == s->sample_count());
   CHECK(s->coords.cols() == p.dims);
   CHECK(s->clip_coords.rows() == 9);
   CHECK(s->frames == 24);

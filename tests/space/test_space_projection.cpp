@@ -44,7 +44,7 @@ TEST_CASE("a space's own clips project onto their own points, nearest to themsel
   auto projector = make_space_projector(*space);
   REQUIRE_MESSAGE(projector.ok(), projector.error());
   CHECK(projector->fit_error < 1e-6);
-  CHECK(projector->features.rows() == space->sample_count());
+  CHECK(projector->features.rows() == space->sample_count() - space->placed_samples);
   const double extent =
       (space->coords.colwise().maxCoeff() - space->coords.colwise().minCoeff()).norm();
   for (int i = 0; i < space->clip_count(); ++i) {
