@@ -1,6 +1,6 @@
 // A minimal work-sharing loop on std::thread: calls fn(i) for every i in [0, count), with the
-// indices handed out one at a time to up to `max_threads` workers (default: the hardware's
-// threads, at most 2, the machine this targets). fn must be safe to run concurrently for
+// indices handed out one at a time to up to `max_threads` workers (default: the machine's
+// hardware threads). fn must be safe to run concurrently for
 // different i. Used for the blocked Gram matrix and the all-sources Dijkstra.
 // An exception from fn on any thread (a bad_alloc in a worker) stops the loop: no new
 // indices are started, the threads are joined, and the first exception is rethrown on the
@@ -17,9 +17,10 @@
 
 namespace manimo {
 
+// The machine's hardware threads (1 when the platform cannot tell).
 inline int default_thread_count() {
   const unsigned hw = std::thread::hardware_concurrency();
-  return static_cast<int>(std::clamp(hw, 1u, 2u));
+  return static_cast<int>(std::clamp(hw, 1u, 256u));
 }
 
 template <class Fn>

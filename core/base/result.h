@@ -1,5 +1,6 @@
 // Errors as values. A Result<T> holds either a T or a one-line message meant for the user
-// ("FILE:LINE: what is wrong", or the cause). Asserts are for programmer errors only.
+// ("FILE:LINE: what is wrong", or the cause); [[nodiscard]], so an ignored failure is a
+// compiler warning. Asserts (debug builds only) are for programmer errors.
 #pragma once
 #include <string>
 #include <utility>
@@ -12,7 +13,7 @@ struct Error {
 };
 
 template <class T>
-class Result {
+class [[nodiscard]] Result {
  public:
   Result(T value) : v_(std::move(value)) {}
   Result(Error error) : v_(std::move(error)) {}

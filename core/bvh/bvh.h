@@ -37,15 +37,15 @@ Result<BvhReadResult> read_bvh_clip(const std::string& path);
 // The source hierarchy, names, offsets, End Sites and channel order are preserved; position
 // channels come from the motion's translations; Euler angles are continuous from frame to
 // frame (the first frame nearest to zero); numbers keep enough digits to round-trip.
-// Precondition: bvh_write_problem(motion) is "".
+// Precondition: validate_bvh_motion(motion) is ok.
 std::string format_bvh(const Motion& motion);
 // Atomic; refuses (one line naming the path) a motion the file cannot represent.
 Status write_bvh(const std::string& path, const Motion& motion);
 
-// "" when the motion can be written as BVH; otherwise what is wrong, naming frame and joint:
+// Ok when the motion can be written as BVH; otherwise what is wrong, naming frame and joint:
 // inconsistent array sizes, a non-positive frame time, non-finite values, or a pose the
 // channels cannot express (a rotation on a joint without rotation channels, a translation
 // other than the OFFSET on a joint without position channels).
-std::string bvh_write_problem(const Motion& motion);
+Status validate_bvh_motion(const Motion& motion);
 
 }  // namespace manimo

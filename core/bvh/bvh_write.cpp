@@ -152,15 +152,15 @@ std::string format_bvh(const Motion& motion) {
   return out;
 }
 
-std::string bvh_write_problem(const Motion& m) {
+Status validate_bvh_motion(const Motion& m) {
   const Skeleton& sk = m.skeleton();
   const int n = sk.joint_count();
-  if (n == 0) return "the skeleton has no joints";
+  if (n == 0) return Error{"the skeleton has no joints"};
   for (int j = 0; j < n; ++j) {
     const Joint& joint = sk.joints[j];
     // Further roots (parent -1) start further hierarchies, as in the file.
     if (j == 0 ? joint.parent != -1 : joint.parent >= j || joint.parent < -1)
-      return "joint '" + joint.name + "' does not come after its parent";
+      return Error{"joint '" + joint.name + "' does not come after its parent"};
     // The reader takes a name as the trimmed rest of its line, up to a '{'.
     const auto readable = [](const std::string& name) {
       return name.find_first_of("\r\n{") == std::string::npos &&
@@ -168,25 +168,25 @@ std::string bvh_write_problem(const Motion& m) {
                                name.back() != '\t'));
     };
     if (joint.name.empty() || !readable(joint.name))
-      return "joint " + std::to_string(j) +
-             " has a name that cannot be written: " + quoted(joint.name);
+      return Error{"joint " + std::to_string(j) +
+                   " has a name that cannot be written: " + quoted(joint.name)};
     if (joint.has_end_site && !readable(joint.end_site_name))
-      return "the End Site of joint '" + joint.name + "' has a name that cannot be written";
+      return Error{"the End Site of joint '" + joint.name + "' has a name that cannot be written"};
     if (!joint.offset.allFinite() || !joint.end_site_offset.allFinite())
-      return "joint '" + joint.name + "' has a non-finite OFFSET";
+      return Error{"joint '" + joint.name + "' has a non-finite OFFSET"};
     int rot = 0, pos = 0;
     for (Channel c : joint.channels) (channel_is_rotation(c) ? rot : pos)++;
     if ((rot != 0 && rot != 3) || (pos != 0 && pos != 3))
-      return "joint '" + joint.name + "' has a channel layout BVH cannot hold";
+      return Error{"joint '" + joint.name + "' has a channel layout BVH cannot hold"};
   }
   if (!(m.frame_time_s > 0) || !std::isfinite(m.frame_time_s))
-    return "the frame time is not a positive number of seconds";
+    return Error{"the frame time is not a positive number of seconds"};
   if (m.frame_time_s < kMinFrameTimeS || m.frame_time_s > kMaxFrameTimeS)
-    return "the frame time " + number_text(m.frame_time_s) + " s is out of range (" +
-           number_text(kMinFrameTimeS) + " to " + number_text(kMaxFrameTimeS) + " seconds)";
+    return Error{"the frame time " + number_text(m.frame_time_s) + " s is out of range (" +
+                 number_text(kMinFrameTimeS) + " to " + number_text(kMaxFrameTimeS) + " seconds)"};
   const size_t expected = static_cast<size_t>(m.frame_count) * n;
   if (m.frame_count < 0 || m.rotations.size() != expected || m.translations.size() != expected)
-    return "the motion's arrays do not match its frame and joint counts";
+    return Error{"the motion's arrays do not match its frame and joint counts"};
   for (int f = 0; f < m.frame_count; ++f)
     for (int j = 0; j < n; ++j) {
       const Joint& joint = sk.joints[j];
@@ -194,23 +194,24 @@ std::string bvh_write_problem(const Motion& m) {
       const Eigen::Vector3d& t = m.translation(f, j);
       const std::string where = " of joint '" + joint.name + "' in frame " + std::to_string(f + 1);
       if (!q.coeffs().allFinite() || std::abs(q.norm() - 1.0) > 1e-6)
-        return "the rotation" + where + " is not a unit quaternion";
-      if (!t.allFinite()) return "the translation" + where + " is not finite";
+        return Error{"the rotation" + where + " is not a unit quaternion"};
+      if (!t.allFinite()) return Error{"the translation" + where + " is not finite"};
       if (!joint.has_rotation_channels() &&
           q.angularDistance(Eigen::Quaterniond::Identity()) > 1e-6)
-        return "the rotation" + where + " cannot be written: the joint has no rotation channels";
+        return Error{"the rotation" + where +
+                     " cannot be written: the joint has no rotation channels"};
       if (!joint.has_position_channels() &&
           (t - joint.offset).norm() > 1e-6 * std::max(1.0, joint.offset.norm()))
-        return "the translation" + where +
-               " differs from its OFFSET but the joint has no position channels";
+        return Error{"the translation" + where +
+                     " differs from its OFFSET but the joint has no position channels"};
     }
-  return "";
+  return ok_status();
 }
 
 Status write_bvh(const std::string& path, const Motion& motion) {
   try {
-    const std::string problem = bvh_write_problem(motion);
-    if (!problem.empty()) return Error{path + ": cannot write: " + problem};
+    if (Status writable = validate_bvh_motion(motion); !writable)
+      return Error{path + ": cannot write: " + writable.error()};
     return write_file_atomically(path, format_bvh(motion));
   } catch (const std::exception& e) {
     return Error{path + ": cannot write: " + e.what()};

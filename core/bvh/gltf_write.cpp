@@ -61,8 +61,8 @@ Status write_gltf(const std::string& path, const Motion& motion) {
     const std::string ext = lower_extension(path);
     if (ext != ".glb" && ext != ".gltf")
       return Error{path + ": cannot write: glTF files end in .glb or .gltf"};
-    const std::string problem = bvh_write_problem(motion);
-    if (!problem.empty()) return Error{path + ": cannot write: " + problem};
+    if (Status writable = validate_bvh_motion(motion); !writable)
+      return Error{path + ": cannot write: " + writable.error()};
     const Skeleton& sk = motion.skeleton();
     const int n = sk.joint_count();
 
@@ -132,6 +132,20 @@ Status write_gltf(const std::string& path, const Motion& motion) {
       const int input = add_accessor(model, times, TINYGLTF_TYPE_SCALAR, motion.frame_count, true);
       tinygltf::Animation anim;
       anim.name = "manimo";
+      // One linearly interpolated sampler per joint and path, keyed at `input`'s times.
+      auto add_channel = [&](int node, const std::vector<float>& values, int type,
+                             const char* path) {
+        tinygltf::AnimationSampler sampler;
+        sampler.input = input;
+        sampler.output = add_accessor(model, values, type, motion.frame_count, false);
+        sampler.interpolation = "LINEAR";
+        anim.samplers.push_back(sampler);
+        tinygltf::AnimationChannel channel;
+        channel.sampler = static_cast<int>(anim.samplers.size()) - 1;
+        channel.target_node = node;
+        channel.target_path = path;
+        anim.channels.push_back(channel);
+      };
       for (int j = 0; j < n; ++j) {
         const Joint& joint = sk.joints[j];
         std::vector<float> q;
@@ -143,16 +157,7 @@ Status write_gltf(const std::string& path, const Motion& motion) {
           previous = r;
           q.insert(q.end(), {float(r.x()), float(r.y()), float(r.z()), float(r.w())});
         }
-        tinygltf::AnimationSampler rs;
-        rs.input = input;
-        rs.output = add_accessor(model, q, TINYGLTF_TYPE_VEC4, motion.frame_count, false);
-        rs.interpolation = "LINEAR";
-        anim.samplers.push_back(rs);
-        tinygltf::AnimationChannel rc;
-        rc.sampler = static_cast<int>(anim.samplers.size()) - 1;
-        rc.target_node = j;
-        rc.target_path = "rotation";
-        anim.channels.push_back(rc);
+        add_channel(j, q, TINYGLTF_TYPE_VEC4, "rotation");
         if (!joint.has_position_channels()) continue;
         std::vector<float> t;
         t.reserve(static_cast<size_t>(motion.frame_count) * 3);
@@ -160,16 +165,7 @@ Status write_gltf(const std::string& path, const Motion& motion) {
           const Eigen::Vector3d p = kMetresPerCentimetre * motion.translation(f, j);
           t.insert(t.end(), {float(p.x()), float(p.y()), float(p.z())});
         }
-        tinygltf::AnimationSampler ts;
-        ts.input = input;
-        ts.output = add_accessor(model, t, TINYGLTF_TYPE_VEC3, motion.frame_count, false);
-        ts.interpolation = "LINEAR";
-        anim.samplers.push_back(ts);
-        tinygltf::AnimationChannel tc;
-        tc.sampler = static_cast<int>(anim.samplers.size()) - 1;
-        tc.target_node = j;
-        tc.target_path = "translation";
-        anim.channels.push_back(tc);
+        add_channel(j, t, TINYGLTF_TYPE_VEC3, "translation");
       }
       model.animations.push_back(anim);
     }

@@ -15,7 +15,6 @@ using Eigen::Quaterniond;
 using Eigen::Vector3d;
 
 namespace {
-constexpr double kDeg = M_PI / 180;
 // Fractions of the lean taken by the hips, spine and chest (the rest of the bend is in the
 // legs' IK, which keeps the feet planted).
 constexpr double kHipsShare = 0.3, kSpineShare = 0.35, kChestShare = 0.35;

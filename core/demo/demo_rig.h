@@ -3,12 +3,25 @@
 // The generators (grab, walk, step-over) build their clips with these.
 #pragma once
 #include <Eigen/Geometry>
+#include <cmath>
 #include <vector>
 
 #include "core/demo/demo_skeleton.h"
 #include "core/motion/motion.h"
 
 namespace manimo {
+
+// Degrees, as the generators' tables are written, and rotations about the world axes.
+constexpr double kDeg = M_PI / 180;
+inline Eigen::Quaterniond rot_x(double deg) {
+  return Eigen::Quaterniond(Eigen::AngleAxisd(deg * kDeg, Eigen::Vector3d::UnitX()));
+}
+inline Eigen::Quaterniond rot_y(double deg) {
+  return Eigen::Quaterniond(Eigen::AngleAxisd(deg * kDeg, Eigen::Vector3d::UnitY()));
+}
+inline Eigen::Quaterniond rot_z(double deg) {
+  return Eigen::Quaterniond(Eigen::AngleAxisd(deg * kDeg, Eigen::Vector3d::UnitZ()));
+}
 
 void set_root_pose(Motion& m, int frame, const Eigen::Vector3d& position_cm,
                    const Eigen::Quaterniond& rotation);

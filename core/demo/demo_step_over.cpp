@@ -13,10 +13,6 @@ using Eigen::Quaterniond;
 using Eigen::Vector3d;
 
 namespace {
-constexpr double kDeg = M_PI / 180;
-Quaterniond rot_x(double deg) { return Quaterniond(AngleAxisd(deg * kDeg, Vector3d::UnitX())); }
-Quaterniond rot_y(double deg) { return Quaterniond(AngleAxisd(deg * kDeg, Vector3d::UnitY())); }
-Quaterniond rot_z(double deg) { return Quaterniond(AngleAxisd(deg * kDeg, Vector3d::UnitZ())); }
 
 constexpr double kFootX_cm = 9;
 constexpr double kLandZ_cm = 60;  // both feet end here, beyond the obstacle

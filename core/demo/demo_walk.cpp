@@ -13,12 +13,7 @@ using Eigen::Quaterniond;
 using Eigen::Vector3d;
 
 namespace {
-constexpr double kDeg = M_PI / 180;
 constexpr double kTwoPi = 2 * M_PI;
-
-Quaterniond rot_x(double deg) { return Quaterniond(AngleAxisd(deg * kDeg, Vector3d::UnitX())); }
-Quaterniond rot_y(double deg) { return Quaterniond(AngleAxisd(deg * kDeg, Vector3d::UnitY())); }
-Quaterniond rot_z(double deg) { return Quaterniond(AngleAxisd(deg * kDeg, Vector3d::UnitZ())); }
 
 // A foot's phase offset in the gait cycle: the left foot strikes at phase 0, the right at 0.5.
 double foot_offset(bool left) { return left ? 0.0 : 0.5; }

@@ -8,31 +8,9 @@
 namespace manimo {
 
 namespace {
-// Builds the CSR form from per-node neighbour lists, adding the reverse of every edge.
 NeighborGraph from_lists(const Eigen::MatrixXd& distances,
                          const std::vector<std::vector<int>>& lists) {
-  const int n = static_cast<int>(lists.size());
-  std::vector<std::vector<int>> adj(n);
-  for (int i = 0; i < n; ++i)
-    for (int j : lists[i]) {
-      adj[i].push_back(j);
-      adj[j].push_back(i);
-    }
-  NeighborGraph g;
-  g.node_count = n;
-  g.offsets.assign(1, 0);
-  for (int i = 0; i < n; ++i) {
-    auto& a = adj[i];
-    std::sort(a.begin(), a.end());
-    a.erase(std::unique(a.begin(), a.end()), a.end());
-    for (int j : a) {
-      g.targets.push_back(j);
-      // The smaller-index triangle, so both directions carry the very same number.
-      g.weights.push_back(i < j ? distances(i, j) : distances(j, i));
-    }
-    g.offsets.push_back(static_cast<int>(g.targets.size()));
-  }
-  return g;
+  return graph_from_lists(lists, [&distances](int lo, int hi) { return distances(lo, hi); });
 }
 }  // namespace
 

@@ -5,6 +5,7 @@
 // sample itself, symmetrised by union).
 #pragma once
 #include <Eigen/Core>
+#include <algorithm>
 #include <vector>
 
 namespace manimo {
@@ -21,6 +22,34 @@ struct NeighborGraph {
   int degree(int i) const { return offsets[i + 1] - offsets[i]; }
   int edge_count() const { return static_cast<int>(targets.size()) / 2; }
 };
+
+// The graph of per-node neighbour lists, symmetrised by union (each edge stored both ways,
+// sorted, without repeats). `weight(lo, hi)`, lo < hi, gives an edge's weight: computed
+// from the lower index, so both directions carry the very same number.
+template <class WeightFn>
+NeighborGraph graph_from_lists(const std::vector<std::vector<int>>& lists, WeightFn weight) {
+  const int n = static_cast<int>(lists.size());
+  std::vector<std::vector<int>> adj(n);
+  for (int i = 0; i < n; ++i)
+    for (int j : lists[i]) {
+      adj[i].push_back(j);
+      adj[j].push_back(i);
+    }
+  NeighborGraph g;
+  g.node_count = n;
+  g.offsets.assign(1, 0);
+  for (int i = 0; i < n; ++i) {
+    std::vector<int>& a = adj[i];
+    std::sort(a.begin(), a.end());
+    a.erase(std::unique(a.begin(), a.end()), a.end());
+    for (int j : a) {
+      g.targets.push_back(j);
+      g.weights.push_back(weight(std::min(i, j), std::max(i, j)));
+    }
+    g.offsets.push_back(static_cast<int>(g.targets.size()));
+  }
+  return g;
+}
 
 // `distances`: n x n symmetric. k is clamped to [1, n - 1]. Ties in distance go to the
 // lower index.

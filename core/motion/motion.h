@@ -3,6 +3,7 @@
 #pragma once
 #include <Eigen/Core>
 #include <Eigen/Geometry>
+#include <cassert>
 #include <memory>
 #include <vector>
 
@@ -33,20 +34,23 @@ struct Motion {
   double fps() const { return 1.0 / frame_time_s; }
   double duration_s() const { return frame_count * frame_time_s; }
 
-  Eigen::Quaterniond& rotation(int frame, int joint) {
-    return rotations[static_cast<size_t>(frame) * joint_count() + joint];
-  }
+  Eigen::Quaterniond& rotation(int frame, int joint) { return rotations[index(frame, joint)]; }
   const Eigen::Quaterniond& rotation(int frame, int joint) const {
-    return rotations[static_cast<size_t>(frame) * joint_count() + joint];
+    return rotations[index(frame, joint)];
   }
-  Eigen::Vector3d& translation(int frame, int joint) {
-    return translations[static_cast<size_t>(frame) * joint_count() + joint];
-  }
+  Eigen::Vector3d& translation(int frame, int joint) { return translations[index(frame, joint)]; }
   const Eigen::Vector3d& translation(int frame, int joint) const {
-    return translations[static_cast<size_t>(frame) * joint_count() + joint];
+    return translations[index(frame, joint)];
   }
 
  private:
+  // Indexed access is checked in debug builds (an out-of-range frame or joint is a bug).
+  size_t index(int frame, int joint) const {
+    assert(frame >= 0 && joint >= 0 && joint < joint_count());
+    const size_t i = static_cast<size_t>(frame) * joint_count() + joint;
+    assert(i < rotations.size() && i < translations.size());
+    return i;
+  }
   SharedSkeleton skeleton_;
 };
 

@@ -88,9 +88,9 @@ struct Space {
 // Requires samples.size() >= clip_count().
 void rebuild_dense_samples(Space& space);
 
-// "" when `space` satisfies the validity rules above, else the first violation. Checks
+// Ok when `space` satisfies the validity rules above, else the first violation. Checks
 // the clips' motions, not the dense samples (those are derived from the recipes).
-std::string space_problem(const Space& space);
+Status validate_space(const Space& space);
 
 // The largest distance from any sample to its nearest other sample in `coords`: points
 // farther than this from every sample are flagged as outside the data.

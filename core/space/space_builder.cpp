@@ -111,14 +111,13 @@ Result<Space> build_space(const std::vector<SourceClip>& clips, const SpaceParam
   stats.preprocess_s = since(t0);
   // A space its file could not hold is refused now, before the long part.
   const std::uint64_t total = std::max<std::uint64_t>(set.clips.size(), p.samples);
-  if (std::string big = space_size_problem(total, set.frames, set.skeleton.joint_count());
-      !big.empty()) {
+  if (Status fits = validate_space_size(total, set.frames, set.skeleton.joint_count()); !fits) {
     const std::uint64_t per_sample = static_cast<std::uint64_t>(set.frames) *
                                      static_cast<std::uint64_t>(set.skeleton.joint_count()) * 56;
     const std::uint64_t fit = std::min<std::uint64_t>(
         kMaxSpaceSamples, per_sample > 0 ? kMaxSpaceMotionBytes / per_sample : 0);
-    return Error{"the space would be too large: " + big + " (at most " + std::to_string(fit) +
-                 " samples of this length)"};
+    return Error{"the space would be too large: " + fits.error() + " (at most " +
+                 std::to_string(fit) + " samples of this length)"};
   }
 
   Space s;
@@ -234,8 +233,8 @@ Result<Space> build_space(const std::vector<SourceClip>& clips, const SpaceParam
   if (progress) progress(1.0, "done");
   stats.seconds = since(t0);
   if (stats_out) *stats_out = stats;
-  const std::string problem = space_problem(s);
-  if (!problem.empty()) return Error{"internal error: the built space is invalid: " + problem};
+  if (Status valid = validate_space(s); !valid)
+    return Error{"internal error: the built space is invalid: " + valid.error()};
   return s;
 }
 

@@ -326,8 +326,7 @@ Result<Space> decode_space(const std::string& bytes, const std::string& name) {
   // Refuses a space whose decoded motions would pass the limit, before allocating them.
   auto check_decoded_size = [&](std::uint64_t samples) {
     if (!r.ok()) return;
-    const std::string problem = space_size_problem(samples, s.frames, joints);
-    if (!problem.empty()) r.fail(problem);
+    if (Status fits = validate_space_size(samples, s.frames, joints); !fits) r.fail(fits.error());
   };
 
   const size_t clips = r.count(per_clip_in_file);
@@ -388,7 +387,7 @@ Result<Space> decode_space(const std::string& bytes, const std::string& name) {
 
   // Validate before replaying recipes (they index samples); dense samples are still empty.
   s.samples.resize(s.clips.size() + s.recipes.size());
-  std::string problem = space_problem(s);
+  std::string problem = validate_space(s).error();
   // k of the ISOMAP graph, which projection rebuilds (0 only for an epsilon graph).
   const int n = s.sample_count();
   const int k_min = p.epsilon > 0 ? 0 : 1;

@@ -14,8 +14,8 @@ constexpr int kMaxSpaceSamples = 20000;
 // The memory the decoded motions of a space may take: samples x frames x joints x 56 bytes.
 constexpr std::uint64_t kMaxSpaceMotionBytes = 512ull << 20;
 
-// "" when `samples` motions of `frames` x `joints` fit the limits above, else why not, with
+// Ok when `samples` motions of `frames` x `joints` fit the limits above, else why not, with
 // the numbers ("N samples x F frames x J joints of motion take X MiB; ...").
-std::string space_size_problem(std::uint64_t samples, int frames, int joints);
+Status validate_space_size(std::uint64_t samples, int frames, int joints);
 
 }  // namespace manimo

@@ -12,22 +12,14 @@
 #include "core/embed/landmark_isomap.h"
 #include "core/embed/matrix_file.h"
 #include "core/embed/neighbor_graph.h"
+#include "point_sets.h"
 #include "procrustes.h"
 #include "test_support.h"
 
 using namespace manimo;
 
 namespace {
-Eigen::MatrixXd roll_points(int n) {
-  std::mt19937 rng(21);
-  std::uniform_real_distribution<double> ut(1.5 * M_PI, 4.5 * M_PI), uh(0, 20);
-  Eigen::MatrixXd p(n, 3);
-  for (int i = 0; i < n; ++i) {
-    const double t = ut(rng);
-    p.row(i) << t * std::cos(t), uh(rng), t * std::sin(t);
-  }
-  return p;
-}
+Eigen::MatrixXd roll_points(int n) { return test::swiss_roll(n, 21); }
 
 void write_csv(const std::string& path, const Eigen::MatrixXd& m) {
   std::ofstream f(path);

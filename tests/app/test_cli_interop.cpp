@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <nlohmann/json.hpp>
 
+#include "bvh_small_fixture.h"
 #include "core/base/atomic_file.h"
 #include "core/bvh/bvh.h"
 #include "core/bvh/clip_file.h"
@@ -19,17 +20,6 @@ namespace fs = std::filesystem;
 namespace {
 
 std::string q(const std::string& s) { return "'" + s + "'"; }
-
-const char* kTwoRoots =
-    "HIERARCHY\n"
-    "ROOT Hips\n{\n OFFSET 0 90 0\n CHANNELS 6 Xposition Yposition Zposition Zrotation "
-    "Xrotation Yrotation\n JOINT Spine\n {\n  OFFSET 0 20 0\n  CHANNELS 3 Zrotation Xrotation "
-    "Yrotation\n  End Site\n  {\n   OFFSET 0 60 0\n  }\n }\n}\n"
-    "ROOT Prop\n{\n OFFSET 50 0 0\n CHANNELS 6 Xposition Yposition Zposition Zrotation Xrotation "
-    "Yrotation\n End Site\n {\n  OFFSET 0 10 0\n }\n}\n"
-    "MOTION\nFrames: 2\nFrame Time: 0.04\n"
-    "0 90 0 0 0 0 0 0 0 50 0 0 0 0 0\n"
-    "1 91 2 10 0 5 20 0 0 50 0 0 0 0 0\n";
 
 using test::restyled;
 
@@ -72,10 +62,10 @@ TEST_CASE("info reads glTF, FBX and Collada and says the format and convention")
 TEST_CASE("convert keeps both ROOT hierarchies and turns glTF into BVH") {
   const std::string dir = test::temp_dir("cli_interop_convert");
   const std::string two = dir + "/two.bvh";
-  REQUIRE(write_file_atomically(two, kTwoRoots).ok());
+  REQUIRE(write_file_atomically(two, test::kTwoRoots).ok());
   auto r = test::run_manimo("convert " + q(two) + " " + q(dir + "/two_out.bvh"));
   REQUIRE_MESSAGE(r.exit_code == 0, r.err);
-  CHECK(r.out == dir + "/two_out.bvh: wrote 3 joints, 2 frames\n");
+  CHECK(r.out == dir + "/two_out.bvh: wrote 3 joints, 3 frames\n");
   auto back = read_bvh(dir + "/two_out.bvh");
   REQUIRE_MESSAGE(back.ok(), back.error());
   CHECK(back->motion.skeleton().joints[0].name == "Hips");

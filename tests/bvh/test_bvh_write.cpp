@@ -213,7 +213,7 @@ TEST_CASE("write_bvh refuses, in one line, a motion the file cannot represent") 
   const auto text = read_file(test::fixture("chain.bvh"));
   REQUIRE(text.ok());
   const Motion good = read_ok(*text);
-  CHECK(bvh_write_problem(good) == "");
+  CHECK(validate_bvh_motion(good).ok());
   const std::string dir = test::temp_dir("bvh-write-refuse");
   const std::string path = dir + "/out.bvh";
   auto refused = [&](const Motion& m) {

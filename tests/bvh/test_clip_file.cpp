@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <sstream>
 
+#include "bvh_small_fixture.h"
 #include "core/base/atomic_file.h"
 #include "core/bvh/bvh.h"
 #include "core/bvh/clip_file.h"
@@ -16,19 +17,6 @@
 using namespace manimo;
 
 namespace {
-
-// A figure (animated) and a prop (still), as Blender writes an armature with two root bones.
-const char* kTwoRoots =
-    "HIERARCHY\n"
-    "ROOT Hips\n{\n OFFSET 0 90 0\n CHANNELS 6 Xposition Yposition Zposition Zrotation "
-    "Xrotation Yrotation\n JOINT Spine\n {\n  OFFSET 0 20 0\n  CHANNELS 3 Zrotation Xrotation "
-    "Yrotation\n  End Site\n  {\n   OFFSET 0 60 0\n  }\n }\n}\n"
-    "ROOT Prop\n{\n OFFSET 50 0 0\n CHANNELS 6 Xposition Yposition Zposition Zrotation Xrotation "
-    "Yrotation\n End Site\n {\n  OFFSET 0 10 0\n }\n}\n"
-    "MOTION\nFrames: 3\nFrame Time: 0.04\n"
-    "0 90 0 0 0 0 0 0 0 50 0 0 0 0 0\n"
-    "1 91 2 10 0 5 20 0 0 50 0 0 0 0 0\n"
-    "2 90 4 20 0 10 40 0 0 50 0 0 0 0 0\n";
 
 std::string write_temp(const std::string& dir, const std::string& name, const std::string& text) {
   const std::string path = dir + "/" + name;
@@ -54,7 +42,7 @@ double worst_by_name(const Motion& a, const Motion& b) {
 
 TEST_CASE("a BVH file with two ROOT hierarchies keeps both, or gives the animated one") {
   const std::string dir = test::temp_dir("clip_file_roots");
-  const std::string path = write_temp(dir, "two.bvh", kTwoRoots);
+  const std::string path = write_temp(dir, "two.bvh", test::kTwoRoots);
   auto all = read_clip_file(path);
   REQUIRE_MESSAGE(all.ok(), all.error());
   CHECK(all->hierarchies == 2);

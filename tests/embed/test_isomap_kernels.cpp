@@ -14,6 +14,7 @@
 #include "core/embed/mds.h"
 #include "core/embed/neighbor_graph.h"
 #include "core/embed/simd_kernels.h"
+#include "point_sets.h"
 #include "procrustes.h"
 
 using namespace manimo;
@@ -60,13 +61,7 @@ Eigen::MatrixXd floyd_warshall(const NeighborGraph& g) {
 }
 
 Eigen::MatrixXd swiss_roll_distances(int n, unsigned seed) {
-  std::mt19937 rng(seed);
-  std::uniform_real_distribution<double> ut(1.5 * M_PI, 4.5 * M_PI), uh(0, 20);
-  Eigen::MatrixXd p(n, 3);
-  for (int i = 0; i < n; ++i) {
-    const double t = ut(rng);
-    p.row(i) << t * std::cos(t), uh(rng), t * std::sin(t);
-  }
+  const Eigen::MatrixXd p = test::swiss_roll(n, seed);
   Eigen::MatrixXd d(n, n);
   for (int i = 0; i < n; ++i)
     for (int j = 0; j < n; ++j) d(i, j) = (p.row(i) - p.row(j)).norm();

@@ -12,23 +12,12 @@
 #include "core/embed/landmark_isomap.h"
 #include "core/embed/mds.h"
 #include "core/embed/neighbor_graph.h"
+#include "point_sets.h"
 #include "procrustes.h"
 
 using namespace manimo;
 using manimo::test::procrustes_error;
-
-namespace {
-Eigen::MatrixXd swiss_roll(int n, unsigned seed) {
-  std::mt19937 rng(seed);
-  std::uniform_real_distribution<double> ut(1.5 * M_PI, 4.5 * M_PI), uh(0, 20);
-  Eigen::MatrixXd p(n, 3);
-  for (int i = 0; i < n; ++i) {
-    const double t = ut(rng);
-    p.row(i) << t * std::cos(t), uh(rng), t * std::sin(t);
-  }
-  return p;
-}
-}  // namespace
+using manimo::test::swiss_roll;
 
 TEST_CASE("landmark ISOMAP with every point a landmark equals exact ISOMAP") {
   const Eigen::MatrixXd p = swiss_roll(300, 1);

@@ -16,7 +16,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     return 0;
   }
   const manimo::Motion& m = r->motion;
-  if (m.frame_count < 1 || !manimo::bvh_write_problem(m).empty()) return 0;
+  if (m.frame_count < 1 || !manimo::validate_bvh_motion(m)) return 0;
   auto again = manimo::parse_bvh(manimo::format_bvh(m), "again.bvh");
   if (!again || again->motion.frame_count != m.frame_count ||
       again->motion.joint_count() != m.joint_count())

@@ -19,6 +19,6 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     if (s.error().empty() || s.error().find('\n') != std::string::npos) std::abort();
     return 0;
   }
-  if (!manimo::space_problem(*s).empty()) std::abort();
+  if (!manimo::validate_space(*s)) std::abort();
   return 0;
 }

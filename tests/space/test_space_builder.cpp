@@ -61,7 +61,7 @@ TEST_CASE("a built space keeps its clips first, in order, and every sample is va
   BuildStats stats;
   auto s = build_space(clips, p, {}, nullptr, &stats);
   REQUIRE_MESSAGE(s.ok(), s.error());
-  CHECK(space_problem(*s) == "");
+  CHECK(validate_space(*s).ok());
   CHECK(s->clip_count() == 9);
   CHECK(s->sample_count() == 60);
   CHECK(s->recipes.size() == 51u);

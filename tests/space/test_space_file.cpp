@@ -31,7 +31,7 @@ std::string with_fixed_checksum(std::string bytes) {
 
 TEST_CASE("space file round trip keeps everything and rebuilds dense samples exactly") {
   const Space s = synthetic_space();
-  REQUIRE(space_problem(s) == "");
+  REQUIRE(validate_space(s).ok());
   REQUIRE(s.recipes.size() == 54);
   const std::string dir = temp_dir("space-file");
   const std::string path = dir + "/walks.space";

@@ -1,5 +1,7 @@
 // A small synthetic Space for file and synthesis tests (no preprocessing/ISOMAP needed).
 #pragma once
+#include <stdexcept>
+
 #include "core/space/resample.h"
 #include "core/space/space.h"
 #include "synthetic_motion.h"
@@ -28,7 +30,11 @@ inline Space synthetic_space(int clips = 6, int target = 60) {
   ResampleOptions o;
   o.target_samples = target;
   o.seed = 9;
-  dense_resample(coords, s.samples, s.recipes, s.body_root, o);
+  if (target > clips) {  // else the clips alone (too few to resample: a bare space)
+    const Result<ResampleStats> resampled =
+        dense_resample(coords, s.samples, s.recipes, s.body_root, o);
+    if (!resampled) throw std::runtime_error("synthetic_space: " + resampled.error());
+  }
   s.resample_coords = coords;
   s.coords = coords * 2.0;  // stands in for the re-embedding
   s.residual_variance = {0.3, 0.01, 0.005, 0.004, 0.003};

@@ -10,6 +10,7 @@
 #include <filesystem>
 #include <limits>
 
+#include "fake_engine.h"
 #include "test_support.h"
 #include "ui/actions/editor_actions.h"
 #include "ui/engine/engine_core.h"
@@ -21,45 +22,6 @@ using namespace manimo::ui;
 using namespace manimo::test;
 
 namespace {
-
-// Records every synthesis: the full point (synthesize_point) and (x, y) calls.
-struct PointEngine {
-  std::vector<std::vector<double>> points;
-  std::vector<int> previews;
-  std::vector<std::string> written;
-  bool xy_only = false;  // only the (x, y) hook: an engine that synthesises 2-D points
-  std::vector<Vec2d> xy_calls;
-  Engine hooks() {
-    Engine e;
-    auto output = [](const SpaceView& space) {
-      SynthesisOutput out;
-      out.motion = tiny_motion(space.frames > 0 ? space.frames : 20);
-      out.neighbors = {0, 1};
-      out.weights = {0.5, 0.5};
-      return out;
-    };
-    e.synthesize = [this, output](const SpaceView& space, double x, double y,
-                                  int) -> Result<SynthesisOutput> {
-      xy_calls.push_back({x, y});
-      return output(space);
-    };
-    if (!xy_only)
-      e.synthesize_point = [this, output](const SpaceView& space, const std::vector<double>& p,
-                                          int) -> Result<SynthesisOutput> {
-        points.push_back(p);
-        return output(space);
-      };
-    e.sample_motion = [this](const SpaceView&, int point) -> Result<Motion> {
-      previews.push_back(point);
-      return tiny_motion(20, 10.0 * point);
-    };
-    e.write_bvh = [this](const std::string& path, const Motion&) -> Status {
-      written.push_back(path);
-      return ok_status();
-    };
-    return e;
-  }
-};
 
 // Six points in 3-D (3 source clips, 3 dense samples). In the (axis 1, axis 3) projection
 // sample 3 sits at (-0.5, -1.5), where nothing is in the (axis 1, axis 2) projection.
@@ -148,13 +110,10 @@ void choose_in_combo(EditorState& state, const Engine& engine, Vec2d at, int ite
 
 }  // namespace
 
-TEST_CASE(
+TEST_CASE_FIXTURE(
+    FakeEditor,
     "the axis selectors are real widgets: choosing axis 3 as vertical shows (axis 1, axis 3); a "
     "2-D space has none") {
-  HeadlessImGui imgui;
-  PointEngine fake;
-  Engine engine = fake.hooks();
-  EditorState state;
   state.options.preview_on_open = false;
   editor_add_space(state, three_d_space(), true);
   settle(state, engine);
@@ -167,7 +126,7 @@ TEST_CASE(
   REQUIRE(horizontal.x >= 0);
   choose_in_combo(state, engine, horizontal, 2);
   CHECK(active_space(state)->plot.axes == PlotAxes{2, 0});
-  CHECK(fake.points.empty());  // choosing axes synthesises nothing
+  CHECK(fake.synth_points().empty());  // choosing axes synthesises nothing
 
   EditorState flat;
   flat.options.preview_on_open = false;
@@ -219,13 +178,10 @@ TEST_CASE(
   CHECK(p[5].y == 0.0);
 }
 
-TEST_CASE(
+TEST_CASE_FIXTURE(
+    FakeEditor,
     "3-D space: the selectors show, a click sends the full point, switching axes moves the "
     "marker") {
-  HeadlessImGui imgui;
-  PointEngine fake;
-  Engine engine = fake.hooks();
-  EditorState state;
   state.options.preview_on_open = false;
   editor_add_space(state, three_d_space(), true);
   settle(state, engine);
@@ -235,9 +191,8 @@ TEST_CASE(
   Vec2d screen = screen_of(state, {0.1, 0.9});
   Vec2d at = clicked_position(state, screen);
   click(state, engine, screen, ImGuiMouseButton_Left);
-  REQUIRE(fake.points.size() == 1);
-  check_point(fake.points[0], {at.x, at.y, 2.0});
-  CHECK(fake.xy_calls.empty());
+  REQUIRE(fake.synth_points().size() == 1);
+  check_point(fake.synth_points()[0], {at.x, at.y, 2.0});
   CHECK(state.log.lines.back() ==
         "synthesize point=" + log_number(at.x) + "," + log_number(at.y) + ",2 k=4");
 
@@ -257,9 +212,9 @@ TEST_CASE(
   at = clicked_position(state, screen);
   REQUIRE(plot_nearest_in_projection(active_space(state)->view, {0, 2}, at) == 4);
   click(state, engine, screen, ImGuiMouseButton_Left);
-  REQUIRE(fake.points.size() == 2);
-  check_point(fake.points[1], {at.x, 0.25, at.y});
-  check_point(state.synth.point, fake.points[1]);
+  REQUIRE(fake.synth_points().size() == 2);
+  check_point(fake.synth_points()[1], {at.x, 0.25, at.y});
+  check_point(state.synth.point, fake.synth_points()[1]);
   CHECK(state.synth.at.x == doctest::Approx(at.x));
   CHECK(state.synth.at.y == doctest::Approx(at.y));
 
@@ -276,20 +231,17 @@ TEST_CASE(
   }
   mouse_button(ImGuiMouseButton_Left, false);
   editor_step(state, engine);
-  REQUIRE(fake.points.size() >= 4);
+  REQUIRE(fake.synth_points().size() >= 4);
   const Vec2d end = clicked_position(state, to);
-  check_point(fake.points.back(), {end.x, -0.5, end.y});
-  CHECK(fake.points[2][1] == 0.25);  // the drag began near sample 4
+  check_point(fake.synth_points().back(), {end.x, -0.5, end.y});
+  CHECK(fake.synth_points()[2][1] == 0.25);  // the drag began near sample 4
 
   // The status names the full point.
   CHECK(state.messages.status.find("synthesised at (") == 0);
 }
 
-TEST_CASE("3-D space: right-click previews the sample nearest in the chosen projection") {
-  HeadlessImGui imgui;
-  PointEngine fake;
-  Engine engine = fake.hooks();
-  EditorState state;
+TEST_CASE_FIXTURE(FakeEditor,
+                  "3-D space: right-click previews the sample nearest in the chosen projection") {
   state.options.preview_on_open = false;
   editor_add_space(state, three_d_space(), true);
   editor_set_plot_axes(state, {2, 0});  // horizontal axis 3, vertical axis 1
@@ -298,9 +250,9 @@ TEST_CASE("3-D space: right-click previews the sample nearest in the chosen proj
   // Sample 3 is at (axis 3, axis 1) = (-1.5, -0.5); a few pixels off still picks it.
   Vec2d s = screen_of(state, {-1.5, -0.5});
   click(state, engine, {s.x + 3, s.y - 2}, ImGuiMouseButton_Right);
-  REQUIRE(fake.previews.size() == 1);
-  CHECK(fake.previews[0] == 3);
-  CHECK(fake.points.empty());
+  REQUIRE(fake.preview_calls.size() == 1);
+  CHECK(fake.preview_calls[0] == 3);
+  CHECK(fake.synth_points().empty());
   // Where sample 3 would be in the default projection, (axis 1, axis 2) = (-0.5, 0.1),
   // there is no sample in this one: nothing is previewed.
   s = screen_of(state, {-0.5, 0.1});
@@ -308,34 +260,30 @@ TEST_CASE("3-D space: right-click previews the sample nearest in the chosen proj
                         active_space(state)->plot.view, active_space(state)->plot.last_rect, s,
                         kPickRadiusPx) == -1);
   click(state, engine, s, ImGuiMouseButton_Right);
-  CHECK(fake.previews.size() == 1);
+  CHECK(fake.preview_calls.size() == 1);
   // Back in (axis 1, axis 2), that place is sample 3 again.
   editor_set_plot_axes(state, {0, 1});
   settle(state, engine);
   click(state, engine, screen_of(state, {-0.5, 0.1}), ImGuiMouseButton_Right);
-  REQUIRE(fake.previews.size() == 2);
-  CHECK(fake.previews[1] == 3);
+  REQUIRE(fake.preview_calls.size() == 2);
+  CHECK(fake.preview_calls[1] == 3);
 }
 
-TEST_CASE("3-D space: typed coordinates, pins and exports use the full point") {
-  HeadlessImGui imgui;
-  PointEngine fake;
-  Engine engine = fake.hooks();
-  EditorState state;
+TEST_CASE_FIXTURE(FakeEditor, "3-D space: typed coordinates, pins and exports use the full point") {
   state.options.preview_on_open = false;
   editor_add_space(state, three_d_space(), true);
   settle(state, engine);
   CHECK(state.typed_coords.size() == 3);  // the point panel has one field per axis
   state.typed_coords = {"0.1", "-0.2", "7.5"};
   REQUIRE(editor_synthesize_typed(state, engine));
-  check_point(fake.points.back(), {0.1, -0.2, 7.5});
+  check_point(fake.synth_points().back(), {0.1, -0.2, 7.5});
   CHECK(state.synth.at.y == -0.2);
   CHECK(state.log.lines.back() == "synthesize point=0.1,-0.2,7.5 k=4");
   state.typed_coords[1] = "abc";
   CHECK_FALSE(editor_synthesize_typed(state, engine));
   CHECK(state.messages.errors.back() ==
         "coordinates: type 3 numbers, one per axis (axis 2 is not a number)");
-  CHECK(fake.points.size() == 1);
+  CHECK(fake.synth_points().size() == 1);
 
   editor_pin_current(state);
   LoadedSpace& sp = *active_space(state);
@@ -345,10 +293,10 @@ TEST_CASE("3-D space: typed coordinates, pins and exports use the full point") {
   CHECK(state.synth.at.x == -0.2);
   CHECK(state.synth.at.y == 7.5);
   REQUIRE(editor_synthesize_pin(state, engine, sp.pins[0]));
-  check_point(fake.points.back(), {0.1, -0.2, 7.5});
+  check_point(fake.synth_points().back(), {0.1, -0.2, 7.5});
   const std::string dir = temp_dir("ui_dims");
   CHECK(editor_export_pinned(state, engine, dir) == 1);
-  check_point(fake.points.back(), {0.1, -0.2, 7.5});
+  check_point(fake.synth_points().back(), {0.1, -0.2, 7.5});
   // Grid export over the source clips' box in the projection (axis 2, axis 3), each at
   // its full point: a 1 x 2 grid's ends are (-1, -0.5) and (1, 2) in that projection.
   const std::vector<Vec2d> g = export_grid_points(sp.view, 1, 2, sp.plot.axes);
@@ -357,9 +305,9 @@ TEST_CASE("3-D space: typed coordinates, pins and exports use the full point") {
   CHECK(g[1].x == doctest::Approx(1));
   CHECK(g[0].y == doctest::Approx(0.75));
   CHECK(editor_export_grid(state, engine, dir, 1, 2) == 2);
-  check_point(fake.points.back(), space_point_at(sp.view, {1, 2}, g[1]));
+  check_point(fake.synth_points().back(), space_point_at(sp.view, {1, 2}, g[1]));
   // Nearest to (1, 0.75) in (axis 2, axis 3) is sample 4 at (0.25, 1): axis 1 = 0.5.
-  CHECK(fake.points.back()[0] == 0.5);
+  CHECK(fake.synth_points().back()[0] == 0.5);
 
   // Pins keep their full point through pins.json.
   PinStore store;
@@ -380,14 +328,12 @@ TEST_CASE("3-D space: typed coordinates, pins and exports use the full point") {
   editor_add_space(state, three_d_space("other"), false);
   editor_set_active_space(state, engine, 1);
   editor_set_active_space(state, engine, 0);
-  check_point(fake.points.back(), {0.1, -0.2, 7.5});
+  check_point(fake.synth_points().back(), {0.1, -0.2, 7.5});
 }
 
-TEST_CASE("2-D spaces have no axis selectors and synthesise at the plot point; 1-D ignores y") {
-  HeadlessImGui imgui;
-  PointEngine fake;
-  Engine engine = fake.hooks();
-  EditorState state;
+TEST_CASE_FIXTURE(
+    FakeEditor,
+    "2-D spaces have no axis selectors and synthesise at the plot point; 1-D ignores y") {
   state.options.preview_on_open = false;
   editor_add_space(state, two_d_space(), true);
   settle(state, engine);
@@ -398,8 +344,8 @@ TEST_CASE("2-D spaces have no axis selectors and synthesise at the plot point; 1
   const Vec2d screen = screen_of(state, {0.3, -0.2});
   const Vec2d at = clicked_position(state, screen);
   click(state, engine, screen, ImGuiMouseButton_Left);
-  REQUIRE(fake.points.size() == 1);
-  check_point(fake.points[0], {at.x, at.y});
+  REQUIRE(fake.synth_points().size() == 1);
+  check_point(fake.synth_points()[0], {at.x, at.y});
   CHECK(state.log.lines.back() ==
         "synthesize x=" + log_number(at.x) + " y=" + log_number(at.y) + " k=4");
 
@@ -417,21 +363,8 @@ TEST_CASE("2-D spaces have no axis selectors and synthesise at the plot point; 1
   const Vec2d s1 = screen_of(state, {0.5, 0.01});
   const Vec2d at1 = clicked_position(state, s1);
   click(state, engine, s1, ImGuiMouseButton_Left);
-  REQUIRE(fake.points.size() == 2);
-  check_point(fake.points[1], {at1.x});
-
-  // An engine with only the (x, y) hook still serves 1-D and 2-D, and says why not 3-D.
-  PointEngine xy;
-  xy.xy_only = true;
-  Engine xy_engine = xy.hooks();
-  click(state, xy_engine, s1, ImGuiMouseButton_Left);
-  REQUIRE(xy.xy_calls.size() == 1);
-  CHECK(xy.xy_calls[0].x == doctest::Approx(at1.x));
-  editor_add_space(state, three_d_space(), true);
-  settle(state, xy_engine);
-  CHECK_FALSE(editor_synthesize_at(state, xy_engine, {0, 0}, false));
-  CHECK(state.messages.errors.back() ==
-        "this engine synthesises 2-D points only; the space has 3 dimensions");
+  REQUIRE(fake.synth_points().size() == 2);
+  check_point(fake.synth_points()[1], {at1.x});
 }
 
 TEST_CASE(
@@ -479,16 +412,16 @@ TEST_CASE(
   // The point differs from that sample only on the plotted axes, so the nearest sample
   // in the full space is at most `best` away.
   CHECK(state.synth.output.nearest_distance <= best + 1e-9);
-  CHECK_FALSE(state.synth.output.outside);
+  CHECK_FALSE(state.synth.output.outside_data);
   MESSAGE("real 3-D space: clicked (" << at.x << ", " << at.y << ") in (axis 1, axis 3), "
                                       << "nearest-in-projection sample " << nearest << " at "
                                       << best << "; full-space nearest distance "
                                       << state.synth.output.nearest_distance);
   // The same plot point with axis 2 at 0 (a plane through the origin), for comparison.
-  Result<SynthesisOutput> zero = engine.synthesize_point(v, {at.x, 0.0, at.y}, 4);
+  Result<SynthesisResult> zero = engine.synthesize(v, {at.x, 0.0, at.y}, 4);
   REQUIRE(zero.ok());
   MESSAGE("with axis 2 = 0 instead: nearest distance "
-          << zero->nearest_distance << std::string(zero->outside ? " (outside)" : ""));
+          << zero->nearest_distance << std::string(zero->outside_data ? " (outside)" : ""));
 
   // Right-click: the sample nearest to the cursor on screen in this projection.
   const Vec2d target = screen_of(state, {v.coords[3 * 5], v.coords[3 * 5 + 2]});
@@ -507,7 +440,7 @@ TEST_CASE(
   CHECK(state.preview.point == expected);
 
   // A typed point reaches the engine unchanged and is checked against d.
-  Result<SynthesisOutput> wrong = engine.synthesize_point(v, {0.0, 0.0}, 4);
+  Result<SynthesisResult> wrong = engine.synthesize(v, {0.0, 0.0}, 4);
   REQUIRE_FALSE(wrong.ok());
   CHECK(wrong.error() == "the point has 2 coordinates; the space has 3 dimensions");
 }

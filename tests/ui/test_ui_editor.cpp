@@ -9,6 +9,7 @@
 #include <stdexcept>
 #include <thread>
 
+#include "fake_engine.h"
 #include "test_support.h"
 #include "ui/actions/editor_actions.h"
 #include "ui_test_harness.h"
@@ -18,53 +19,6 @@ using namespace manimo::ui;
 using namespace manimo::test;
 
 namespace {
-
-struct SynthCall {
-  double x, y;
-  int k;
-};
-
-// A fake engine: a 6-point space (3 source clips, 3 dense samples) and recorded calls.
-struct FakeEngine {
-  std::vector<SynthCall> synth_calls;
-  std::vector<int> preview_calls;
-  std::vector<std::string> written;
-  bool fail_synthesis = false;
-  Engine hooks() {
-    Engine e;
-    e.synthesize = [this](const SpaceView& space, double x, double y,
-                          int k) -> Result<SynthesisOutput> {
-      synth_calls.push_back({x, y, k});
-      if (fail_synthesis) return Error{"synthesis failed: test"};
-      SynthesisOutput out;
-      out.motion = tiny_motion(space.frames > 0 ? space.frames : 20, x);
-      out.neighbors = {0, 1};
-      out.weights = {0.75, 0.25};
-      return out;
-    };
-    e.sample_motion = [this](const SpaceView&, int point) -> Result<Motion> {
-      preview_calls.push_back(point);
-      return tiny_motion(20, 100.0 * point);
-    };
-    e.write_bvh = [this](const std::string& path, const Motion&) -> Status {
-      written.push_back(path);
-      return ok_status();
-    };
-    e.save_space = [this](const SpaceView&, const std::string& path) -> Status {
-      written.push_back(path);
-      return ok_status();
-    };
-    e.open_space = [](const std::string& path) -> Result<SpaceView> {
-      return Error{path + ": not a Manimo space file (bad magic)"};
-    };
-    e.inspect_clip = [](const std::string& path) -> Result<LoadedClip> {
-      if (path.find("bad") != std::string::npos)
-        return Error{path + ":3: unknown keyword 'HIERARCH'"};
-      return LoadedClip{"clip", path, 40, 30, 3};
-    };
-    return e;
-  }
-};
 
 SpaceView six_point_space(const std::string& name = "grabs") {
   SpaceView v;
@@ -83,11 +37,7 @@ SpaceView six_point_space(const std::string& name = "grabs") {
 
 }  // namespace
 
-TEST_CASE("the plot canvas is laid out inside the window and fits the data") {
-  HeadlessImGui imgui;
-  FakeEngine fake;
-  Engine engine = fake.hooks();
-  EditorState state;
+TEST_CASE_FIXTURE(FakeEditor, "the plot canvas is laid out inside the window and fits the data") {
   editor_add_space(state, six_point_space(), true);
   const ScreenRect r = settle(state, engine);
   CHECK(r.width() > 300);
@@ -98,11 +48,8 @@ TEST_CASE("the plot canvas is laid out inside the window and fits the data") {
     CHECK(r.contains(screen_of(state, {p.x, p.y})));
 }
 
-TEST_CASE("left-click at a plot position synthesises at those space coordinates") {
-  HeadlessImGui imgui;
-  FakeEngine fake;
-  Engine engine = fake.hooks();
-  EditorState state;
+TEST_CASE_FIXTURE(FakeEditor,
+                  "left-click at a plot position synthesises at those space coordinates") {
   editor_add_space(state, six_point_space(), true);
   settle(state, engine);
   const Vec2d target{0.3, -0.2};
@@ -126,11 +73,7 @@ TEST_CASE("left-click at a plot position synthesises at those space coordinates"
         "synthesize x=" + log_number(expected.x) + " y=" + log_number(expected.y) + " k=4");
 }
 
-TEST_CASE("the scene shows the synthesised pose and its trails") {
-  HeadlessImGui imgui;
-  FakeEngine fake;
-  Engine engine = fake.hooks();
-  EditorState state;
+TEST_CASE_FIXTURE(FakeEditor, "the scene shows the synthesised pose and its trails") {
   state.options.preview_on_open = false;  // only the synthesis in the view
   editor_add_space(state, six_point_space(), true);
   settle(state, engine);
@@ -155,11 +98,8 @@ TEST_CASE("the scene shows the synthesised pose and its trails") {
   CHECK(req.view.height_px > 100);
 }
 
-TEST_CASE("right-click on or near a sample previews it; far away does nothing") {
-  HeadlessImGui imgui;
-  FakeEngine fake;
-  Engine engine = fake.hooks();
-  EditorState state;
+TEST_CASE_FIXTURE(FakeEditor,
+                  "right-click on or near a sample previews it; far away does nothing") {
   state.options.preview_on_open = false;  // count only the user's previews
   editor_add_space(state, six_point_space(), true);
   settle(state, engine);
@@ -187,11 +127,8 @@ TEST_CASE("right-click on or near a sample previews it; far away does nothing") 
   CHECK(req.view.skeletons[0].color.b == render::kPreviewColor.b);
 }
 
-TEST_CASE("opening a space shows its first source clip as a preview, without a log line") {
-  HeadlessImGui imgui;
-  FakeEngine fake;
-  Engine engine = fake.hooks();
-  EditorState state;
+TEST_CASE_FIXTURE(FakeEditor,
+                  "opening a space shows its first source clip as a preview, without a log line") {
   SpaceView v = six_point_space();
   std::swap(v.points[0], v.points[4]);  // the first source clip is now point 1
   std::swap(v.point_names[0], v.point_names[4]);
@@ -220,11 +157,8 @@ TEST_CASE("opening a space shows its first source clip as a preview, without a l
   CHECK(active_space(state)->plot.color_mode == ColorMode::Quantity);
 }
 
-TEST_CASE("dragging with the left button synthesises once per frame and keeps the phase") {
-  HeadlessImGui imgui;
-  FakeEngine fake;
-  Engine engine = fake.hooks();
-  EditorState state;
+TEST_CASE_FIXTURE(FakeEditor,
+                  "dragging with the left button synthesises once per frame and keeps the phase") {
   editor_add_space(state, six_point_space(), true);
   settle(state, engine);
   const Vec2d start = screen_of(state, {-0.5, -0.5});
@@ -261,11 +195,8 @@ TEST_CASE("dragging with the left button synthesises once per frame and keeps th
   CHECK(synth_lines == 13);
 }
 
-TEST_CASE("zoom with the wheel and pan with the middle button keep the click mapping right") {
-  HeadlessImGui imgui;
-  FakeEngine fake;
-  Engine engine = fake.hooks();
-  EditorState state;
+TEST_CASE_FIXTURE(
+    FakeEditor, "zoom with the wheel and pan with the middle button keep the click mapping right") {
   editor_add_space(state, six_point_space(), true);
   settle(state, engine);
   // Whole pixels, as ImGui floors the mouse; the space point exactly under that pixel.
@@ -308,11 +239,9 @@ TEST_CASE("zoom with the wheel and pan with the middle button keep the click map
   CHECK(fake.synth_calls.back().y == doctest::Approx(under.y).epsilon(1e-9));
 }
 
-TEST_CASE("keyboard: Space pauses, arrows nudge the point over the plot, F1 help, Ctrl+E exports") {
-  HeadlessImGui imgui;
-  FakeEngine fake;
-  Engine engine = fake.hooks();
-  EditorState state;
+TEST_CASE_FIXTURE(
+    FakeEditor,
+    "keyboard: Space pauses, arrows nudge the point over the plot, F1 help, Ctrl+E exports") {
   editor_add_space(state, six_point_space(), true);
   settle(state, engine);
   const Vec2d p = screen_of(state, {0, 0});
@@ -349,11 +278,7 @@ TEST_CASE("keyboard: Space pauses, arrows nudge the point over the plot, F1 help
   CHECK(state.log.lines.back() == "screenshot path=" + shot.screenshot_path);
 }
 
-TEST_CASE("errors show as messages and leave the state intact") {
-  HeadlessImGui imgui;
-  FakeEngine fake;
-  Engine engine = fake.hooks();
-  EditorState state;
+TEST_CASE_FIXTURE(FakeEditor, "errors show as messages and leave the state intact") {
   editor_add_space(state, six_point_space(), true);
   settle(state, engine);
   click(state, engine, screen_of(state, {0, 0}), ImGuiMouseButton_Left);
@@ -407,8 +332,11 @@ TEST_CASE("a build runs on a worker thread, the UI keeps drawing, Cancel stops i
   };
   editor_add_space(state, six_point_space(), true);
   settle(state, engine);
-  state.library.clips = {
-      {"a", "a.bvh", 10, 30, 3}, {"b", "b.bvh", 10, 30, 3}, {"c", "c.bvh", 10, 30, 3}};
+  for (const char* name : {"a", "b", "c"}) {
+    LoadedClip c;
+    c.name = name, c.file = std::string(name) + ".bvh", c.frames = 10, c.fps = 30, c.joints = 3;
+    state.library.clips.push_back(c);
+  }
   REQUIRE(editor_start_build(state, engine, editor_library_build_request(state)));
   // While it runs, frames go on and the plot still answers clicks (frame times while a
   // build runs: `manimo --bench-frames N --bench-build`).
@@ -533,11 +461,7 @@ TEST_CASE(
   CHECK(state.spaces[2].view.name == "second");
 }
 
-TEST_CASE("pins, pinned export and grid export go through the engine") {
-  HeadlessImGui imgui;
-  FakeEngine fake;
-  Engine engine = fake.hooks();
-  EditorState state;
+TEST_CASE_FIXTURE(FakeEditor, "pins, pinned export and grid export go through the engine") {
   editor_add_space(state, six_point_space(), true);
   settle(state, engine);
   click(state, engine, screen_of(state, {0.1, 0.2}), ImGuiMouseButton_Left);
@@ -568,11 +492,7 @@ TEST_CASE("pins, pinned export and grid export go through the engine") {
   CHECK(state.log.lines.back() == "export path=" + dir + "/grid_1_2.bvh");
 }
 
-TEST_CASE("switching spaces keeps each space's point and resynthesises it") {
-  HeadlessImGui imgui;
-  FakeEngine fake;
-  Engine engine = fake.hooks();
-  EditorState state;
+TEST_CASE_FIXTURE(FakeEditor, "switching spaces keeps each space's point and resynthesises it") {
   editor_add_space(state, six_point_space("grabs"), true);
   editor_add_space(state, six_point_space("walks"), false);
   CHECK(state.active_space == 0);
@@ -585,11 +505,7 @@ TEST_CASE("switching spaces keeps each space's point and resynthesises it") {
   CHECK(state.synth.at.x == doctest::Approx(fake.synth_calls[0].x));
 }
 
-TEST_CASE("an editor frame with a 5000-point plot draws every point") {
-  HeadlessImGui imgui;
-  FakeEngine fake;
-  Engine engine = fake.hooks();
-  EditorState state;
+TEST_CASE_FIXTURE(FakeEditor, "an editor frame with a 5000-point plot draws every point") {
   editor_add_space(state, make_benchmark_space(5000), true);
   state.spaces[0].view.frames = 90;
   settle(state, engine);
@@ -606,11 +522,8 @@ TEST_CASE("an editor frame with a 5000-point plot draws every point") {
   CHECK(vertices > 5000 * 4);  // every point is drawn
 }
 
-TEST_CASE("panels follow a window resize; the plot mapping stays right after it") {
-  HeadlessImGui imgui;
-  FakeEngine fake;
-  Engine engine = fake.hooks();
-  EditorState state;
+TEST_CASE_FIXTURE(FakeEditor,
+                  "panels follow a window resize; the plot mapping stays right after it") {
   state.options.preview_on_open = false;
   editor_add_space(state, six_point_space(), true);
   const ScreenRect before = settle(state, engine);
@@ -629,11 +542,7 @@ TEST_CASE("panels follow a window resize; the plot mapping stays right after it"
   CHECK(fake.synth_calls[0].y == doctest::Approx(expected.y).epsilon(1e-9));
 }
 
-TEST_CASE("precise entry, clip exclusion for a rebuild, Ctrl+S and Ctrl+O") {
-  HeadlessImGui imgui;
-  FakeEngine fake;
-  Engine engine = fake.hooks();
-  EditorState state;
+TEST_CASE_FIXTURE(FakeEditor, "precise entry, clip exclusion for a rebuild, Ctrl+S and Ctrl+O") {
   state.options.preview_on_open = false;
   SpaceView v = six_point_space();
   for (int i = 0; i < 4; ++i) {

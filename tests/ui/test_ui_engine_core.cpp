@@ -72,7 +72,9 @@ DemoOpen open_demo(EditorState& state, const Engine& engine, bool as_dropped_pat
     editor_open_paths(state, engine, {demo});  // what `manimo` with no paths does
   else
     editor_open_demo(state, engine, demo);
+  // Each frame first waits for the running jobs (no polling), then publishes what finished.
   for (int i = 0; i < 6000 && (editor_builds_pending(state) || state.spaces.empty()); ++i) {
+    editor_wait_for_running_jobs(state);
     const auto f0 = std::chrono::steady_clock::now();
     test::editor_step(state, engine);
     t.worst_frame_ms = std::max(
@@ -80,7 +82,6 @@ DemoOpen open_demo(EditorState& state, const Engine& engine, bool as_dropped_pat
         std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - f0).count());
     if (t.first_s < 0 && !state.spaces.empty())
       t.first_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    std::this_thread::sleep_for(std::chrono::milliseconds(2));
   }
   if (t.first_s < 0 && !state.spaces.empty())
     t.first_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -407,4 +408,49 @@ TEST_CASE(
   CHECK(rebuilt->parameters.passes == 2);
   CHECK(rebuilt->parameters.neighbors == 0);
   CHECK(rebuilt->parameters.samples == 30);
+}
+
+TEST_CASE("a reader's warning reaches the editor: listed clips and built spaces show it") {
+  test::HeadlessImGui imgui;
+  Engine engine = make_core_engine();
+  EditorState state;
+  // A demo grab whose header promises three more frames than follow: the reader keeps the
+  // frames there are and warns, naming the file and the Frames: line.
+  const std::string dir = test::temp_dir("ui_reader_notes");
+  const std::string odd = dir + "/grab_high_center.bvh";
+  Result<std::string> text = read_file(kDemo + "/grab/grab_high_center.bvh");
+  REQUIRE(text.ok());
+  const size_t at = text->find("Frames:");
+  REQUIRE(at != std::string::npos);
+  const size_t end = text->find('\n', at);
+  const int frames = std::stoi(text->substr(at + 7, end - at - 7));
+  const std::string changed =
+      text->substr(0, at) + "Frames: " + std::to_string(frames + 3) + text->substr(end);
+  REQUIRE(write_file_atomically(odd, changed).ok());
+  int frames_line = 1;
+  for (size_t i = 0; i < at; ++i) frames_line += changed[i] == '\n';
+  const std::string expected = odd + ":" + std::to_string(frames_line) + ": Frames: says " +
+                               std::to_string(frames + 3) + " but " + std::to_string(frames) +
+                               " frame lines follow; loaded " + std::to_string(frames);
+
+  editor_add_clips(state, engine, odd);
+  for (const char* g : {"middle_center", "low_center"})
+    editor_add_clips(state, engine, kDemo + "/grab/grab_" + g + ".bvh");
+  REQUIRE(state.library.clips.size() == 3);
+  REQUIRE(state.library.clips[0].notes.size() == 1);
+  CHECK(state.library.clips[0].notes[0] == expected);
+  REQUIRE(state.messages.notes.size() == 1);
+  CHECK(state.messages.notes[0] == expected);
+  CHECK(state.messages.errors.empty());
+
+  state.messages.notes.clear();
+  state.build.params.samples = 20;
+  state.build.params.cycle = CycleMode::None;
+  REQUIRE(editor_start_build(state, engine, editor_library_build_request(state)));
+  test::step_until_built(state, engine);
+  REQUIRE(state.spaces.size() == 1);
+  CHECK(std::find(state.messages.notes.begin(), state.messages.notes.end(), expected) !=
+        state.messages.notes.end());
+  CHECK(std::find(state.log.lines.begin(), state.log.lines.end(), "note message=" + expected) !=
+        state.log.lines.end());
 }

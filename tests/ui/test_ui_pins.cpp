@@ -8,6 +8,7 @@
 #include <thread>
 
 #include "core/base/atomic_file.h"
+#include "fake_engine.h"
 #include "test_support.h"
 #include "ui/actions/editor_actions.h"
 #include "ui/model/pin_store.h"
@@ -33,36 +34,18 @@ SpaceView small_space(const std::string& name) {
   return v;
 }
 
-// Space "files" are text files starting with "space:"; saving writes one.
-Engine fake_engine() {
-  Engine e;
-  e.synthesize = [](const SpaceView& space, double x, double, int) -> Result<SynthesisOutput> {
-    SynthesisOutput out;
-    out.motion = tiny_motion(space.frames, x);
-    out.neighbors = {0};
-    out.weights = {1.0};
-    return out;
-  };
-  e.sample_motion = [](const SpaceView&, int point) -> Result<Motion> {
-    return tiny_motion(20, point);
-  };
-  e.open_space = [](const std::string& path) -> Result<SpaceView> {
-    Result<std::string> text = read_file(path);
-    if (!text) return Error{text.error()};
-    if (text->rfind("space:", 0) != 0) return Error{path + ": not a Manimo space file (bad magic)"};
-    return small_space(fs::path(path).stem().string());
-  };
-  e.save_space = [](const SpaceView& space, const std::string& path) -> Status {
-    return write_file_atomically(path, "space:" + space.name + "\n");
-  };
-  return e;
-}
-
 // A session of the editor with persisted pins; destroying it is closing the editor.
 struct Session {
-  Engine engine = fake_engine();
+  FakeEngine fake;
+  Engine engine;
   EditorState state;
-  explicit Session(const std::string& pins) { state.pins_path = pins; }
+  explicit Session(const std::string& pins) {
+    fake.opened = small_space;  // space "files" are text files starting with "space:"
+    fake.neighbors = {0};
+    fake.weights = {1.0};
+    engine = fake.hooks();
+    state.pins_path = pins;
+  }
   void frame(std::vector<int> keys = {}) { editor_step(state, engine, std::move(keys)); }
   // Synthesises at `at` and presses P (after a frame without it, so ImGui sees a press).
   void pin_at(Vec2d at) {
@@ -323,10 +306,7 @@ TEST_CASE("a space opened on the worker (the demo's start-up spaces) keeps pins 
     r.open_path = cached;
     r.demo = true;
     editor_queue_build(s.state, std::move(r));
-    for (int i = 0; i < 500 && editor_builds_pending(s.state); ++i) {
-      s.frame();
-      std::this_thread::sleep_for(std::chrono::milliseconds(2));
-    }
+    step_until_built(s.state, s.engine);
     REQUIRE_FALSE(editor_builds_pending(s.state));
     REQUIRE(active_space(s.state) != nullptr);
     CHECK(s.space().view.file.empty());  // Ctrl+S still asks for the user's own path

@@ -4,6 +4,7 @@
 
 #include "core/bvh/bvh.h"
 #include "core/motion/root_motion.h"
+#include "fake_engine.h"
 #include "synthetic_motion.h"
 #include "test_support.h"
 #include "ui/actions/editor_actions.h"
@@ -154,20 +155,19 @@ Motion accelerating_walk(int frames, double x_offset) {
 
 // An engine whose synthesis at (x, y) is a 10-frame walk standing at x, and whose sample
 // i is one standing at 100 i.
-Engine walking_engine() {
-  Engine e;
-  e.synthesize = [](const SpaceView&, double x, double, int) -> Result<SynthesisOutput> {
-    SynthesisOutput out;
-    out.motion = accelerating_walk(10, x);
-    out.neighbors = {0};
-    out.weights = {1};
-    return out;
-  };
-  e.sample_motion = [](const SpaceView&, int point) -> Result<Motion> {
-    return accelerating_walk(10, 100.0 * point);
-  };
-  return e;
-}
+struct WalkingEngine {
+  test::FakeEngine fake;
+  Engine engine;
+  WalkingEngine() {
+    fake.synth_motion = [](const SpaceView&, const std::vector<double>& p) {
+      return accelerating_walk(10, p[0]);
+    };
+    fake.sample = [](int point) { return accelerating_walk(10, 100.0 * point); };
+    fake.neighbors = {0};
+    fake.weights = {1};
+    engine = fake.hooks();
+  }
+};
 
 SpaceView two_point_space() {
   SpaceView v;
@@ -182,7 +182,8 @@ SpaceView two_point_space() {
 
 TEST_CASE("fill_scene derives trails and the cycle step once per motion, not every frame") {
   EditorState s;
-  const Engine engine = walking_engine();
+  WalkingEngine walking;
+  const Engine& engine = walking.engine;
   editor_add_space(s, two_point_space(), true);
   REQUIRE(editor_synthesize_at(s, engine, {2, 0}, false));
   REQUIRE(editor_preview_sample(s, engine, 1, true));
@@ -239,7 +240,8 @@ TEST_CASE("fill_scene derives trails and the cycle step once per motion, not eve
 
 TEST_CASE("trails are sampled only once shown; options change the scene, not the cache") {
   EditorState s;
-  const Engine engine = walking_engine();
+  WalkingEngine walking;
+  const Engine& engine = walking.engine;
   editor_add_space(s, two_point_space(), true);
   REQUIRE(editor_synthesize_at(s, engine, {1, 0}, false));
   REQUIRE(editor_preview_sample(s, engine, 1, true));

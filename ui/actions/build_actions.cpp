@@ -125,6 +125,7 @@ void publish_build(EditorState& state, const Engine& engine, const BuildRequest&
   }
   if (space.name.empty()) space.name = request.name;
   if (space.build_files.empty()) space.build_files = request.files;
+  for (const std::string& note : space.read_notes) editor_note(state, note);
   int samples = 0;
   for (const PlotPoint& p : space.points) samples += p.kind == PointKind::DenseSample;
   if (!opened) {

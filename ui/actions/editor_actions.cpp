@@ -16,20 +16,22 @@ void editor_status(EditorState& state, const std::string& message) {
   state.messages.status = message;
 }
 
+void editor_note(EditorState& state, const std::string& message) {
+  state.messages.notes.push_back(message);
+  if (state.messages.notes.size() > 50) state.messages.notes.erase(state.messages.notes.begin());
+  log_note(state.log, message);
+}
+
 void editor_error(EditorState& state, const std::string& message) {
   state.messages.errors.push_back(message);
   if (state.messages.errors.size() > 20) state.messages.errors.erase(state.messages.errors.begin());
   log_error(state.log, message);
 }
 
-Result<SynthesisOutput> engine_synthesize(const Engine& engine, const SpaceView& space,
-                                          const std::vector<double>& point, Vec2d at, int k) {
-  if (engine.synthesize_point) return engine.synthesize_point(space, point, k);
+Result<SynthesisResult> engine_synthesize(const Engine& engine, const SpaceView& space,
+                                          const std::vector<double>& point, int k) {
   if (!engine.synthesize) return Error{"synthesis is not available in this build of the editor"};
-  if (point.size() > 2)
-    return Error{"this engine synthesises 2-D points only; the space has " +
-                 std::to_string(point.size()) + " dimensions"};
-  return engine.synthesize(space, at.x, at.y, k);
+  return engine.synthesize(space, point, k);
 }
 
 namespace {
@@ -48,7 +50,7 @@ bool synthesize_full(EditorState& state, const Engine& engine, const std::vector
     editor_error(state, "the point is not finite");
     return false;
   }
-  if (!engine.synthesize && !engine.synthesize_point) {
+  if (!engine.synthesize) {
     editor_error(state, "synthesis is not available in this build of the editor");
     return false;
   }
@@ -59,7 +61,7 @@ bool synthesize_full(EditorState& state, const Engine& engine, const std::vector
   else
     log_synthesize(state.log, at.x, at.y, k);
   ++state.synth.calls;
-  Result<SynthesisOutput> out = engine_synthesize(engine, space->view, point, at, k);
+  Result<SynthesisResult> out = engine_synthesize(engine, space->view, point, k);
   if (!out) {
     editor_error(state, out.error());
     return false;
@@ -85,7 +87,7 @@ bool synthesize_full(EditorState& state, const Engine& engine, const std::vector
   const std::string where = coordinates_text(full ? point : std::vector<double>{at.x, at.y});
   editor_status(state, "synthesised at " + where + " from " +
                            std::to_string(state.synth.output.neighbors.size()) + " samples" +
-                           (state.synth.output.outside ? " (outside the data)" : ""));
+                           (state.synth.output.outside_data ? " (outside the data)" : ""));
   return true;
 }
 }  // namespace

@@ -13,6 +13,8 @@ namespace manimo::ui {
 
 void editor_status(EditorState& state, const std::string& message);
 void editor_error(EditorState& state, const std::string& message);
+// A reader's warning or decision about an input: shown in the status bar, logged as a note.
+void editor_note(EditorState& state, const std::string& message);
 
 // Synthesises at plot position `at` (space coordinates on the plotted axes) with the
 // current k: at the full point space_point_at gives (ui/model/plot_axes.h: for d >= 3 the hidden
@@ -24,10 +26,9 @@ bool editor_synthesize_point(EditorState& state, const Engine& engine,
                              const std::vector<double>& point, bool keep_phase);
 // Synthesises at a pin (its full point when it has one).
 bool editor_synthesize_pin(EditorState& state, const Engine& engine, const PinnedPoint& pin);
-// The engine call for a full point: synthesize_point, or the (x, y) hook for d <= 2
-// (`at` is the plot position, whose y a 1-D space ignores).
-Result<SynthesisOutput> engine_synthesize(const Engine& engine, const SpaceView& space,
-                                          const std::vector<double>& point, Vec2d at, int k);
+// The engine's synthesis at a full point, or an error when the engine has none.
+Result<SynthesisResult> engine_synthesize(const Engine& engine, const SpaceView& space,
+                                          const std::vector<double>& point, int k);
 // Shows other axes on the active space's plot (d >= 3): refits the plot and moves the
 // marker to the synthesis point's place in the new projection.
 void editor_set_plot_axes(EditorState& state, PlotAxes axes);

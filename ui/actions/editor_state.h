@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "core/base/parallel_for.h"
 #include "core/motion/motion.h"
 #include "core/motion/root_motion.h"
 #include "ui/engine/build_job.h"
@@ -88,7 +89,7 @@ struct SynthesisState {
   Vec2d at;  // where the plot shows it: space coordinates on the plotted axes
   // The full point the engine received: d coordinates ({x, y} for a view without coords).
   std::vector<double> point;
-  SynthesisOutput output;
+  SynthesisResult output;
   int calls = 0;  // synthesis calls so far (tests count them)
   // Bumped whenever output.motion is replaced; `scene` caches what the view derives from it.
   std::uint64_t motion_revision = 0;
@@ -137,7 +138,7 @@ struct BuildPanelState {
   std::vector<BackgroundBuild> background;
   std::vector<ParkedBuild> parked;
   std::uint64_t next_sequence = 0;  // queue order: results publish lowest outstanding first
-  int background_limit = 2;         // the machine has 2 cores
+  int background_limit = default_thread_count();  // background builds at once: one a core
   std::vector<double> last_residual_variance;
   double last_seconds = 0;
   // The demo library's start-up spaces still to come, and how many arrived (editor_open_demo).
@@ -163,6 +164,7 @@ struct ExportState {
 struct Messages {
   std::string status;
   std::vector<std::string> errors;
+  std::vector<std::string> notes;  // what readers warned about (not errors), newest last
 };
 
 struct EditorOptions {

@@ -63,14 +63,13 @@ bool make_dir(EditorState& state, const std::string& dir) {
   return true;
 }
 
-// Synthesises without touching the playing motion (for batch export): at the full point
-// `point`, which the plot shows at `at`.
+// Synthesises at the full point `point` without touching the playing motion (batch export).
 Result<Motion> synthesize_for_export(EditorState& state, const Engine& engine,
-                                     const std::vector<double>& point, Vec2d at) {
+                                     const std::vector<double>& point) {
   LoadedSpace* space = active_space(state);
   if (!space) return Error{"no space is loaded"};
-  Result<SynthesisOutput> out =
-      engine_synthesize(engine, space->view, point, at, std::max(1, state.options.neighbors_k));
+  Result<SynthesisResult> out =
+      engine_synthesize(engine, space->view, point, std::max(1, state.options.neighbors_k));
   if (!out) return Error{out.error()};
   return std::move(out.value().motion);
 }
@@ -107,7 +106,7 @@ int editor_export_pinned(EditorState& state, const Engine& engine, const std::st
   for (const PinnedPoint& pin : std::vector<PinnedPoint>(space->pins)) {
     if (!pin.selected) continue;
     Result<Motion> m = synthesize_for_export(
-        state, engine, pin.coords.empty() ? point_at(state, pin.at) : pin.coords, pin.at);
+        state, engine, pin.coords.empty() ? point_at(state, pin.at) : pin.coords);
     if (!m) {
       editor_error(state, pin.name + ": " + m.error());
       continue;
@@ -156,7 +155,7 @@ int editor_export_grid(EditorState& state, const Engine& engine, const std::stri
   const std::vector<Vec2d> points = export_grid_points(space->view, n, m, space->plot.axes);
   int written = 0;
   for (size_t i = 0; i < points.size(); ++i) {
-    Result<Motion> mo = synthesize_for_export(state, engine, point_at(state, points[i]), points[i]);
+    Result<Motion> mo = synthesize_for_export(state, engine, point_at(state, points[i]));
     if (!mo) {
       editor_error(state, mo.error());
       continue;

@@ -109,6 +109,7 @@ void editor_add_clips(EditorState& state, const Engine& engine, const std::strin
       editor_error(state, clip.error());
       continue;
     }
+    for (const std::string& note : clip->notes) editor_note(state, note);
     state.library.clips.push_back(std::move(clip.value()));
     ++added;
   }

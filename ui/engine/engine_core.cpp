@@ -32,19 +32,6 @@ int dominant_clip(const Space& s, int sample) {
   return sample;
 }
 
-Result<SynthesisOutput> synthesize_on(const Space& s, const Eigen::VectorXd& p, int k) {
-  SynthesisOptions options;
-  options.neighbors = k;
-  Result<SynthesisResult> r = synthesize(s, p, options);
-  if (!r) return Error{r.error()};
-  SynthesisOutput out;
-  out.motion = std::move(r->motion);
-  out.neighbors = std::move(r->neighbors);
-  out.weights = std::move(r->weights);
-  out.nearest_distance = r->nearest_distance;
-  out.outside = r->outside_data;
-  return out;
-}
 }  // namespace
 
 SpaceView make_space_view(std::shared_ptr<const Space> space, const std::string& name) {
@@ -78,8 +65,7 @@ SpaceView make_space_view(std::shared_ptr<const Space> space, const std::string&
   add_control_view(s, v);  // the physical quantities, their gradients, the semantic directions
   for (const SpaceClip& c : s.clips) {
     ClipInfo info;
-    info.name = c.name, info.file = c.file;
-    info.cycle_begin = c.cycle_begin, info.cycle_end = c.cycle_end;
+    static_cast<SpaceClip&>(info) = c;
     // The space keeps the kept cycle, not the source length or the warp: those stay 0 / empty.
     info.fps = s.frame_time_s > 0 ? 1.0 / s.frame_time_s : 0;
     v.clips.push_back(std::move(info));
@@ -113,10 +99,8 @@ Engine make_core_engine() {
   g.build_space = guarded<Result<SpaceView>(const BuildRequest&, const BuildProgressFn&,
                                             const std::atomic<bool>&)>(e.build_space);
   g.synthesize =
-      guarded<Result<SynthesisOutput>(const SpaceView&, double, double, int)>(e.synthesize);
-  g.synthesize_point =
-      guarded<Result<SynthesisOutput>(const SpaceView&, const std::vector<double>&, int)>(
-          e.synthesize_point);
+      guarded<Result<SynthesisResult>(const SpaceView&, const std::vector<double>&, int)>(
+          e.synthesize);
   g.sample_motion = guarded<Result<Motion>(const SpaceView&, int)>(e.sample_motion);
   g.write_bvh = guarded<Status(const std::string&, const Motion&)>(e.write_bvh);
   g.preprocess_clips = guarded<Result<std::vector<ClipInfo>>(
@@ -160,13 +144,20 @@ Engine make_core_engine_unguarded() {
     Result<ClipFile> r = read_clip_file(path, {}, true);
     if (!r) return Error{r.error()};
     const Motion& m = r->motion;
-    return LoadedClip{std::filesystem::path(path).stem().string(), path, m.frame_count, m.fps(),
-                      m.joint_count()};
+    LoadedClip clip;
+    clip.name = std::filesystem::path(path).stem().string();
+    clip.file = path;
+    clip.frames = m.frame_count;
+    clip.fps = m.fps();
+    clip.joints = m.joint_count();
+    clip.notes = r->warnings;
+    clip.notes.insert(clip.notes.end(), r->notes.begin(), r->notes.end());
+    return clip;
   };
   e.build_space = [](const BuildRequest& req, const BuildProgressFn& progress,
                      const std::atomic<bool>& cancel) -> Result<SpaceView> {
     std::vector<SourceClip> clips;
-    std::vector<std::string> warnings, notes;  // the space's notes carry what matters
+    std::vector<std::string> warnings, notes;
     for (size_t i = 0; i < req.files.size(); ++i) {
       if (cancel) return Error{"build cancelled"};
       if (progress) progress(0.05 * i / req.files.size(), "reading " + req.files[i]);
@@ -179,25 +170,21 @@ Engine make_core_engine_unguarded() {
     };
     Result<Space> s = build_space(clips, req.params, inner, &cancel);
     if (!s) return Error{s.error()};
-    return make_space_view(std::make_shared<const Space>(std::move(s.value())), req.name);
+    SpaceView view = make_space_view(std::make_shared<const Space>(std::move(s.value())), req.name);
+    view.read_notes = std::move(warnings);
+    view.read_notes.insert(view.read_notes.end(), notes.begin(), notes.end());
+    return view;
   };
-  e.synthesize = [](const SpaceView& view, double x, double y, int k) -> Result<SynthesisOutput> {
-    const Space* s = core_space(view);
-    if (!s) return Error{"this space has no engine data (synthesis needs a built or loaded space)"};
-    Eigen::VectorXd p = Eigen::VectorXd::Zero(std::max(1, s->dims()));
-    p(0) = x;
-    // Further dims stay at 0 in this (x, y) form; the editor uses synthesize_point.
-    if (p.size() > 1) p(1) = y;
-    return synthesize_on(*s, p, k);
-  };
-  e.synthesize_point = [](const SpaceView& view, const std::vector<double>& point,
-                          int k) -> Result<SynthesisOutput> {
+  e.synthesize = [](const SpaceView& view, const std::vector<double>& point,
+                    int k) -> Result<SynthesisResult> {
     const Space* s = core_space(view);
     if (!s) return Error{"this space has no engine data (synthesis needs a built or loaded space)"};
     if (static_cast<int>(point.size()) != s->dims())
       return Error{"the point has " + std::to_string(point.size()) +
                    " coordinates; the space has " + std::to_string(s->dims()) + " dimensions"};
-    return synthesize_on(*s, Eigen::Map<const Eigen::VectorXd>(point.data(), s->dims()), k);
+    SynthesisOptions options;
+    options.neighbors = k;
+    return synthesize(*s, Eigen::Map<const Eigen::VectorXd>(point.data(), s->dims()), options);
   };
   e.sample_motion = [](const SpaceView& view, int point) -> Result<Motion> {
     const Space* s = core_space(view);

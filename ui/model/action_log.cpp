@@ -45,5 +45,8 @@ void log_screenshot(ActionLog& log, const std::string& path) {
 void log_error(ActionLog& log, const std::string& message) {
   log_line(log, "error message=" + message);
 }
+void log_note(ActionLog& log, const std::string& message) {
+  log_line(log, "note message=" + message);
+}
 
 }  // namespace manimo::ui

@@ -25,6 +25,7 @@ void log_preview(ActionLog& log, const std::string& sample_name);
 void log_export(ActionLog& log, const std::string& path);
 void log_screenshot(ActionLog& log, const std::string& path);
 void log_error(ActionLog& log, const std::string& message);
+void log_note(ActionLog& log, const std::string& message);
 
 // Numbers as the log prints them: shortest form that round-trips to 6 significant digits.
 std::string log_number(double v);

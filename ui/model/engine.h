@@ -14,6 +14,7 @@
 #include "core/base/result.h"
 #include "core/motion/motion.h"
 #include "core/space/space.h"
+#include "core/space/synthesis.h"
 
 namespace manimo::ui {
 
@@ -56,14 +57,10 @@ struct SemanticAxis {
   double change_per_unit = 0;  // of the quantity, per space unit
 };
 
-// A source clip as the library and per-clip panel show it.
-struct ClipInfo {
-  std::string name;  // file stem
-  std::string file;
-  int source_frames = 0;
+// A source clip as the library and per-clip panel show it: core's SpaceClip (name, file,
+// label, source frames, kept cycle, warp) and what preprocessing found about it.
+struct ClipInfo : SpaceClip {
   double fps = 0;
-  int cycle_begin = 0, cycle_end = 0;  // the kept source frames [begin, end)
-  std::vector<double> warp;            // per output frame, the source frame it samples
   bool included = true;
   double period_s = 0;     // the cycle's period when one was cut (0: kept whole)
   bool reference = false;  // the medoid clip the others were warped to
@@ -91,16 +88,10 @@ struct SpaceView {
   int frames = 0;
   double frame_time_s = 1.0 / 30.0;
   double build_seconds = 0;
+  // What reading the build's clips said: reader warnings ("FILE:LINE: ...") and decisions
+  // (conversions, hierarchies left out), one line each; the editor shows them.
+  std::vector<std::string> read_notes;
   std::shared_ptr<const void> engine_data;
-};
-
-// The result of synthesising at a point.
-struct SynthesisOutput {
-  Motion motion;
-  std::vector<int> neighbors;   // indices into SpaceView::points
-  std::vector<double> weights;  // same length, sum 1
-  double nearest_distance = 0;  // to the nearest sample, in space units
-  bool outside = false;         // far outside the data (flagged, still valid)
 };
 
 // What solving for a target gives (Engine::solve_target): the point, its motion (with the
@@ -121,6 +112,7 @@ struct LoadedClip {
   int frames = 0;
   double fps = 0;
   int joints = 0;
+  std::vector<std::string> notes;  // the reader's warnings and decisions, one line each
 };
 
 // What to build: BVH files (already expanded from folders) and parameters.
@@ -148,14 +140,11 @@ struct Engine {
   std::function<Result<SpaceView>(const BuildRequest& request, const BuildProgressFn& progress,
                                   const std::atomic<bool>& cancel)>
       build_space;
-  // Synthesis at a plot point (x, y) of a 1-D or 2-D space (y ignored for 1-D): the form
-  // the editor uses when synthesize_point is empty.
-  std::function<Result<SynthesisOutput>(const SpaceView& space, double x, double y, int k)>
-      synthesize;
-  // Synthesis at a full space point: one coordinate per dimension of the space.
-  std::function<Result<SynthesisOutput>(const SpaceView& space, const std::vector<double>& point,
+  // Synthesis at a space point (one coordinate per dimension): core's SynthesisResult,
+  // whose neighbours index SpaceView::points.
+  std::function<Result<SynthesisResult>(const SpaceView& space, const std::vector<double>& point,
                                         int k)>
-      synthesize_point;
+      synthesize;
   std::function<Result<Motion>(const SpaceView& space, int point)> sample_motion;
   std::function<Status(const std::string& path, const Motion& motion)> write_bvh;
   // Preprocessing alone (cycle cut and time warp per clip), for the per-clip panel. Runs

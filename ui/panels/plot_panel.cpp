@@ -250,7 +250,7 @@ void plot_panel(EditorState& state, const Engine& engine) {
   // for labels on the lines).
   if (state.synth.active) {
     const ImVec2 m = to_im(space_to_screen(plot.view, rect, state.synth.at));
-    const SynthesisOutput& out = state.synth.output;
+    const SynthesisResult& out = state.synth.output;
     for (size_t i = 0; i < out.neighbors.size(); ++i) {
       const int n = out.neighbors[i];
       if (n < 0 || n >= static_cast<int>(pts.size())) continue;
@@ -261,7 +261,7 @@ void plot_panel(EditorState& state, const Engine& engine) {
       dl->AddCircle(q, 4.0f + 5.0f * static_cast<float>(w), c, 12, 1.5f);
     }
     dl->AddCircleFilled(
-        m, 6, out.outside ? IM_COL32(255, 80, 80, 255) : IM_COL32(255, 255, 255, 255), 16);
+        m, 6, out.outside_data ? IM_COL32(255, 80, 80, 255) : IM_COL32(255, 255, 255, 255), 16);
     dl->AddCircle(m, 9, IM_COL32(255, 60, 60, 255), 16, 2);
     char line[96];
     std::vector<std::string> rows;

@@ -41,7 +41,7 @@ void synthesis_point_text(const EditorState& state) {
     ImGui::Text("at %s", coordinates_text(state.synth.point).c_str());
   else
     ImGui::Text("at (%.4g, %.4g)", state.synth.at.x, state.synth.at.y);
-  if (state.synth.output.outside) {
+  if (state.synth.output.outside_data) {
     ImGui::SameLine();
     ImGui::TextColored(ImVec4(1, 0.5f, 0.4f, 1), "outside the data (%.3g from the nearest sample)",
                        state.synth.output.nearest_distance);

@@ -28,6 +28,19 @@ void status_bar(EditorState& state) {
     ImGui::TextDisabled("|");
     ImGui::SameLine();
   }
+  if (!m.notes.empty()) {
+    ImGui::TextDisabled("%zu note%s", m.notes.size(), m.notes.size() == 1 ? "" : "s");
+    if (ImGui::IsItemHovered()) {
+      ImGui::BeginTooltip();
+      for (const std::string& n : m.notes) ImGui::TextUnformatted(n.c_str());
+      ImGui::EndTooltip();
+    }
+    ImGui::SameLine();
+    if (ImGui::SmallButton("clear notes")) m.notes.clear();
+    ImGui::SameLine();
+    ImGui::TextDisabled("|");
+    ImGui::SameLine();
+  }
   auto show_job = [](BuildJob& job) {
     ImGui::ProgressBar(static_cast<float>(job.progress.load()), ImVec2(100, 0));
     ImGui::SameLine();
