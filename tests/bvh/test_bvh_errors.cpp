@@ -2,6 +2,8 @@
 // input (however broken) crashes the reader.
 #include <doctest/doctest.h>
 
+#include <cstdio>
+#include <cstdlib>
 #include <random>
 
 #include "bvh_small_fixture.h"
@@ -32,7 +34,19 @@ std::string edit(const std::string& from, const std::string& to) {
   return s.replace(pos, from.size(), to);
 }
 
+// With MANIMO_BAD_BVH_DIR set, every malformed input below is also written there as
+// bad_NNN.bvh, for the release binary's audit (scripts/audit_inputs.py).
+void keep_for_audit(const std::string& text) {
+  static int count = 0;
+  const char* dir = std::getenv("MANIMO_BAD_BVH_DIR");
+  if (dir == nullptr || *dir == '\0') return;
+  char name[32];
+  std::snprintf(name, sizeof name, "/bad_%03d.bvh", count++);
+  REQUIRE(write_file_atomically(dir + std::string(name), text).ok());
+}
+
 std::string error_of(const std::string& text) {
+  keep_for_audit(text);
   const auto r = parse_bvh(text, "t.bvh");
   REQUIRE_MESSAGE(!r.ok(), "expected an error for:\n" << text);
   CHECK(r.error().find('\n') == std::string::npos);

@@ -7,10 +7,11 @@ target_link_libraries(fuzz_bvh PRIVATE manimo_bvh)
 add_executable(fuzz_space fuzz_space.cpp)
 target_link_libraries(fuzz_space PRIVATE manimo_space)
 
-# The command line's parser: the subcommands of app/ without main and the editor.
-file(GLOB FUZZ_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/app/cmd_*.cpp
-     ${CMAKE_SOURCE_DIR}/app/cli_*.cpp)
-list(REMOVE_ITEM FUZZ_CLI_SOURCES ${CMAKE_SOURCE_DIR}/app/cmd_editor.cpp)
+# The command line's parser: the files of app/ without main and the editor (the window, its
+# platform layer and the editor's benchmark scene).
+file(GLOB FUZZ_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/app/*.cpp)
+list(REMOVE_ITEM FUZZ_CLI_SOURCES ${CMAKE_SOURCE_DIR}/app/main.cpp
+     ${CMAKE_SOURCE_DIR}/app/cmd_editor.cpp ${CMAKE_SOURCE_DIR}/app/bench_scene.cpp)
 add_executable(fuzz_cli fuzz_cli.cpp ${FUZZ_CLI_SOURCES})
 target_include_directories(fuzz_cli PRIVATE ${CMAKE_BINARY_DIR}/include/manimo)
 target_link_libraries(fuzz_cli PRIVATE manimo_core CLI11::CLI11)
