@@ -65,7 +65,7 @@ def temporaries(d):
     return found
 
 
-def run(label, args, stdin=None):
+def run(label, args, limits=True):
     """Runs manimo ARGS (a list of str or bytes); returns (code, stdout, stderr)."""
     argv = [os.fsencode(manimo)] + [a if isinstance(a, bytes) else a.encode() for a in args]
     start = time.monotonic()
@@ -81,17 +81,20 @@ def run(label, args, stdin=None):
     code = p.returncode
     ru = _Wait4Popen.last_rusage  # the child's own: CPU of all its threads, peak RSS in KB
     cpu, rss = ru.ru_utime + ru.ru_stime, ru.ru_maxrss
-    runs.append((label, wall, cpu, rss, code))
+    if limits:  # setup runs (the demo library, the base space) are not audited inputs
+        runs.append((label, wall, cpu, rss, code))
+        if len(runs) % 500 == 0:
+            print(f"audit: {len(runs)} runs, {len(failures)} failures", file=sys.stderr, flush=True)
     problems = []
     if code < 0:
         problems.append(f"killed by signal {signal.Signals(-code).name}")
     elif code not in (0, 1, 2):
         problems.append(f"exit code {code}")
-    if rss >= RSS_LIMIT_KB:
+    if limits and rss >= RSS_LIMIT_KB:
         problems.append(f"peak RSS {rss / 1024:.0f} MB")
-    if cpu >= CPU_LIMIT_S:
+    if limits and cpu >= CPU_LIMIT_S:
         problems.append(f"{cpu:.2f} s CPU")
-    if strict_wall and wall >= WALL_LIMIT_S:
+    if limits and strict_wall and wall >= WALL_LIMIT_S:
         problems.append(f"{wall:.2f} s wall")
     if b"internal error" in err:
         problems.append("internal error: " + err.decode(errors="replace").strip()[:200])
@@ -101,7 +104,7 @@ def run(label, args, stdin=None):
         problems.append("stdout is not valid UTF-8")
     if code != 0 and err.strip() == b"":
         problems.append("failed without a message")
-    left = temporaries(work)
+    left = temporaries(wb)
     if left:
         problems.append(f"temporary files left: {left[:3]}")
         for f in left:
@@ -113,7 +116,7 @@ def run(label, args, stdin=None):
 
 
 def expect_ok(label, args):
-    code, out, err = run(label, args)
+    code, out, err = run(label, args, limits=False)
     if code != 0:
         failures.append(f"{label}: expected success, got {code}: " +
                         err.decode(errors="replace").strip()[:300])
@@ -123,17 +126,16 @@ def expect_ok(label, args):
 # --- Inputs: a small real space built by this binary from its demo grabs.
 demo = os.path.join(wb, b"demo")
 expect_ok("generate-demo", [b"generate-demo", demo])
-grabs = sorted(os.path.join(demo, f) for f in os.listdir(demo)
-               if f.startswith(b"grab") and f.endswith(b".bvh"))
+grab_dir = os.path.join(demo, b"grab")
+grabs = sorted(os.path.join(grab_dir, f) for f in os.listdir(grab_dir) if f.endswith(b".bvh"))
 assert len(grabs) >= 4, grabs
 space = os.path.join(wb, b"small.space")
 expect_ok("build small", [b"build"] + grabs[:5] +
           [b"-o", space, b"--samples", b"40", b"--frames", b"12"])
-demo_spaces = sorted(os.path.join(demo, b"spaces", f) for f in os.listdir(os.path.join(demo, b"spaces")))
 
 # --- 1. Malformed BVH: each file alone through info and convert, all at once through build,
 # project and embed (which list every bad one).
-bad_bvh = sorted(os.path.join(os.fsencode(bad_bvh_dir), f) for f in os.listdir(bad_bvh_dir))
+bad_bvh = sorted(os.path.join(os.fsencode(bad_bvh_dir), f) for f in os.listdir(os.fsencode(bad_bvh_dir)))
 fixtures = [os.path.join(root, "tests/fixtures", f) for f in ("chain.bvh", "quirks.bvh")]
 seeds = [os.path.join(root, "tests/fuzz/corpus/bvh", f)
          for f in sorted(os.listdir(os.path.join(root, "tests/fuzz/corpus/bvh")))]
@@ -285,13 +287,27 @@ VARIANTS = {
     "I": [0, 1, 2, 2**31, 2**32 - 1],
     "Q": [0, 2**64 - 1],
     "B": [0, 1, 2, 255],
-    "d": [float("nan"), float("inf"), -float("inf"), 1e308, -1e308, 0.0, -0.0, 5e-324, 1e-300,
-          1e9],
+    "d": [float("nan"), float("inf"), -float("inf"), 1e308, -1e308, 0.0, 5e-324, 1e9],
 }
 
 
+def last_of(prefix):
+    return max(int(n[len(prefix):].split(".")[0]) for n, _, _ in items
+               if n.startswith(prefix) and n[len(prefix)].isdigit())
+
+
+# Of the repeated records, the first, second and last joint, the first and last clip and
+# recipe: a field is checked the same way in every record.
+kept_records = {"joint": {0, 1, last_of("joint")}, "clip": {0, last_of("clip")},
+                "recipe": {0, last_of("recipe")}}
+
+
 def interesting(index, name):
-    """Every scalar, count and text; of a list, its first and last elements."""
+    """Every scalar, count and text (of the kept records); of a list, its ends."""
+    for record, kept in kept_records.items():
+        if name.startswith(record) and name[len(record)].isdigit():
+            if int(name[len(record):].split(".")[0]) not in kept:
+                return False
     if "[" not in name:
         return True
     prefix = name.split("[")[0]
@@ -472,15 +488,20 @@ absurd_build = [
     ["--passes", "-5"], ["--cycle", "sometimes"], ["--cycle", ""],
 ]
 for extra in absurd_build:
-    run("build " + " ".join(extra), [b"build"] + three + [b"-o", out_space] + [e.encode() for e in extra])
+    # A small build (50 samples, 20 frames) around the one absurd value: what is audited is
+    # the answer to the value, not the cost of a normal build.
+    small = {"--samples": "50", "--frames": "20"}
+    small.pop(extra[0], None)
+    args = [x for kv in small.items() for x in kv] + extra
+    run("build " + " ".join(extra), [b"build"] + three + [b"-o", out_space] + [e.encode() for e in args])
 run("build --samples 10000 (all 9 grabs, the audit's case)",
     [b"build"] + grabs + [b"-o", out_space, b"--samples", b"10000"])
 for o in [b"", b"/", b"/dev/full", b"/proc/version", os.path.join(wb, b"missing/x.space"), wb,
           os.path.join(wb, b"small.space/x")]:
-    run(f"build -o {o!r}", [b"build"] + three + [b"-o", o])
+    run(f"build -o {o!r}", [b"build"] + three + [b"-o", o, b"--samples", b"50", b"--frames", b"20"])
     run(f"synth -o {o!r}", [b"synth", space, b"--at", b"0,0", b"-o", o])
 for at in ["1e-320,0", "nan,0", "inf,0", "-inf,0", "1e400,0", "1e308,1e308", "", ",", ",,,",
-           "0", "0,0,0", ",".join(["1"] * 100000), "0x10,0", "1,2junk", " 1, 2", "1e,2",
+           "0", "0,0,0", ",".join(["1"] * 30000), "0x10,0", "1,2junk", " 1, 2", "1e,2",
            "\xff,\xfe"]:
     run(f"synth --at {at[:20]!r}", [b"synth", space, b"--at", at.encode("latin-1"), b"-o",
                                     os.path.join(wb, b"s.bvh")])

@@ -6,7 +6,7 @@
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 build="${MANIMO_BUILD_DIR:-$root/build}"
-bash "$root/scripts/build.sh" --target manimo test_bvh_errors
+bash "$root/scripts/build.sh" --target manimo test_bvh_errors > /dev/null
 work="$build/audit"
 rm -rf "$work"
 mkdir -p "$work/bad_bvh"

@@ -15,7 +15,8 @@ foreach(probe core_includes_imgui render_includes_ui space_includes_demo)
   add_test(NAME layer_${probe}
            COMMAND ${CMAKE_COMMAND} --build ${CMAKE_BINARY_DIR} --target ${probe})
   set_tests_properties(layer_${probe} PROPERTIES
-    PASS_REGULAR_EXPRESSION "${probe}\\.cpp:[0-9]+:[0-9]+: fatal error: [^\n]*(imgui\\.h|ui/model/playback\\.h|core/demo/demo_library\\.h): No such file"
+    # gcc: "fatal error: imgui.h: No such file or directory"; clang: "fatal error: 'imgui.h' file not found".
+    PASS_REGULAR_EXPRESSION "${probe}\\.cpp:[0-9]+:[0-9]+: fatal error: [^\n]*(imgui\\.h|ui/model/playback\\.h|core/demo/demo_library\\.h)('? file not found|: No such file)"
     RESOURCE_LOCK layer_build)
 endforeach()
 add_test(NAME layer_allowed_includes
