@@ -123,6 +123,11 @@ file(CREATE_LINK ${CMAKE_SOURCE_DIR}/app ${root}/app SYMBOLIC)
 target_include_directories(manimo PRIVATE ${root})
 target_link_libraries(manimo PRIVATE manimo_core manimo_ui_panels manimo_platform CLI11::CLI11)
 target_compile_definitions(manimo PRIVATE MANIMO_ASSETS_DIR="${CMAKE_SOURCE_DIR}/assets")
+# `cmake --install build --prefix P`: P/bin/manimo and P/share/manimo/assets, which the
+# installed binary finds next to itself (app/cli_support.h: assets_dir).
+include(GNUInstallDirs)
+install(TARGETS manimo RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(DIRECTORY ${CMAKE_SOURCE_DIR}/assets/ DESTINATION ${CMAKE_INSTALL_DATADIR}/manimo/assets)
 
 enable_testing()
 add_subdirectory(tests)

@@ -2,6 +2,8 @@
 
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
+#include <filesystem>
 
 #include "core/bvh/clip_inputs.h"
 
@@ -62,6 +64,18 @@ Result<Eigen::VectorXd> parse_point(const std::string& text) {
   }
   return Eigen::VectorXd(
       Eigen::Map<Eigen::VectorXd>(v.data(), static_cast<Eigen::Index>(v.size())));
+}
+
+std::string assets_dir() {
+  namespace fs = std::filesystem;
+  if (const char* env = std::getenv("MANIMO_ASSETS"); env && *env) return env;
+  std::error_code ec;
+  const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
+  if (!ec) {
+    const fs::path installed = exe.parent_path().parent_path() / "share" / "manimo" / "assets";
+    if (fs::is_directory(installed / "demo", ec)) return installed.string();
+  }
+  return MANIMO_ASSETS_DIR;
 }
 
 }  // namespace manimo::app

@@ -39,4 +39,9 @@ std::string sample_name(const Space& s, int i);
 // option (--at) and the bad part.
 Result<Eigen::VectorXd> parse_point(const std::string& text);
 
+// Where the shipped assets (the demo library) are: $MANIMO_ASSETS when set; else
+// ../share/manimo/assets next to the executable (an installed copy, `cmake --install`);
+// else the source tree's assets/ the build was configured from (running from the build tree).
+std::string assets_dir();
+
 }  // namespace manimo::app

@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "app/bench_scene.h"
+#include "app/cli_support.h"
 #include "app/commands.h"
 #include "app/platform/screenshot.h"
 #include "app/platform/ui_compositor.h"
@@ -79,7 +80,7 @@ void print_bench(const std::vector<double>& frame_ms, double cpu_ms_total) {
   std::fflush(stdout);
 }
 
-std::string demo_dir() { return std::string(MANIMO_ASSETS_DIR) + "/demo"; }
+std::string demo_dir() { return assets_dir() + "/demo"; }
 
 // --bench-build's workload: the demo grabs built in the background (the editor's demo
 // parameters), started again whenever the last one finished.

@@ -10,6 +10,11 @@ endif()
 file(GLOB BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_executable(manimo_bench EXCLUDE_FROM_ALL ${BENCH_SOURCES})
 target_link_libraries(manimo_bench PRIVATE manimo_core benchmark::benchmark benchmark::benchmark_main)
+# Its sources include each other from the repo root ("bench/bench_support.h"), as app/ does.
+set(bench_root ${CMAKE_BINARY_DIR}/include/manimo_bench)
+file(MAKE_DIRECTORY ${bench_root})
+file(CREATE_LINK ${CMAKE_SOURCE_DIR}/bench ${bench_root}/bench SYMBOLIC)
+target_include_directories(manimo_bench PRIVATE ${bench_root})
 target_compile_definitions(manimo_bench PRIVATE
   MANIMO_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
   MANIMO_BANDAI_DIR="${CMAKE_SOURCE_DIR}/../shared/data/bandai")

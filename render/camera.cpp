@@ -11,6 +11,12 @@ constexpr float kMaxPitchRad = 1.50f;  // just short of straight up/down, so loo
 constexpr float kMinDistance = 1.0f;
 constexpr float kMaxDistance = 15000.0f;
 
+// The eye stays at least 1 unit above the floor (y = 0): no view from under the ground.
+void keep_eye_above_floor(OrbitCamera& cam) {
+  const float lowest = std::asin(std::clamp((1.0f - cam.target.y) / cam.distance, -1.0f, 1.0f));
+  cam.pitch_rad = std::clamp(cam.pitch_rad, std::max(-kMaxPitchRad, lowest), kMaxPitchRad);
+}
+
 glm::vec3 to_glm(const Eigen::Vector3d& p) {
   return {static_cast<float>(p.x()), static_cast<float>(p.y()), static_cast<float>(p.z())};
 }
@@ -51,6 +57,7 @@ void camera_orbit(OrbitCamera& cam, float dx_px, float dy_px) {
   cam.yaw_rad = std::remainder(cam.yaw_rad, 2.0f * 3.14159265f);
   cam.pitch_rad =
       std::clamp(cam.pitch_rad + dy_px * cam.orbit_rad_per_px, -kMaxPitchRad, kMaxPitchRad);
+  keep_eye_above_floor(cam);
 }
 
 void camera_pan(OrbitCamera& cam, float dx_px, float dy_px, float viewport_height_px) {
@@ -100,14 +107,41 @@ void camera_apply(OrbitCamera& cam, const ViewRequest& request) {
     camera_frame(cam, skeleton_bounds(request.skeletons), aspect);
   }
   if (request.camera_mode == CameraMode::FollowRoot && !request.skeletons.empty()) {
-    const SkeletonPose& s = request.skeletons[0];
-    if (s.follow_joint >= 0 && s.follow_joint < static_cast<int>(s.joint_positions.size()))
-      camera_follow(cam, to_glm(s.joint_positions[s.follow_joint]));
+    // Every skeleton shown side by side is followed (their roots' mean), and the view
+    // backs off when they no longer fit, so neither walks out of the picture.
+    glm::vec3 sum(0);
+    int followed = 0;
+    std::vector<SkeletonPose> shown;
+    for (const SkeletonPose& s : request.skeletons) {
+      if (s.ghost || s.follow_joint < 0 ||
+          s.follow_joint >= static_cast<int>(s.joint_positions.size()))
+        continue;
+      sum += to_glm(s.joint_positions[s.follow_joint]);
+      ++followed;
+      shown.push_back(s);
+    }
+    if (followed > 0) camera_follow(cam, sum / float(followed));
+    if (followed > 1) {
+      const Bounds box = skeleton_bounds(shown);
+      const glm::vec3 centre = 0.5f * (box.min + box.max);
+      const glm::vec3 to_far(
+          std::max(std::abs(box.min.x - cam.target.x), std::abs(box.max.x - cam.target.x)),
+          0.5f * (box.max.y - box.min.y) + std::abs(centre.y - cam.target.y),
+          std::max(std::abs(box.min.z - cam.target.z), std::abs(box.max.z - cam.target.z)));
+      OrbitCamera fit = cam;
+      Bounds around;
+      bounds_add(around, cam.target - to_far);
+      bounds_add(around, cam.target + to_far);
+      camera_frame(fit, around, aspect);
+      cam.distance = std::max(cam.distance, fit.distance);
+      cam.far_plane = std::max(cam.far_plane, fit.far_plane);
+    }
   }
   if (in.orbit_dx_px != 0 || in.orbit_dy_px != 0) camera_orbit(cam, in.orbit_dx_px, in.orbit_dy_px);
   if (in.pan_dx_px != 0 || in.pan_dy_px != 0)
     camera_pan(cam, in.pan_dx_px, in.pan_dy_px, float(request.height_px));
   if (in.zoom_steps != 0) camera_zoom(cam, in.zoom_steps);
+  keep_eye_above_floor(cam);
 }
 
 }  // namespace manimo::render

@@ -17,7 +17,7 @@ struct OrbitCamera {
   float fov_y_rad = 0.7854f;  // 45 degrees
   float near_plane = 1, far_plane = 20000;
   // Sensitivities: radians per pixel of drag, and distance factor per wheel step.
-  float orbit_rad_per_px = 0.008f;
+  float orbit_rad_per_px = 0.005f;  // 50 px of drag: about 14 degrees
   float zoom_factor_per_step = 0.88f;
 };
 
@@ -33,7 +33,8 @@ glm::vec3 camera_eye(const OrbitCamera& cam);
 glm::mat4 camera_view(const OrbitCamera& cam);
 glm::mat4 camera_projection(const OrbitCamera& cam, float aspect);
 
-// Gestures; pixel deltas are in window pixels with y down (as ImGui and GLFW report them).
+// Gestures (orbit and camera_apply keep the eye above the floor, y >= 1); pixel deltas are in
+// window pixels with y down (as ImGui and GLFW report them).
 void camera_orbit(OrbitCamera& cam, float dx_px, float dy_px);
 // Moves the target so the point under the cursor follows it (exact at the target's depth).
 void camera_pan(OrbitCamera& cam, float dx_px, float dy_px, float viewport_height_px);
@@ -43,7 +44,9 @@ void camera_frame(OrbitCamera& cam, const Bounds& box, float aspect);
 // Keeps the view direction and distance, moving the target horizontally onto `root`.
 void camera_follow(OrbitCamera& cam, const glm::vec3& root);
 
-// Applies one frame's CameraInput (reset/frame use the skeletons' bounds).
+// Applies one frame's CameraInput (reset/frame use the skeletons' bounds). FollowRoot
+// follows the mean of the non-ghost skeletons' follow joints and, with two or more of
+// them (the side-by-side preview), moves back as far as needed to keep them all in view.
 void camera_apply(OrbitCamera& cam, const ViewRequest& request);
 
 }  // namespace manimo::render

@@ -77,6 +77,19 @@ void append_skeleton_instances(const SkeletonPose& pose, float scale,
       joints.push_back(cap);
     }
   });
+  for (int h : pose.heads) {
+    if (h < 0 || h >= static_cast<int>(n) || h >= static_cast<int>(pose.parents.size())) continue;
+    const int p = pose.parents[h];
+    if (p < 0 || p >= static_cast<int>(n)) continue;
+    const Eigen::Vector3d along = pose.joint_positions[h] - pose.joint_positions[p];
+    if (along.norm() < 1e-6) continue;
+    // About a head's size for the character's height, sitting on the neck's end.
+    const float radius = 0.045f * scale;
+    MeshInstance head{};
+    set3(head.p0, pose.joint_positions[h] + along.normalized() * (0.8 * radius), radius);
+    set_color(head.color, pose.color, 0.25f);
+    joints.push_back(head);
+  }
   for (size_t j = 0; j < n; ++j) {
     if (joint_radius[j] <= 0) continue;
     MeshInstance inst{};

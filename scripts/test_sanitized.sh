@@ -22,10 +22,9 @@ cd "$build"
 #   test_preprocess_bandai asserts that preprocessing the Bandai walks takes under 1 s
 # and test_solve, whose random grab targets are met within 0.5 cm by the gcc release build
 # but not by this clang -O1 build (worst 1.27 cm; no sanitizer report): the local search is
-# that sensitive to rounding; and gui_editor_target, whose xdotool drags the editor misses
-# at this build's frame rate (docs/RELIABILITY.md).
+# that sensitive to rounding (docs/RELIABILITY.md).
 # MANIMO_SANITIZE_ALL=1 runs them too.
-skip='^(test_demo_library|test_grab_midpoint|test_preprocess_bandai|test_solve|gui_editor_target)$'
+skip='^(test_demo_library|test_grab_midpoint|test_preprocess_bandai|test_solve)$'
 [ "${MANIMO_SANITIZE_ALL:-}" = 1 ] && skip='^$'
 ctest --output-on-failure -j"$(nproc)" -E "$skip|^gui_" "$@"
 # The real-window tests (Xvfb, Mesa llvmpipe) run with leak checks off: Mesa unloads its

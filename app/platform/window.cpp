@@ -55,7 +55,7 @@ Status window_create(Window& w, const WindowOptions& options) {
   ImGuiIO& io = ImGui::GetIO();
   w.imgui_ini_path = options.imgui_ini_path;
   io.IniFilename = w.imgui_ini_path.empty() ? nullptr : w.imgui_ini_path.c_str();
-  io.ConfigFlags |= ImGuiConfigFlags_NavEnableKeyboard;
+  // No keyboard navigation: the editor's arrows and Space are its own (ui/panels/editor.cpp).
   ImGui::StyleColorsDark();
   ImGui_ImplGlfw_InitForOpenGL(w.handle, true);
   ImGui_ImplOpenGL3_Init("#version 330 core");

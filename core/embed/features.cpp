@@ -78,13 +78,14 @@ Eigen::VectorXd motion_feature(const Motion& motion, const FeatureBasis& basis) 
   return out;
 }
 
-Eigen::MatrixXd feature_matrix(const std::vector<const Motion*>& motions,
-                               const FeatureBasis& basis) {
+Eigen::MatrixXd feature_matrix(const std::vector<const Motion*>& motions, const FeatureBasis& basis,
+                               CancelFlag cancel) {
   if (motions.empty()) return Eigen::MatrixXd(0, 0);
   const int size = basis.feature_size(motions.front()->frame_count);
   Eigen::MatrixXd rows(static_cast<Eigen::Index>(motions.size()), size);
   rows.setZero();
   for (size_t i = 0; i < motions.size(); ++i) {
+    if (cancel_requested(cancel)) return rows;
     const Eigen::VectorXd f = motion_feature(*motions[i], basis);
     const Eigen::Index m = std::min<Eigen::Index>(f.size(), size);
     rows.row(static_cast<Eigen::Index>(i)).head(m) = f.head(m).transpose();
@@ -117,7 +118,7 @@ Eigen::VectorXd motion_feature(const Motion& motion, const std::vector<double>& 
   return motion_feature(motion, basis);
 }
 
-Eigen::MatrixXd pairwise_distances(const Eigen::MatrixXd& rows) {
+Eigen::MatrixXd pairwise_distances(const Eigen::MatrixXd& rows, CancelFlag cancel) {
   const Eigen::Index n = rows.rows();
   Eigen::MatrixXd g(n, n);
   if (n == 0) return g;
@@ -130,12 +131,14 @@ Eigen::MatrixXd pairwise_distances(const Eigen::MatrixXd& rows) {
   for (Eigen::Index bi = 0; bi < tiles; ++bi)
     for (Eigen::Index bj = 0; bj <= bi; ++bj) tasks.emplace_back(bi, bj);
   parallel_for(static_cast<int>(tasks.size()), [&](int t) {
+    if (cancel_requested(cancel)) return;
     const Eigen::Index i0 = tasks[t].first * kTile, j0 = tasks[t].second * kTile;
     const Eigen::Index ni = std::min(kTile, n - i0), nj = std::min(kTile, n - j0);
     g.block(i0, j0, ni, nj).noalias() =
         rows.middleRows(i0, ni) * rows.middleRows(j0, nj).transpose();
   });
 
+  if (cancel_requested(cancel)) return g;
   // In place: read the lower triangle, write the distance to both triangles. The upper
   // entry written at (j, i) is never read again.
   for (Eigen::Index j = 0; j < n; ++j) {

@@ -30,6 +30,7 @@
 #include <Eigen/Geometry>
 #include <vector>
 
+#include "core/base/progress.h"
 #include "core/motion/motion.h"
 #include "core/prep/preprocess.h"
 
@@ -62,8 +63,8 @@ Eigen::VectorXd motion_feature(const Motion& motion, const FeatureBasis& basis);
 Eigen::MatrixXd feature_matrix(const PreparedSet& set);
 // One row per motion, with the given basis (e.g. the source clips' basis for dense samples).
 // All motions must have the same frame count.
-Eigen::MatrixXd feature_matrix(const std::vector<const Motion*>& motions,
-                               const FeatureBasis& basis);
+Eigen::MatrixXd feature_matrix(const std::vector<const Motion*>& motions, const FeatureBasis& basis,
+                               CancelFlag cancel = nullptr);
 // Pointers to every motion of a vector (for the two functions above; no by-value overloads,
 // because a braced list of two pointers would silently convert to a vector<Motion> range).
 std::vector<const Motion*> motion_pointers(const std::vector<Motion>& motions);
@@ -78,8 +79,9 @@ motion_feature(const Motion& motion, const std::vector<double>& weights);
 
 // Pairwise Euclidean distances between rows (n x n, symmetric, zero diagonal, >= 0). Uses the
 // Gram matrix (blocked GEMM on up to 2 threads); pairs that are close relative to their norms
-// are recomputed directly, so near-duplicate rows keep accurate small distances.
-Eigen::MatrixXd pairwise_distances(const Eigen::MatrixXd& rows);
+// are recomputed directly, so near-duplicate rows keep accurate small distances. With `cancel`
+// set the remaining tiles are skipped (the matrix is then incomplete: the caller checks).
+Eigen::MatrixXd pairwise_distances(const Eigen::MatrixXd& rows, CancelFlag cancel = nullptr);
 // Distances from one feature vector to every row (for out-of-sample projection).
 Eigen::VectorXd distances_to_rows(const Eigen::MatrixXd& rows, const Eigen::VectorXd& feature);
 

@@ -196,7 +196,7 @@ Eigen::VectorXd geodesic_row(const NeighborGraph& graph, int source) {
   return dist;
 }
 
-Eigen::MatrixXd geodesic_distances(const NeighborGraph& graph) {
+Eigen::MatrixXd geodesic_distances(const NeighborGraph& graph, CancelFlag cancel) {
   const int n = graph.node_count;
   const std::vector<int> order = source_order(n);
   std::vector<int> position(n);
@@ -206,12 +206,16 @@ Eigen::MatrixXd geodesic_distances(const NeighborGraph& graph) {
   Eigen::MatrixXd d(n, n);
   advise_huge_pages(d.data(), sizeof(double) * d.size());
   constexpr int kHalf = 32;  // sources per half-block; fixed, so results never depend on threads
-  for (int block = 0; block < n; block += 2 * kHalf)
+  for (int block = 0; block < n; block += 2 * kHalf) {
+    if (cancel_requested(cancel)) return d;
     parallel_for(2, [&](int half) {
       Scratch sc;
       const int begin = std::min(n, block + half * kHalf), end = std::min(n, begin + kHalf);
-      for (int p = begin; p < end; ++p) distances_after(g, p, block, begin, d, sc);
+      for (int p = begin; p < end && !cancel_requested(cancel); ++p)
+        distances_after(g, p, block, begin, d, sc);
     });
+  }
+  if (cancel_requested(cancel)) return d;
   constexpr int kTile = 64;  // mirror the lower triangle, tile by tile for the cache
   for (int jb = 0; jb < n; jb += kTile)
     for (int ib = jb; ib < n; ib += kTile)

@@ -13,6 +13,7 @@
 #pragma once
 #include <Eigen/Core>
 
+#include "core/base/progress.h"
 #include "core/embed/neighbor_graph.h"
 
 namespace manimo {
@@ -20,7 +21,9 @@ namespace manimo {
 // n x n matrix of shortest-path lengths; +infinity between nodes of different components.
 // Exactly symmetric with a zero diagonal. Equal to plain Dijkstra up to rounding (a path
 // found two ways whose lengths differ by under 1e-12 relative may be summed either way).
-Eigen::MatrixXd geodesic_distances(const NeighborGraph& graph);
+// With `cancel` set the remaining sources are skipped (the matrix is then incomplete: the
+// caller checks the flag and discards it).
+Eigen::MatrixXd geodesic_distances(const NeighborGraph& graph, CancelFlag cancel = nullptr);
 
 // Shortest-path lengths from `source` to every node (plain Dijkstra; +infinity when
 // unreachable). One row of geodesic_distances; used for landmarks and as its reference.

@@ -193,7 +193,9 @@ Result<IsomapResult> isomap(const Eigen::MatrixXd& distances, const IsomapOption
   }
 
   clock.lap(timings.graph_s, timings.graph_cpu_s);
-  r.geodesic = geodesic_distances(graph);
+  if (cancel_requested(options.cancel)) return Error{kCancelledError};
+  r.geodesic = geodesic_distances(graph, options.cancel);
+  if (cancel_requested(options.cancel)) return Error{kCancelledError};
   clock.lap(timings.geodesic_s, timings.geodesic_cpu_s);
   auto mds = classical_mds(r.geodesic, options.dims, 5);
   if (!mds) return Error{"ISOMAP: " + mds.error()};
@@ -206,6 +208,7 @@ Result<IsomapResult> isomap(const Eigen::MatrixXd& distances, const IsomapOption
                         std::to_string(k + 1) + " is zero");
 
   const int max_d = std::min(5, static_cast<int>(mds->eigenvalues.size()));
+  if (cancel_requested(options.cancel)) return Error{kCancelledError};
   Eigen::MatrixXd y(n, max_d);
   for (int k = 0; k < max_d; ++k)
     y.col(k) = std::sqrt(std::max(mds->eigenvalues[k], 0.0)) * mds->eigenvectors.col(k);

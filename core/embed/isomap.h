@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "core/base/progress.h"
 #include "core/base/result.h"
 
 namespace manimo {
@@ -18,6 +19,8 @@ struct IsomapOptions {
   int neighbors = 0;     // k of the k-NN graph; 0 = default_neighbor_count(n) (neighbor_graph.h)
   double epsilon = 0.0;  // > 0: epsilon-ball graph instead of k-NN
   bool raise_k_until_connected = true;  // k-NN only; otherwise a disconnected graph is an error
+  CancelFlag cancel =
+      nullptr;  // set: isomap stops within a chunk of Dijkstra runs (kCancelledError)
 };
 
 // Valid when coords is n x dims, geodesic n x n (symmetric, finite, zero diagonal) and

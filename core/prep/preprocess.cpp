@@ -130,8 +130,10 @@ Result<PreparedSet> preprocess(const std::vector<SourceClip>& input_clips,
       pose_joint_weights(clips[0].motion.skeleton(), body.body_root);
   const std::vector<Eigen::Quaterniond> refs = hemisphere_references(clips[0].motion, 0);
   std::vector<PoseTrack> tracks(count);
-  for (int i = 0; i < count; ++i)
+  for (int i = 0; i < count; ++i) {
+    if (cancel_requested(options.cancel)) return Error{kCancelledError};
     tracks[i] = make_pose_track(clips[i].motion, weights, refs, 0, clips[i].motion.frame_count);
+  }
 
   PreparedSet set;
   set.notes = body_notes;
@@ -149,6 +151,7 @@ Result<PreparedSet> preprocess(const std::vector<SourceClip>& input_clips,
   if (options.cycle == CycleMode::Auto) {
     int cyclic_count = 0;
     for (int i = 0; i < count; ++i) {
+      if (cancel_requested(options.cancel)) return Error{kCancelledError};
       cycles[i] = find_cycle(clips[i].motion, body, tracks[i]);
       cyclic_count += cycles[i].cyclic ? 1 : 0;
     }
@@ -217,6 +220,7 @@ Result<PreparedSet> preprocess(const std::vector<SourceClip>& input_clips,
   std::vector<Eigen::Quaterniond> hemisphere;
   set.clips.resize(count);
   for (int step = 0; step < count; ++step) {
+    if (cancel_requested(options.cancel)) return Error{kCancelledError};
     const int i = order[step];
     // The reference keeps its own timing (DTW of a clip with itself can wander through
     // held poses, and the smooth fit would follow it).

@@ -17,7 +17,8 @@ enum class CycleMode { Auto, None };
 
 struct PreprocessOptions {
   CycleMode cycle = CycleMode::Auto;
-  int frames = 0;  // common length L; 0 = the reference (medoid) clip's length
+  int frames = 0;               // common length L; 0 = the reference (medoid) clip's length
+  CancelFlag cancel = nullptr;  // set: preprocess stops between clips (kCancelledError)
 };
 
 // A clip after preprocessing: `motion` has exactly PreparedSet::frames frames, starts at the

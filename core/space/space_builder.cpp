@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <optional>
 #include <string>
 
 #include "core/base/number_text.h"
@@ -36,18 +37,30 @@ Eigen::MatrixXd align_to(const Eigen::MatrixXd& coords, const Eigen::MatrixXd& t
   return ((coords.rowwise() - c_mean) * r).rowwise() + t_mean;
 }
 
-IsomapOptions isomap_options(const SpaceParameters& p) {
+IsomapOptions isomap_options(const SpaceParameters& p, CancelFlag cancel) {
   IsomapOptions o;
+  o.cancel = cancel;
   o.dims = p.dims;
   o.neighbors = p.neighbors;
   o.epsilon = p.epsilon;
   return o;
 }
 
-Eigen::MatrixXd sample_features(const std::vector<Motion>& samples, const FeatureBasis& basis) {
+Eigen::MatrixXd sample_features(const std::vector<Motion>& samples, const FeatureBasis& basis,
+                                CancelFlag cancel = nullptr) {
   std::vector<const Motion*> ptrs;
   for (const Motion& m : samples) ptrs.push_back(&m);
-  return feature_matrix(ptrs, basis);
+  return feature_matrix(ptrs, basis, cancel);
+}
+
+// The samples' distances; nullopt once cancelled (features and distances stop part-way).
+std::optional<Eigen::MatrixXd> sample_distances(const std::vector<Motion>& samples,
+                                                const FeatureBasis& basis, CancelFlag cancel) {
+  const Eigen::MatrixXd features = sample_features(samples, basis, cancel);
+  if (cancel_requested(cancel)) return std::nullopt;
+  Eigen::MatrixXd d = pairwise_distances(features, cancel);
+  if (cancel_requested(cancel)) return std::nullopt;
+  return d;
 }
 
 }  // namespace
@@ -105,9 +118,10 @@ Result<Space> build_space(const std::vector<SourceClip>& clips, const SpaceParam
   PreprocessOptions po;
   po.cycle = p.cycle;
   po.frames = p.frames;
+  po.cancel = cancel;
   auto prepared = preprocess(clips, po, report(0.0, pre_end));
   if (!prepared) return Error{prepared.error()};
-  if (cancelled()) return Error{"build cancelled"};
+  if (cancelled()) return Error{kCancelledError};
   PreparedSet& set = *prepared;
   stats.preprocess_s = since(t0);
   // A space its file could not hold is refused now, before the long part.
@@ -163,8 +177,9 @@ Result<Space> build_space(const std::vector<SourceClip>& clips, const SpaceParam
   const auto t_embed = Clock::now();
   if (progress) progress(pre_end, "ISOMAP of the clips");
   const FeatureBasis basis = space_feature_basis(s);
-  auto clip_space =
-      isomap(pairwise_distances(sample_features(s.samples, basis)), isomap_options(p));
+  const std::optional<Eigen::MatrixXd> clip_distances = sample_distances(s.samples, basis, cancel);
+  if (!clip_distances) return Error{kCancelledError};
+  auto clip_space = isomap(*clip_distances, isomap_options(p, cancel));
   if (!clip_space) return Error{clip_space.error()};
   for (const std::string& n : clip_space->notes) s.notes.push_back(n);
   s.clip_coords = clip_space->coords;
@@ -174,7 +189,7 @@ Result<Space> build_space(const std::vector<SourceClip>& clips, const SpaceParam
   s.residual_variance = clip_space->residual_variance;
   s.neighbors_used = clip_space->neighbors_used;
   stats.embed_s = since(t_embed);
-  if (cancelled()) return Error{"build cancelled"};
+  if (cancelled()) return Error{kCancelledError};
 
   // 3. Dense resampling, pass by pass; the set is re-embedded after each pass.
   if (resample) {
@@ -195,7 +210,7 @@ Result<Space> build_space(const std::vector<SourceClip>& clips, const SpaceParam
       auto rs = dense_resample(current, s.samples, s.recipes, s.body(), ro,
                                report(lo, lo + span * 0.4), cancel);
       if (!rs) return Error{rs.error()};
-      if (rs->cancelled) return Error{"build cancelled"};
+      if (rs->cancelled) return Error{kCancelledError};
       stats.resample_s += since(t_res);
       stats.candidates += rs->candidates;
       stats.threshold = rs->threshold;
@@ -217,9 +232,11 @@ Result<Space> build_space(const std::vector<SourceClip>& clips, const SpaceParam
       // 4. Re-embed the dense set.
       const auto t_re = Clock::now();
       if (progress) progress(lo + span * 0.4, "ISOMAP of the dense samples");
-      auto dense = isomap(pairwise_distances(sample_features(s.samples, basis)), isomap_options(p));
+      const std::optional<Eigen::MatrixXd> distances = sample_distances(s.samples, basis, cancel);
+      if (!distances) return Error{kCancelledError};
+      auto dense = isomap(*distances, isomap_options(p, cancel));
       if (!dense) return Error{dense.error()};
-      if (cancelled()) return Error{"build cancelled"};
+      if (cancelled()) return Error{kCancelledError};
       for (const std::string& n : dense->notes) s.notes.push_back("dense set: " + n);
       current = align_to(dense->coords, s.clip_coords);
       s.residual_variance = dense->residual_variance;

@@ -43,6 +43,9 @@ struct SkeletonPose {
   bool ghost = false;    // drawn translucent after the opaque skeletons, casts no shadow
   std::string label;     // for logs and debugging only
   int follow_joint = 0;  // the joint the FollowRoot camera tracks (the body's moving root)
+  // Head joints with no bone beyond them (a zero-length End Site, as in the Bandai clips):
+  // each is drawn as a head sphere past the joint, along the bone that reaches it.
+  std::vector<int> heads;
 };
 
 // A polyline in world space, e.g. the root trajectory or a wrist path.
@@ -97,6 +100,16 @@ inline SkeletonPose make_skeleton_pose(const Skeleton& skeleton, const WorldPose
   out.parents.reserve(skeleton.joints.size());
   for (size_t j = 0; j < skeleton.joints.size(); ++j)
     out.parents.push_back(j < floating.size() && floating[j] ? -1 : skeleton.joints[j].parent);
+  for (size_t j = 0; j < skeleton.joints.size() && j < pose.positions.size(); ++j) {
+    const Joint& joint = skeleton.joints[j];
+    std::string name = joint.name;
+    for (char& c : name) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+    bool leaf = true;
+    for (const Joint& other : skeleton.joints) leaf &= other.parent != static_cast<int>(j);
+    const bool no_end_bone = !joint.has_end_site || joint.end_site_offset.norm() < 1e-6;
+    if (name.find("head") != std::string::npos && leaf && no_end_bone && joint.parent >= 0)
+      out.heads.push_back(static_cast<int>(j));
+  }
   out.color = color;
   out.ghost = ghost;
   out.follow_joint = follow_joint >= 0 && follow_joint < static_cast<int>(pose.positions.size())

@@ -8,8 +8,10 @@
 #include <random>
 
 #include "core/embed/features.h"
+#include "core/embed/geodesic.h"
 #include "core/embed/isomap.h"
 #include "core/embed/mds.h"
+#include "core/embed/neighbor_graph.h"
 #include "point_sets.h"
 #include "procrustes.h"
 
@@ -248,4 +250,25 @@ TEST_CASE("timing: pairwise distances and ISOMAP of 2000 samples of dimension 21
 
 TEST_CASE("the distances of one row are a zero 1 x 1 matrix") {
   CHECK(pairwise_distances(Eigen::MatrixXd::Ones(1, 3))(0, 0) == 0.0);
+}
+
+TEST_CASE("isomap and the geodesics stop on the cancel flag with the cancelled error") {
+  std::mt19937 rng(3);
+  std::normal_distribution<double> g;
+  Eigen::MatrixXd x(300, 3);
+  for (int i = 0; i < x.rows(); ++i)
+    for (int j = 0; j < 3; ++j) x(i, j) = g(rng);
+  const Eigen::MatrixXd d = pairwise_distances(x);
+  std::atomic<bool> cancel{true};
+  IsomapOptions o;
+  o.cancel = &cancel;
+  const auto r = isomap(d, o);
+  REQUIRE_FALSE(r.ok());
+  CHECK(r.error() == std::string(kCancelledError));
+  // The geodesics skip every remaining source once cancelled: nothing is computed.
+  const NeighborGraph graph = knn_graph(d, 8);
+  const Eigen::MatrixXd partial = geodesic_distances(graph, &cancel);
+  CHECK(partial.rows() == 300);
+  cancel = false;
+  CHECK(isomap(d, o).ok());
 }

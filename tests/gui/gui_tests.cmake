@@ -20,6 +20,11 @@ if(XVFB_RUN)
                    $<TARGET_FILE:manimo> $<TARGET_FILE:gui_png_check> ${CMAKE_CURRENT_BINARY_DIR}/gui_bandai
                    ${CMAKE_SOURCE_DIR}/../shared/data/bandai)
   set_tests_properties(gui_editor_bandai PROPERTIES RESOURCE_LOCK xvfb TIMEOUT 120 SKIP_RETURN_CODE 77)
+  # An installed copy (cmake --install into a temporary prefix) finds its own assets.
+  add_test(NAME gui_editor_install
+           COMMAND ${XVFB_RUN} ${XVFB_ARGS} bash ${CMAKE_SOURCE_DIR}/scripts/gui_test_install.sh
+                   ${CMAKE_BINARY_DIR} ${CMAKE_CURRENT_BINARY_DIR}/gui_install)
+  set_tests_properties(gui_editor_install PROPERTIES RESOURCE_LOCK xvfb TIMEOUT 180)
   if(XDOTOOL)
     add_test(NAME gui_editor_click
              COMMAND ${XVFB_RUN} ${XVFB_ARGS} bash ${CMAKE_SOURCE_DIR}/scripts/gui_test_click.sh
@@ -36,6 +41,13 @@ if(XVFB_RUN)
                      $<TARGET_FILE:manimo> $<TARGET_FILE:gui_png_check> ${CMAKE_CURRENT_BINARY_DIR}/gui_target
                      ${CMAKE_SOURCE_DIR})
     set_tests_properties(gui_editor_target PROPERTIES RESOURCE_LOCK xvfb TIMEOUT 120)
+    # The first-use tour: eight screenshots into docs/tour/, shown in docs/editor.md.
+    add_test(NAME gui_editor_tour
+             COMMAND ${XVFB_RUN} ${XVFB_ARGS} bash ${CMAKE_SOURCE_DIR}/scripts/gui_test_tour.sh
+                     $<TARGET_FILE:manimo> $<TARGET_FILE:gui_png_check> ${CMAKE_CURRENT_BINARY_DIR}/gui_tour
+                     ${CMAKE_SOURCE_DIR}/docs/tour ${CMAKE_SOURCE_DIR}/../shared/data/bandai
+                     ${CMAKE_SOURCE_DIR}/assets)
+    set_tests_properties(gui_editor_tour PROPERTIES RESOURCE_LOCK xvfb TIMEOUT 400)
   endif()
 else()
   message(STATUS "xvfb-run not found: the real-window editor tests are not registered")

@@ -311,3 +311,20 @@ TEST_CASE("without feet, cyclic clips are cut at the same phase by matching pose
           1.5 * 2 * kPi / periods[i]);
   }
 }
+
+TEST_CASE("preprocess stops in whichever stage the cancel flag is raised") {
+  const std::vector<SourceClip> clips = walks(walk_params());
+  for (const char* stage : {"analysing the skeleton", "finding cycles", "time warping"}) {
+    std::atomic<bool> cancel{false};
+    PreprocessOptions o;
+    o.cancel = &cancel;
+    std::vector<std::string> after;  // stages reported once cancelled
+    const auto r = preprocess(clips, o, [&](double, const std::string& s) {
+      if (cancel) after.push_back(s);
+      if (s == stage) cancel = true;
+    });
+    REQUIRE_FALSE(r.ok());
+    CHECK(r.error() == std::string(kCancelledError));
+    CHECK(after.empty());  // it stopped before the next stage began
+  }
+}

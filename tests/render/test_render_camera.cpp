@@ -58,6 +58,11 @@ TEST_CASE("orbit turns by the sensitivity and clamps the pitch short of the pole
   CHECK(cam.pitch_rad == doctest::Approx(0.2 - 5 * cam.orbit_rad_per_px));
   camera_orbit(cam, 0, 100000);
   CHECK(cam.pitch_rad == doctest::Approx(1.5));
+  // Looking up from below stops with the eye just above the floor (y = 1), not under it.
+  camera_orbit(cam, 0, -100000);
+  CHECK(cam.pitch_rad == doctest::Approx(std::asin((1 - cam.target.y) / cam.distance)));
+  CHECK(camera_eye(cam).y == doctest::Approx(1).epsilon(1e-3));
+  cam.target.y = 1e5f;  // far above the floor the pitch clamp short of the pole applies
   camera_orbit(cam, 0, -100000);
   CHECK(cam.pitch_rad == doctest::Approx(-1.5));
   // Yaw stays bounded however far the user drags.
@@ -229,4 +234,27 @@ TEST_CASE("the view is redrawn exactly when the scene, camera or size changes") 
   Viewport wider = vp;
   wider.width_px = 321;
   CHECK(view_request_key(req, cam, wider) != key);
+}
+
+TEST_CASE("follow with a preview beside the synthesis keeps both walkers in view") {
+  OrbitCamera cam;
+  ViewRequest req;
+  req.width_px = 800, req.height_px = 600;
+  req.camera_mode = CameraMode::FollowRoot;
+  // Two walkers 150 cm apart that drift apart as they walk along +Z (different speeds).
+  for (int step = 0; step < 40; ++step) {
+    const double z_synth = 30.0 * step, z_preview = 45.0 * step;
+    req.skeletons = {two_joint_pose({0, 90, z_synth}, {0, 170, z_synth}),
+                     two_joint_pose({150, 90, z_preview}, {150, 170, z_preview})};
+    camera_apply(cam, req);
+    for (const SkeletonPose& s : req.skeletons)
+      for (const Eigen::Vector3d& p : s.joint_positions) {
+        const glm::vec2 px = to_pixels(cam, {float(p.x()), float(p.y()), float(p.z())}, 800, 600);
+        CHECK(px.x >= 0);
+        CHECK(px.x <= 800);
+        CHECK(px.y >= 0);
+        CHECK(px.y <= 600);
+      }
+  }
+  CHECK(cam.target.x == doctest::Approx(75));  // between the two, not on the first only
 }

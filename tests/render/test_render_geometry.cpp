@@ -157,3 +157,31 @@ TEST_CASE("shadows are darkest and tightest where the body touches the ground") 
     CHECK(b.z == 0);
   }
 }
+
+TEST_CASE("a head joint with a zero-length End Site is drawn as a head past the neck") {
+  // Neck -> Head (10 up), the Head's End Site at the joint itself, as the Bandai clips have.
+  manimo::Skeleton sk;
+  sk.joints.push_back({"Neck", -1, {0, 150, 0}, {}, false, "", {}});
+  sk.joints.push_back({"Head", 0, {0, 10, 0}, {}, true, "", {0, 0, 0}});
+  manimo::WorldPose wp;
+  wp.positions = {{0, 150, 0}, {0, 160, 0}};
+  wp.end_sites = wp.positions;
+  const SkeletonPose bare = make_skeleton_pose(sk, wp, {1, 1, 1, 1}, false, {});
+  REQUIRE(bare.heads == std::vector<int>{1});
+  std::vector<MeshInstance> bones, joints;
+  const float scale = 170;
+  append_skeleton_instances(bare, scale, bones, joints);
+  REQUIRE(bones.size() == 1);  // Neck-Head only: the End Site has no length
+  bool head = false;
+  for (const MeshInstance& j : joints)
+    if (j.p0[3] == doctest::Approx(0.045f * scale)) {
+      head = true;
+      CHECK(j.p0[0] == 0);
+      CHECK(j.p0[1] == doctest::Approx(160 + 0.8 * 0.045 * scale));  // past the joint, upwards
+    }
+  CHECK(head);
+  // A head with a real End Site bone (the demo skeleton) is drawn as that bone: no sphere.
+  sk.joints[1].end_site_offset = {0, 12, 0};
+  wp.end_sites[1] = {0, 172, 0};
+  CHECK(make_skeleton_pose(sk, wp, {1, 1, 1, 1}, false, {}).heads.empty());
+}

@@ -5,6 +5,7 @@
 #include <atomic>
 #include <chrono>
 #include <cmath>
+#include <filesystem>
 #include <new>
 #include <stdexcept>
 #include <thread>
@@ -258,9 +259,9 @@ TEST_CASE_FIXTURE(
   CHECK(playback_phase(state.playback) == doctest::Approx(phase));
   editor_step(state, engine, {kKeyUp});
   CHECK(state.synth.at.y == doctest::Approx(at.y + 1 / ppu));
-  // Away from the plot the arrows step frames.
-  mouse_at(1000, 700);
-  editor_step(state, engine);
+  // Away from the plot (neither hovered nor focused: a click elsewhere takes the focus) the
+  // arrows step frames.
+  click(state, engine, {1000, 700}, ImGuiMouseButton_Left);
   const int frame = playback_frame(state.playback);
   editor_step(state, engine, {kKeyRight});
   CHECK(playback_frame(state.playback) == frame + 1);
@@ -270,8 +271,11 @@ TEST_CASE_FIXTURE(
   CHECK(f.view.camera.frame_requested);
   editor_step(state, engine, {state.keys.key_e}, /*ctrl=*/true);
   REQUIRE(fake.written.size() == 1);
-  CHECK(fake.written[0] == "synth.bvh");
-  CHECK(state.log.lines.back() == "export path=synth.bvh");
+  // A relative name goes to the export folder (the current directory here), said in full.
+  const std::string full = (std::filesystem::current_path() / "synth.bvh").string();
+  CHECK(fake.written[0] == full);
+  CHECK(state.log.lines.back() == "export path=" + full);
+  CHECK(state.messages.status == "wrote " + full);
   const SceneRequest shot = editor_step(state, engine, {state.keys.key_f12});
   CHECK(shot.screenshot_path.find("manimo-") != std::string::npos);
   editor_report_screenshot(state, shot.screenshot_path, ok_status());
@@ -350,7 +354,11 @@ TEST_CASE("a build runs on a worker thread, the UI keeps drawing, Cancel stops i
   gate.open();
   step_until_built(state, engine);
   CHECK_FALSE(state.build.job);
-  CHECK(state.messages.errors.back() == "build failed: cancelled");
+  // A cancel is not a failure: a status line and a `cancel` log line, no "build failed".
+  REQUIRE(state.messages.errors.size() == 1);  // the refused second build only
+  CHECK(state.messages.errors[0] == "a build is already running: wait for it or cancel it");
+  CHECK(state.messages.status == "build of space cancelled");
+  CHECK(state.log.lines.back() == "cancel name=space");
   CHECK(state.spaces.size() == 1);
   // A build that finishes adds the space, makes it active and logs it.
   state.build.params.samples = 7;  // the fake's fast path
@@ -406,7 +414,12 @@ TEST_CASE("builds queued after a Cancel are still published, in queue order") {
   REQUIRE(state.spaces.size() == 2);
   CHECK(state.spaces[0].view.name == "after1");
   CHECK(state.spaces[1].view.name == "after2");
-  CHECK(state.messages.errors.back() == "build failed: cancelled");
+  // A cancel is not a failure: a `cancel` log line for each cancelled build, no error.
+  CHECK(state.messages.errors.empty());
+  std::vector<std::string> cancels;
+  for (const std::string& l : state.log.lines)
+    if (l.rfind("cancel ", 0) == 0) cancels.push_back(l);
+  CHECK(cancels == std::vector<std::string>{"cancel name=slow0", "cancel name=slow1"});
 }
 
 TEST_CASE(
@@ -444,8 +457,9 @@ TEST_CASE(
   req.cache_path = temp_dir("uifix_cache") + "/cached.space";
   REQUIRE(editor_start_build(state, engine, req));
   wait_for_job();
-  // A cache write that throws costs only the cache: the built space is still published.
-  CHECK(state.messages.errors.back() == "build failed: unknown exception");
+  // A cache write that throws costs only the cache: the built space is still published, with
+  // no error of its own (and the earlier build failures are stale once a build works).
+  CHECK(state.messages.errors.empty());
   REQUIRE(state.spaces.size() == 1);
   CHECK(state.spaces[0].view.name == "cached");
   // A build that finished but was never polled is published when the next one starts.

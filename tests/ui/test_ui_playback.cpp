@@ -83,6 +83,20 @@ TEST_CASE("frame step pauses and wraps when looping, clamps otherwise") {
   CHECK(playback_phase(empty) == 0);
 }
 
+TEST_CASE("the timeline names the frame shown: the last frame of a cycle is not frame 0") {
+  Playback p;
+  playback_set_motion(p, 33, 1.0 / 30, true);  // a 1.10 s cycle
+  p.time_s = 1.09;                             // between frame 32 and the wrap to frame 0
+  CHECK(playback_frame(p) == 32);
+  CHECK(playback_frame_position(p).frame_a == 32);
+  p.time_s = 1.0999;
+  CHECK(playback_frame(p) == 32);
+  p.time_s = 5 * p.frame_time_s;  // a time set from a frame number stays on that frame
+  CHECK(playback_frame(p) == 5);
+  p.time_s = 0.5 * p.frame_time_s;
+  CHECK(playback_frame(p) == 0);
+}
+
 TEST_CASE("an absurd frame time (1e308) gives finite positions, never NaN") {
   Playback p;
   playback_set_motion(p, 10, 1e308, false);

@@ -132,3 +132,36 @@ TEST_CASE("ticks far from the origin at a deep zoom end promptly with a bounded 
   CHECK(near[0] == 1e6);
   CHECK(near[4] == 1e6 + 4);
 }
+
+TEST_CASE("the legend goes to the corner that hides the fewest points") {
+  const ScreenRect plot{0, 0, 400, 300};
+  // Points crowd the top-left corner: the legend moves to the bottom-left.
+  std::vector<Vec2d> pts;
+  for (int i = 0; i < 20; ++i) pts.push_back({20.0 + i, 40.0 + i});
+  pts.push_back({380, 40});  // one in the top-right
+  const ScreenRect r = plot_legend_rect(pts, plot, 120, 60);
+  CHECK(r.x0 == 6);
+  CHECK(r.y1 == doctest::Approx(300 - 6 - 32));
+  CHECK(r.width() == 120);
+  CHECK(r.height() == 60);
+  for (const Vec2d& p : pts) CHECK_FALSE(r.contains(p));
+  // Nothing in the way: top-left, below the top edge's label.
+  const ScreenRect empty = plot_legend_rect({}, plot, 120, 60);
+  CHECK(empty.x0 == 6);
+  CHECK(empty.y0 == 6 + 16);
+}
+
+TEST_CASE("a source clip under the legend counts for many dense samples") {
+  const ScreenRect plot{0, 0, 400, 300};
+  // Top-left: one source clip; bottom-left: three dense samples; each right corner: two.
+  const std::vector<Vec2d> pts = {{30, 40},  {30, 240}, {40, 240},  {50, 240},
+                                  {300, 40}, {310, 40}, {300, 240}, {310, 240}};
+  const ScreenRect by_count = plot_legend_rect(pts, plot, 120, 60);
+  CHECK(by_count.contains({30, 40}));  // counted alike, the single point is hidden
+  std::vector<double> weights(pts.size(), 1.0);
+  weights[0] = 25;
+  const ScreenRect weighted = plot_legend_rect(pts, plot, 120, 60, 6, weights);
+  CHECK_FALSE(weighted.contains({30, 40}));
+  CHECK(weighted.x0 == 400 - 6 - 120);  // top-right: two dense samples hidden, the fewest
+  CHECK(weighted.y0 == 6 + 16);
+}

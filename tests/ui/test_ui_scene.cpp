@@ -268,3 +268,30 @@ TEST_CASE("trails are sampled only once shown; options change the scene, not the
   CHECK_FALSE(s.synth.scene.valid);
   CHECK_FALSE(s.preview.scene.valid);
 }
+
+TEST_CASE("the trails stay under a looping walker: shifted by the same loop displacement") {
+  EditorState s;
+  const Engine engine = walking_engine();
+  editor_add_space(s, two_point_space(), true);
+  REQUIRE(editor_synthesize_at(s, engine, {2, 0}, false));
+  REQUIRE(editor_preview_sample(s, engine, 1, true));
+  s.options.side_by_side = true;
+  REQUIRE(s.playback.cyclic);
+  // At the same phase of loop 0 and of loop 3, each skeleton's root relative to the start of
+  // its root trail is the same: the trail walks on with the skeleton.
+  auto root_minus_trail = [&](int skeleton, int trail) {
+    render::ViewRequest req;
+    fill_scene(s, req);
+    REQUIRE(req.trails.size() == 4);
+    Eigen::Vector3d d = req.skeletons[skeleton].joint_positions[0] - req.trails[trail].points[0];
+    d.y() = 0;
+    return d;
+  };
+  s.playback.time_s = 0.3 * playback_duration_s(s.playback);
+  const Eigen::Vector3d synth0 = root_minus_trail(0, 0), preview0 = root_minus_trail(1, 2);
+  s.playback.loops_completed = 3;
+  const Eigen::Vector3d synth3 = root_minus_trail(0, 0), preview3 = root_minus_trail(1, 2);
+  CHECK((synth3 - synth0).norm() == doctest::Approx(0).epsilon(1e-9));
+  CHECK((preview3 - preview0).norm() == doctest::Approx(0).epsilon(1e-9));
+  CHECK(s.synth.scene.cycle_displacement.norm() > 10);  // the walk does move per loop
+}

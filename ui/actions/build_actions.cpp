@@ -9,6 +9,7 @@
 #include <filesystem>
 #include <limits>
 
+#include "core/base/progress.h"
 #include "core/space/resample.h"
 #include "ui/actions/editor_actions.h"
 #include "ui/actions/space_cache.h"
@@ -29,6 +30,9 @@ void take_foreground_result(EditorState& state, const Engine& engine) {
   if (std::optional<Result<SpaceView>> result = build_job_take_result(*b.job)) {
     const BuildRequest request = b.job->request;
     const double seconds = b.job->build_s;
+    // Whatever a cancelled job returned (a cancel seen by the engine, or an error on its way
+    // out), it ended because the user cancelled it.
+    if (b.job->cancel && !result->ok()) *result = Error{kCancelledError};
     b.job.reset();
     finish_build(state, engine, request, seconds, *result);
   }
@@ -104,13 +108,48 @@ void editor_cancel_build(EditorState& state) {
 }
 
 namespace {
+// What a rebuild keeps of the space it replaces: the clips left out stay listed (unticked,
+// so they can be ticked again), a label keeps its index (hence its colour). Pins are
+// dropped: their coordinates belong to the old embedding, not to this one.
+void keep_across_rebuild(LoadedSpace& old, SpaceView& rebuilt) {
+  for (const ClipInfo& c : old.view.clips) {
+    const bool present = std::any_of(rebuilt.clips.begin(), rebuilt.clips.end(),
+                                     [&](const ClipInfo& n) { return n.file == c.file; });
+    if (!present && !c.included) rebuilt.clips.push_back(c);
+  }
+  std::vector<std::string> labels;
+  for (const std::string& l : old.view.labels)
+    if (std::find(rebuilt.labels.begin(), rebuilt.labels.end(), l) != rebuilt.labels.end())
+      labels.push_back(l);
+  for (const std::string& l : rebuilt.labels)
+    if (std::find(labels.begin(), labels.end(), l) == labels.end()) labels.push_back(l);
+  for (PlotPoint& p : rebuilt.points)
+    if (p.label >= 0 && p.label < static_cast<int>(rebuilt.labels.size()))
+      p.label = static_cast<int>(std::find(labels.begin(), labels.end(), rebuilt.labels[p.label]) -
+                                 labels.begin());
+  rebuilt.labels = std::move(labels);
+  old.pins.clear();
+}
+
 // Adds (or, for a rebuild, replaces) the space a finished job produced, or shows its error.
 void publish_build(EditorState& state, const Engine& engine, const BuildRequest& request,
                    double seconds, Result<SpaceView>& result) {
   if (!result.ok()) {
+    // A cancel the user asked for is not a failure: a status line and a `cancel` log line.
+    if (result.error() == kCancelledError) {
+      log_cancel(state.log, request.name);
+      editor_status(state, "build of " + request.name + " cancelled");
+      return;
+    }
     editor_error(state, "build failed: " + result.error());
     return;
   }
+  // A build that worked makes the earlier build failures stale.
+  std::vector<std::string>& errors = state.messages.errors;
+  errors.erase(
+      std::remove_if(errors.begin(), errors.end(),
+                     [](const std::string& e) { return e.rfind("build failed:", 0) == 0; }),
+      errors.end());
   SpaceView space = std::move(result.value());
   const bool opened = !request.open_path.empty();  // a cached space opened on the worker
   if (opened) {
@@ -140,6 +179,7 @@ void publish_build(EditorState& state, const Engine& engine, const BuildRequest&
     if (state.spaces[i].view.name == space.name) index = static_cast<int>(i);
   const bool activate = request.activate || state.active_space < 0;
   if (index >= 0) {
+    keep_across_rebuild(state.spaces[index], space);
     state.spaces[index].view = std::move(space);
     state.spaces[index].plot.fitted = false;
     state.spaces[index].influence_radius.clear();
@@ -196,6 +236,7 @@ void editor_poll_build(EditorState& state, const Engine& engine) {
   // demo's grabs come first however long the others take.
   for (size_t i = 0; i < b.background.size();) {
     if (std::optional<Result<SpaceView>> result = build_job_take_result(*b.background[i].job)) {
+      if (b.background[i].job->cancel && !result->ok()) *result = Error{kCancelledError};
       b.parked.push_back({b.background[i].sequence, b.background[i].job->request,
                           b.background[i].job->build_s, std::move(*result)});
       b.background.erase(b.background.begin() + static_cast<long>(i));

@@ -43,6 +43,10 @@ void editor_set_active_space(EditorState& state, const Engine& engine, int index
 // Pins the current synthesis point under a generated name ("pin 1", ...).
 void editor_pin_current(EditorState& state);
 // Writes the current synthesised motion to `path` (atomic).
+// Where an output named `name` goes: an absolute name as it is, a relative one in the export
+// folder (settings.export_dir, shown in the Export tab; "" = the current directory), as an
+// absolute path so the status bar and the log say exactly where the file is.
+std::string editor_output_path(const EditorState& state, const std::string& name);
 bool editor_export_current(EditorState& state, const Engine& engine, const std::string& path);
 // Writes each selected pin to DIR/NAME.bvh; returns the number written.
 int editor_export_pinned(EditorState& state, const Engine& engine, const std::string& dir);

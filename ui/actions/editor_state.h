@@ -158,6 +158,7 @@ struct ExportState {
   std::string grid_dir = "grid";
   int grid_n = 3, grid_m = 3;
   std::string space_path = "space.manimo";
+  std::string overwrite_pending;  // an export path that exists: the editor asks first
 };
 
 // Messages shown in the window: the status bar (last success) and errors (dismissable).
@@ -171,6 +172,7 @@ struct EditorOptions {
   bool show_help = false;
   bool show_trails = true;
   bool show_ghost = false;  // draw the previewed sample as a ghost over the synthesis
+  bool show_legend = true;  // the plot's legend (auto-placed in the emptiest corner)
   bool follow_root = true;
   bool side_by_side = true;  // preview beside the synthesis (offset along +X)
   int neighbors_k = 4;
@@ -200,6 +202,7 @@ struct EditorState {
   bool plot_focused = false;
   std::string typed_x, typed_y;           // precise entry fields
   std::vector<std::string> typed_coords;  // precise entry for d >= 3: one field per axis
+  int typed_shows_call = 0;               // the synthesis (SynthesisState::calls) they show
   // One-shot requests collected during the frame, handed to the app in the SceneRequest.
   bool want_frame_character = false;
   bool want_reset_view = false;
@@ -211,6 +214,8 @@ struct EditorState {
   float layout_width = 0, layout_height = 0;
   // Drag-synthesis bookkeeping: the plot point of the last synthesis in this drag.
   bool dragging_synthesis = false;
+  // Where the small line plots were last drawn (screen pixels), so tests see their size.
+  ScreenRect residual_plot_rect, warp_plot_rect;
 };
 
 LoadedSpace* active_space(EditorState& state);

@@ -26,6 +26,8 @@ void editor_pin_current(EditorState& state) {
   while (taken("pin " + std::to_string(n))) ++n;
   space->pins.push_back({"pin " + std::to_string(n), state.synth.at, true,
                          state.synth.point.size() > 2 ? state.synth.point : std::vector<double>{}});
+  log_line(state.log, "pin name=" + space->pins.back().name + " x=" + log_number(state.synth.at.x) +
+                          " y=" + log_number(state.synth.at.y));
   editor_status(state, "pinned " + space->pins.back().name);
 }
 
@@ -81,7 +83,18 @@ std::vector<double> point_at(EditorState& state, Vec2d at) {
 }
 }  // namespace
 
-bool editor_export_current(EditorState& state, const Engine& engine, const std::string& path) {
+std::string editor_output_path(const EditorState& state, const std::string& name) {
+  if (name.empty()) return name;
+  fs::path p(name);
+  if (p.is_relative() && !state.settings.export_dir.empty())
+    p = fs::path(state.settings.export_dir) / p;
+  std::error_code ec;
+  const fs::path absolute = fs::absolute(p, ec);
+  return (ec ? p : absolute).lexically_normal().string();
+}
+
+bool editor_export_current(EditorState& state, const Engine& engine, const std::string& name) {
+  const std::string path = editor_output_path(state, name);
   if (!state.synth.active) {
     editor_error(state, "nothing to export: click in the plot to synthesise a motion first");
     return false;
@@ -95,7 +108,8 @@ bool editor_export_current(EditorState& state, const Engine& engine, const std::
   return true;
 }
 
-int editor_export_pinned(EditorState& state, const Engine& engine, const std::string& dir) {
+int editor_export_pinned(EditorState& state, const Engine& engine, const std::string& name) {
+  const std::string dir = editor_output_path(state, name);
   LoadedSpace* space = active_space(state);
   if (!space || space->pins.empty()) {
     editor_error(state, "no pinned points to export: pin a point with P or the Pin button");
@@ -140,8 +154,9 @@ std::vector<Vec2d> export_grid_points(const SpaceView& space, int n, int m, Plot
   return out;
 }
 
-int editor_export_grid(EditorState& state, const Engine& engine, const std::string& dir, int n,
+int editor_export_grid(EditorState& state, const Engine& engine, const std::string& name, int n,
                        int m) {
+  const std::string dir = editor_output_path(state, name);
   LoadedSpace* space = active_space(state);
   if (!space) {
     editor_error(state, "no space is loaded");

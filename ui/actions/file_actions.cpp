@@ -32,7 +32,7 @@ bool editor_save_space(EditorState& state, const Engine& engine, const std::stri
   space->view.file = path;
   editor_attach_pins(state, *space, path, /*restore=*/false);
   settings_add_recent(state.settings, path);
-  log_export(state.log, path);
+  log_save(state.log, path);
   editor_status(state, "wrote " + path);
   return true;
 }

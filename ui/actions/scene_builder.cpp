@@ -81,11 +81,13 @@ render::SkeletonPose pose_at(const Motion& motion, const Playback& playback, ren
 }
 
 namespace {
-// The trails of one motion from its cached tracks, moved by `offset` (the root's stays on
-// the ground).
-void add_trails(const MotionSceneCache& c, render::Rgba color, const Eigen::Vector3d& offset,
-                render::ViewRequest& req) {
+// The trails of one motion from its cached tracks, moved by `offset` and, for a looping
+// cycle, by the same loop displacement pose_at carries the skeleton by (so the trails stay
+// under the walker); the root's stays on the ground.
+void add_trails(const MotionSceneCache& c, const Playback& playback, render::Rgba color,
+                Eigen::Vector3d offset, render::ViewRequest& req) {
   if (c.frame_count < 2 || c.joint_count == 0) return;
+  if (playback.cyclic) offset += c.cycle_displacement * playback.loops_completed;
   render::Trail root_trail{{}, {color.r, color.g, color.b, 0.6f}};
   root_trail.points.reserve(c.tracks.root_ground.size());
   for (const Eigen::Vector3d& p : c.tracks.root_ground) {
@@ -127,7 +129,8 @@ void fill_scene_from(const EditorState& state, const SceneNeeds& needs,
                                     Eigen::Vector3d::Zero(), synth_cache));
     req.skeletons.back().label = "synthesised";
     if (needs.synth_tracks)
-      add_trails(synth_cache, render::kSynthesisedColor, Eigen::Vector3d::Zero(), req);
+      add_trails(synth_cache, state.playback, render::kSynthesisedColor, Eigen::Vector3d::Zero(),
+                 req);
   }
   if (preview) {
     const Motion& m = state.preview.motion;
@@ -139,7 +142,8 @@ void fill_scene_from(const EditorState& state, const SceneNeeds& needs,
                                     ghost ? render::kGhostColor : render::kPreviewColor, ghost,
                                     offset, preview_cache));
     req.skeletons.back().label = ghost ? "ghost" : "preview";
-    if (needs.preview_tracks) add_trails(preview_cache, render::kPreviewColor, offset, req);
+    if (needs.preview_tracks)
+      add_trails(preview_cache, state.playback, render::kPreviewColor, offset, req);
   }
 }
 

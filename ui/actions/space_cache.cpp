@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cstdlib>
 #include <filesystem>
+#include <regex>
 #include <vector>
 
 #include "ui/actions/editor_actions.h"
@@ -31,7 +32,13 @@ std::string built_space_path(const std::string& dir, const std::string& space_na
   localtime_r(&when, &local);
   char stamp[32];
   std::strftime(stamp, sizeof stamp, "%Y%m%d-%H%M%S", &local);
-  return dir + "/" + file_stem_for(space_name) + "-" + stamp + ".space";
+  // A space opened from a kept build is named after its file: its stamp is replaced, not
+  // followed by a second one.
+  std::string stem = file_stem_for(space_name);
+  static const std::regex stamped("(.*)-[0-9]{8}-[0-9]{6}");
+  std::smatch m;
+  if (std::regex_match(stem, m, stamped)) stem = m[1].str();
+  return dir + "/" + stem + "-" + stamp + ".space";
 }
 
 int prune_built_spaces(const std::string& dir, int keep) {

@@ -159,7 +159,7 @@ Engine make_core_engine_unguarded() {
     std::vector<SourceClip> clips;
     std::vector<std::string> warnings, notes;
     for (size_t i = 0; i < req.files.size(); ++i) {
-      if (cancel) return Error{"build cancelled"};
+      if (cancel) return Error{kCancelledError};
       if (progress) progress(0.05 * i / req.files.size(), "reading " + req.files[i]);
       auto r = read_source_clips({req.files[i]}, warnings, notes);
       if (!r) return Error{r.error()};

@@ -39,6 +39,8 @@ void log_preview(ActionLog& log, const std::string& sample_name) {
   log_line(log, "preview sample=" + sample_name);
 }
 void log_export(ActionLog& log, const std::string& path) { log_line(log, "export path=" + path); }
+void log_cancel(ActionLog& log, const std::string& name) { log_line(log, "cancel name=" + name); }
+void log_save(ActionLog& log, const std::string& path) { log_line(log, "save path=" + path); }
 void log_screenshot(ActionLog& log, const std::string& path) {
   log_line(log, "screenshot path=" + path);
 }

@@ -1,7 +1,8 @@
 // The `--log` action lines: one line per user action, for users' scripts and for tests.
 // `open path=...`, `build samples=... seconds=...`, `synthesize x=... y=... k=...`,
 // `synthesize point=A,B,C k=...` (a space with d >= 3), `preview sample=NAME`, `export path=...`,
-// `error message=...`.
+// `save path=...`, `space name=...` (the space shown changed), `pin name=... x=... y=...`, `save
+// path=...`, `cancel name=...`, `error message=...`.
 #pragma once
 #include <string>
 #include <vector>
@@ -23,6 +24,8 @@ void log_synthesize(ActionLog& log, double x, double y, int k);
 void log_synthesize_point(ActionLog& log, const std::vector<double>& point, int k);
 void log_preview(ActionLog& log, const std::string& sample_name);
 void log_export(ActionLog& log, const std::string& path);
+void log_cancel(ActionLog& log, const std::string& name);  // `cancel name=...`: a build
+void log_save(ActionLog& log, const std::string& path);    // `save path=...`: a space file
 void log_screenshot(ActionLog& log, const std::string& path);
 void log_error(ActionLog& log, const std::string& message);
 void log_note(ActionLog& log, const std::string& message);

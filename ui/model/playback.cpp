@@ -94,8 +94,11 @@ int playback_frame(const Playback& p) {
   if (p.frame_count <= 0) return 0;
   double t = p.time_s / p.frame_time_s;
   if (!std::isfinite(t)) t = 0;
-  // Clamped in double first: a frame index past INT_MAX is no frame.
-  const int f = static_cast<int>(std::round(std::clamp(t, -2e9, 2e9)));
+  // The frame being shown (the pose blends from it towards the next), not the nearest one:
+  // rounding would name frame 0 over the last frame's span of a cycle. The small bias keeps
+  // a time set to a whole frame (frame * frame_time_s) on that frame. Clamped in double
+  // first: a frame index past INT_MAX is no frame.
+  const int f = static_cast<int>(std::floor(std::clamp(t, -2e9, 2e9) + 1e-6));
   return p.cyclic ? ((f % p.frame_count) + p.frame_count) % p.frame_count
                   : std::clamp(f, 0, p.frame_count - 1);
 }

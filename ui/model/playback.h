@@ -35,7 +35,7 @@ struct FramePosition {
   double t = 0;
 };
 FramePosition playback_frame_position(const Playback& p);
-// The nearest whole frame (for the timeline's frame number).
+// The whole frame being shown (for the timeline's frame number): floor(time / frame time).
 int playback_frame(const Playback& p);
 
 }  // namespace manimo::ui

@@ -103,4 +103,23 @@ std::vector<double> plot_ticks(double lo, double hi, int target_count) {
   return ticks;
 }
 
+ScreenRect plot_legend_rect(const std::vector<Vec2d>& screen_points, const ScreenRect& plot,
+                            double w, double h, double margin_px,
+                            const std::vector<double>& weights) {
+  const double left = plot.x0 + margin_px, right = plot.x1 - margin_px - w;
+  // Below the top edge's axis label, above the bottom edge's tick labels.
+  const double top = plot.y0 + margin_px + 16, bottom = plot.y1 - margin_px - h - 32;
+  const Vec2d corners[4] = {{left, top}, {left, bottom}, {right, top}, {right, bottom}};
+  ScreenRect best{left, top, left + w, top + h};
+  double best_covered = -1;
+  for (const Vec2d& c : corners) {
+    const ScreenRect r{c.x, c.y, c.x + w, c.y + h};
+    double covered = 0;
+    for (size_t i = 0; i < screen_points.size(); ++i)
+      if (r.contains(screen_points[i])) covered += i < weights.size() ? weights[i] : 1.0;
+    if (best_covered < 0 || covered < best_covered) best = r, best_covered = covered;
+  }
+  return best;
+}
+
 }  // namespace manimo::ui

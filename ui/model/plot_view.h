@@ -51,4 +51,11 @@ SpaceRange plot_visible_range(const PlotView& view, const ScreenRect& rect);
 // "Nice" tick values (1, 2, 5 x 10^n steps) covering [lo, hi], about `target_count` of them.
 std::vector<double> plot_ticks(double lo, double hi, int target_count = 6);
 
+// Where a w x h legend goes inside `plot` (a margin from its edges): the corner that hides
+// the least of `screen_points`, each counting its `weights` entry (1 when absent: a source
+// clip can be made to count for many dense samples), top-left first on a tie.
+ScreenRect plot_legend_rect(const std::vector<Vec2d>& screen_points, const ScreenRect& plot,
+                            double w, double h, double margin_px = 6,
+                            const std::vector<double>& weights = {});
+
 }  // namespace manimo::ui

@@ -10,6 +10,15 @@
 
 namespace manimo::ui {
 
+ScreenRect plot_lines(const char* id, const std::vector<float>& values, float lo, float hi,
+                      float width, float height) {
+  const float w = width > 0 ? width : std::max(4.0f, ImGui::GetContentRegionAvail().x + width);
+  ImGui::PlotLines(id, values.data(), static_cast<int>(values.size()), 0, nullptr, lo, hi,
+                   ImVec2(w, height));
+  const ImVec2 a = ImGui::GetItemRectMin(), b = ImGui::GetItemRectMax();
+  return {a.x, a.y, b.x, b.y};
+}
+
 void build_panel(EditorState& state, const Engine& engine) {
   SpaceParameters& p = state.build.params;
   const bool running = state.build.job && build_job_running(*state.build.job);
@@ -64,8 +73,7 @@ void build_panel(EditorState& state, const Engine& engine) {
     ImGui::TextUnformatted("Residual variance by dimension (Fig. 2c)");
     std::vector<float> values(rv.begin(), rv.end());
     const float top = std::max(0.05f, *std::max_element(values.begin(), values.end()) * 1.1f);
-    ImGui::PlotLines("##rv", values.data(), static_cast<int>(values.size()), 0, nullptr, 0.0f, top,
-                     ImVec2(-1, 80));
+    state.residual_plot_rect = plot_lines("##rv", values, 0.0f, top, 0, 80);
     std::string line;
     char buf[400];
     for (size_t d = 0; d < rv.size(); ++d) {

@@ -22,8 +22,17 @@ void editor_init(EditorState& state, const Settings& settings, bool log_to_stdou
   state.options.show_ghost = settings.show_ghost;
   ImGuiIO& io = ImGui::GetIO();
   io.IniFilename = nullptr;  // the layout lives in settings.json, written atomically
-  if (!settings.imgui_layout.empty())
+  // Arrows and Space are the editor's shortcuts (nudge, frame step, play/pause); with
+  // ImGui's keyboard navigation they also moved focus between widgets and Space pressed
+  // whichever button had it, changing parameters the user never touched.
+  io.ConfigFlags &= ~ImGuiConfigFlags_NavEnableKeyboard;
+  if (!settings.imgui_layout.empty()) {
     ImGui::LoadIniSettingsFromMemory(settings.imgui_layout.c_str(), settings.imgui_layout.size());
+    // The saved layout fits the window it was saved with; opened at another size (--width,
+    // --height) the first frame lays the windows out afresh.
+    state.layout_width = static_cast<float>(settings.window_width);
+    state.layout_height = static_cast<float>(settings.window_height);
+  }
 }
 
 Settings editor_settings_for_save(EditorState& state, int window_width, int window_height) {
@@ -52,11 +61,16 @@ struct Layout {
 
 Layout default_layout(ImVec2 display, float menu_h) {
   Layout l;
-  const float status_h = 26, left_w = std::floor(display.x * 0.45f);
+  // A small window gives the plot more of its width, so its control rows wrap less, and at
+  // least 455 px of height (300 px of canvas under five rows of controls), the tools keeping
+  // at least 100 px (they scroll) and the playback controls at least 80 px.
+  const float status_h = 26,
+              left_w = std::floor(std::max(display.x * 0.45f, std::min(display.x * 0.6f, 480.0f)));
   const float body_h = display.y - menu_h - status_h;
-  const float top_h = std::floor(body_h * 0.62f);
+  const float top_h = std::floor(std::max(body_h * 0.62f, std::min(body_h - 100.0f, 455.0f)));
+  const float view_h = std::floor(std::min(top_h + body_h * 0.16f, body_h - 80.0f));
   l.plot_pos = {0, menu_h}, l.plot_size = {left_w, top_h};
-  l.view_pos = {left_w, menu_h}, l.view_size = {display.x - left_w, top_h + body_h * 0.16f};
+  l.view_pos = {left_w, menu_h}, l.view_size = {display.x - left_w, view_h};
   l.tools_pos = {0, menu_h + top_h}, l.tools_size = {left_w, body_h - top_h};
   l.time_pos = {left_w, menu_h + l.view_size.y},
   l.time_size = {display.x - left_w, body_h - l.view_size.y};
@@ -75,9 +89,7 @@ std::string screenshot_name(const EditorState& state) {
   const std::time_t now = std::time(nullptr);
   std::strftime(stamp, sizeof stamp, "%Y%m%d-%H%M%S", std::localtime(&now));
   const std::string name = std::string("manimo-") + stamp + ".png";
-  return state.settings.export_dir.empty()
-             ? name
-             : (std::filesystem::path(state.settings.export_dir) / name).string();
+  return editor_output_path(state, name);
 }
 
 // First sight of a space: colour by label when labels group the clips, by the first
@@ -110,7 +122,8 @@ void on_space_shown(EditorState& state, const Engine& engine) {
 
 void apply_shortcuts(EditorState& state, const Engine& engine) {
   const ShortcutActions a = read_shortcuts(state.keys, state.plot_focused);
-  if (a.toggle_play) state.playback.playing = !state.playback.playing;
+  for (int c = 0; c < kCommandCount; ++c)
+    if (a.run[c]) editor_run_command(state, engine, static_cast<Command>(c));
   if (a.frame_step) playback_step(state.playback, a.frame_step);
   if ((a.nudge_x != 0 || a.nudge_y != 0) && state.synth.active) {
     if (const LoadedSpace* space = active_space(state)) {
@@ -120,29 +133,41 @@ void apply_shortcuts(EditorState& state, const Engine& engine) {
           true);
     }
   }
-  if (a.frame_character) state.want_frame_character = true;
-  if (a.toggle_help) state.options.show_help = !state.options.show_help;
-  if (a.pin_point) editor_pin_current(state);
-  if (a.export_bvh) editor_export_current(state, engine, state.exporting.path);
-  if (a.save_space) {
-    const LoadedSpace* space = active_space(state);
-    editor_save_space(
-        state, engine,
-        space && !space->view.file.empty() ? space->view.file : state.exporting.space_path);
+}
+
+// A menu item for a command of the shortcut table: its label and keys come from the table.
+void command_item(EditorState& state, const Engine& engine, Command command, bool enabled = true) {
+  const Shortcut* s = shortcut_for(command);
+  if (s && ImGui::MenuItem(s->menu, s->keys, false, enabled))
+    editor_run_command(state, engine, command);
+}
+
+// Asks before Ctrl+E (or the menu) overwrites an existing file.
+void overwrite_dialog(EditorState& state, const Engine& engine) {
+  if (state.exporting.overwrite_pending.empty()) return;
+  if (!ImGui::IsPopupOpen("Overwrite file?")) ImGui::OpenPopup("Overwrite file?");
+  if (ImGui::BeginPopupModal("Overwrite file?", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) {
+    ImGui::Text("%s already exists.", state.exporting.overwrite_pending.c_str());
+    if (ImGui::Button("Overwrite")) {
+      editor_confirm_overwrite(state, engine, true);
+      ImGui::CloseCurrentPopup();
+    }
+    ImGui::SameLine();
+    if (ImGui::Button("Cancel") || ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Escape))) {
+      editor_confirm_overwrite(state, engine, false);
+      ImGui::CloseCurrentPopup();
+    }
+    ImGui::EndPopup();
   }
-  if (a.open_space) state.want_open_field = true;
-  if (a.screenshot) state.want_screenshot_path = screenshot_name(state);
 }
 
 void menu_bar(EditorState& state, const Engine& engine) {
   if (!ImGui::BeginMainMenuBar()) return;
   if (ImGui::BeginMenu("File")) {
-    if (ImGui::MenuItem("Open...", "Ctrl+O")) state.want_open_field = true;
-    if (ImGui::MenuItem("Save space", "Ctrl+S", false, active_space(state) != nullptr))
-      editor_save_space(state, engine, state.exporting.space_path);
-    if (ImGui::MenuItem("Export BVH", "Ctrl+E", false, state.synth.active))
-      editor_export_current(state, engine, state.exporting.path);
-    if (ImGui::MenuItem("Screenshot", "F12")) state.want_screenshot_path = screenshot_name(state);
+    command_item(state, engine, Command::OpenSpace);
+    command_item(state, engine, Command::SaveSpace, active_space(state) != nullptr);
+    command_item(state, engine, Command::ExportBvh, state.synth.active);
+    command_item(state, engine, Command::Screenshot);
     ImGui::Separator();
     if (ImGui::MenuItem("Quit")) state.want_quit = true;
     ImGui::EndMenu();
@@ -152,20 +177,26 @@ void menu_bar(EditorState& state, const Engine& engine) {
     ImGui::MenuItem("Preview as ghost", nullptr, &state.options.show_ghost);
     ImGui::MenuItem("Preview side by side", nullptr, &state.options.side_by_side);
     ImGui::MenuItem("Follow root", nullptr, &state.options.follow_root);
-    if (ImGui::MenuItem("Frame character", "F")) state.want_frame_character = true;
+    ImGui::MenuItem("Plot legend", nullptr, &state.options.show_legend);
+    command_item(state, engine, Command::FrameCharacter);
+    command_item(state, engine, Command::ResetView);
+    command_item(state, engine, Command::PinPoint, state.synth.active);
     if (LoadedSpace* s = active_space(state)) {
       ImGui::MenuItem("Regions of influence", nullptr, &s->plot.show_influence);
       if (ImGui::MenuItem("Fit plot to data")) s->plot.fitted = false;
     }
-    ImGui::MenuItem("Shortcuts", "F1", &state.options.show_help);
+    ImGui::MenuItem(shortcut_for(Command::ToggleHelp)->menu, shortcut_keys(Command::ToggleHelp),
+                    &state.options.show_help);
     ImGui::EndMenu();
   }
   // The space switcher, always visible.
   for (size_t i = 0; i < state.spaces.size(); ++i) {
     const bool selected = state.active_space == static_cast<int>(i);
     ImGui::PushID(static_cast<int>(i));
-    if (ImGui::MenuItem(state.spaces[i].view.name.c_str(), nullptr, selected))
+    if (ImGui::MenuItem(state.spaces[i].view.name.c_str(), nullptr, selected) && !selected) {
+      log_line(state.log, "space name=" + state.spaces[i].view.name);  // the user's switch
       editor_set_active_space(state, engine, static_cast<int>(i));
+    }
     ImGui::PopID();
   }
   ImGui::EndMainMenuBar();
@@ -208,7 +239,8 @@ void viewport_window(EditorState& state, const render::ViewportImage& viewport,
     } else {
       dl->AddRectFilled(p0, ImVec2(p0.x + size.x, p0.y + size.y), IM_COL32(40, 42, 48, 255));
     }
-    if (!state.synth.active && !state.preview.active)
+    // The hint stays over the opening preview: it is what a first start shows.
+    if (!state.synth.active && (!state.preview.active || state.preview.is_default))
       dl->AddText(
           ImVec2(p0.x + 10, p0.y + 10), IM_COL32(220, 220, 220, 200),
           "Left-click in the plot to synthesise a motion; right-click a sample to preview it.");
@@ -223,6 +255,61 @@ void viewport_window(EditorState& state, const render::ViewportImage& viewport,
 }
 
 }  // namespace
+
+void editor_run_command(EditorState& state, const Engine& engine, Command command) {
+  switch (command) {
+    case Command::None:
+    case Command::StepFrame:
+      break;
+    case Command::TogglePlay:
+      state.playback.playing = !state.playback.playing;
+      break;
+    case Command::FrameCharacter:
+      state.want_frame_character = true;
+      break;
+    case Command::ResetView:
+      state.want_reset_view = true;
+      break;
+    case Command::PinPoint:
+      editor_pin_current(state);
+      break;
+    case Command::OpenSpace:
+      state.want_open_field = true;
+      break;
+    case Command::SaveSpace: {
+      const LoadedSpace* space = active_space(state);
+      editor_save_space(
+          state, engine,
+          space && !space->view.file.empty() ? space->view.file : state.exporting.space_path);
+      break;
+    }
+    case Command::ExportBvh: {
+      const std::string path = editor_output_path(state, state.exporting.path);
+      std::error_code ec;
+      if (state.synth.active && !path.empty() && std::filesystem::exists(path, ec))
+        state.exporting.overwrite_pending = path;  // overwrite_dialog asks first
+      else
+        editor_export_current(state, engine, path);
+      break;
+    }
+    case Command::Screenshot:
+      state.want_screenshot_path = screenshot_name(state);
+      break;
+    case Command::ToggleHelp:
+      state.options.show_help = !state.options.show_help;
+      break;
+  }
+}
+
+void editor_confirm_overwrite(EditorState& state, const Engine& engine, bool overwrite) {
+  const std::string path = state.exporting.overwrite_pending;
+  state.exporting.overwrite_pending.clear();
+  if (path.empty()) return;
+  if (overwrite)
+    editor_export_current(state, engine, path);
+  else
+    editor_status(state, "not exported: " + path + " was kept");
+}
 
 SceneRequest editor_frame(EditorState& state, const Engine& engine,
                           const render::ViewportImage& viewport, double dt_s) {
@@ -291,6 +378,7 @@ SceneRequest editor_frame(EditorState& state, const Engine& engine,
   ImGui::End();
 
   help_overlay(state);
+  overwrite_dialog(state, engine);
   apply_shortcuts(state, engine);
 
   fill_scene(state, req.view);

@@ -32,6 +32,12 @@ SceneRequest editor_frame(EditorState& state, const Engine& engine,
 
 // Opens paths given on the command line or dropped onto the window: space files are opened
 // as spaces, BVH files and folders are added to the library. Errors become messages.
+// Runs a command of the shortcut table (ui/model/shortcuts.h): the key handler and the menu
+// both come here, so a key and its menu item cannot do different things.
+void editor_run_command(EditorState& state, const Engine& engine, Command command);
+// Answers the "overwrite?" question an export to an existing file asked.
+void editor_confirm_overwrite(EditorState& state, const Engine& engine, bool overwrite);
+
 void editor_open_paths(EditorState& state, const Engine& engine,
                        const std::vector<std::string>& paths);
 // Adds an already-built space (e.g. the demo library) and makes it active if `activate`.

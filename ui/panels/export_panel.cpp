@@ -9,6 +9,12 @@ namespace manimo::ui {
 
 void export_panel(EditorState& state, const Engine& engine) {
   ExportState& e = state.exporting;
+  // One folder for every output (BVH, pinned, grid, F12 screenshots); kept in the settings.
+  ImGui::TextUnformatted("Export folder (relative names below go here)");
+  ImGui::SetNextItemWidth(-1);
+  ImGui::InputTextWithHint("##export_dir", "the current directory", &state.settings.export_dir);
+  ImGui::TextDisabled("%s", editor_output_path(state, ".").c_str());
+  ImGui::Separator();
   ImGui::TextUnformatted("Synthesised motion (Ctrl+E)");
   ImGui::SetNextItemWidth(-90);
   ImGui::InputText("##bvh_path", &e.path);

@@ -15,8 +15,11 @@ void library_panel(EditorState& state, const Engine& engine) {
     char label[160];
     std::snprintf(label, sizeof label, "%s  (%zu points)##space%zu", v.name.c_str(),
                   v.points.size(), i);
-    if (ImGui::RadioButton(label, state.active_space == static_cast<int>(i)))
+    if (ImGui::RadioButton(label, state.active_space == static_cast<int>(i)) &&
+        state.active_space != static_cast<int>(i)) {
+      log_line(state.log, "space name=" + v.name);  // the user's switch
       editor_set_active_space(state, engine, static_cast<int>(i));
+    }
   }
   ImGui::Separator();
   ImGui::TextUnformatted("Open a space file, BVH files or a folder of BVH files");
@@ -39,6 +42,16 @@ void library_panel(EditorState& state, const Engine& engine) {
     ImGui::TextDisabled("No clips loaded: open or drop BVH files or a folder to build a space");
   else
     ImGui::Text("Loaded clips: %zu", state.library.clips.size());
+  // The next step first: building is what opening clips is for, not a row below a long table.
+  if (!state.library.clips.empty()) {
+    ImGui::SetNextItemWidth(140);
+    ImGui::InputText("name", &state.build.name);
+    ImGui::SameLine();
+    if (ImGui::Button("Build space from these clips"))
+      editor_start_build(state, engine, editor_library_build_request(state));
+    ImGui::SameLine();
+    if (ImGui::SmallButton("Clear")) state.library.clips.clear(), state.library.errors.clear();
+  }
   if (!state.library.clips.empty() &&
       ImGui::BeginTable("clips", 3, ImGuiTableFlags_RowBg | ImGuiTableFlags_ScrollY,
                         ImVec2(0, 140))) {
@@ -57,15 +70,6 @@ void library_panel(EditorState& state, const Engine& engine) {
       ImGui::Text("%.0f", c.fps);
     }
     ImGui::EndTable();
-  }
-  if (!state.library.clips.empty()) {
-    ImGui::SetNextItemWidth(140);
-    ImGui::InputText("name", &state.build.name);
-    ImGui::SameLine();
-    if (ImGui::Button("Build space from these clips"))
-      editor_start_build(state, engine, editor_library_build_request(state));
-    ImGui::SameLine();
-    if (ImGui::SmallButton("Clear")) state.library.clips.clear(), state.library.errors.clear();
   }
   if (!state.library.errors.empty()) {
     ImGui::TextColored(ImVec4(1, 0.45f, 0.4f, 1), "Load errors: %zu", state.library.errors.size());
@@ -98,8 +102,10 @@ void clips_panel(EditorState& state, const Engine& engine) {
       ImGui::TableNextColumn();
       ImGui::Checkbox("##use", &c.included);
       ImGui::TableNextColumn();
-      ImGui::Text("%s%s", c.name.c_str(), c.reference ? " (reference)" : "");
-      if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", c.file.c_str());
+      // Long names lose their middle, not their end: dataset-2_walk_001 and _005 stay apart.
+      const std::string name = c.name + (c.reference ? " (reference)" : "");
+      ImGui::TextUnformatted(elide_middle(name, ImGui::GetContentRegionAvail().x).c_str());
+      if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s\n%s", name.c_str(), c.file.c_str());
       ImGui::TableNextColumn();
       if (c.period_s > 0)
         ImGui::Text("%d..%d of %d (%.2f s)", c.cycle_begin, c.cycle_end, c.source_frames,
@@ -111,10 +117,9 @@ void clips_panel(EditorState& state, const Engine& engine) {
       ImGui::TableNextColumn();
       if (!c.warp.empty()) {
         std::vector<float> w(c.warp.begin(), c.warp.end());
-        ImGui::PlotLines("##warp", w.data(), static_cast<int>(w.size()), 0, nullptr,
-                         static_cast<float>(c.cycle_begin),
-                         static_cast<float>(std::max(c.cycle_end, c.cycle_begin + 1)),
-                         ImVec2(-1, 18));
+        state.warp_plot_rect =
+            plot_lines("##warp", w, static_cast<float>(c.cycle_begin),
+                       static_cast<float>(std::max(c.cycle_end, c.cycle_begin + 1)), 0, 18);
       } else {
         ImGui::TextDisabled("-");
       }

@@ -1,5 +1,8 @@
 // The editor's panels besides the plot, each drawing into the current ImGui window.
 #pragma once
+#include <string>
+#include <vector>
+
 #include "ui/actions/editor_state.h"
 #include "ui/model/engine.h"
 
@@ -13,8 +16,22 @@ void build_panel(EditorState& state,
 void export_panel(EditorState& state, const Engine& engine);  // BVH export, pins, grid, space file
 void timeline_panel(EditorState& state);                      // play/pause, loop, speed, scrubber
 void target_panel(EditorState& state, const Engine& engine);  // the wrist target row
-void point_panel(EditorState& state, const Engine& engine);   // typed coordinates, k, plot options
+// Row layout for the control rows: the next widget stays on this row when `width` px fit.
+void same_line_if_fits(float width);
+float checkbox_width(const char* label);
+float button_width(const char* label);
+
+void point_panel(EditorState& state, const Engine& engine);  // typed coordinates, k, plot options
 void status_bar(EditorState& state);
+// `text` shortened to fit `width_px` by replacing its middle with "...".
+std::string elide_middle(const std::string& text, float width_px);
+// The status bar's text: the space shown (and its file), then the last message.
+std::string status_text(const EditorState& state);
+// ImGui 1.86's PlotLines takes a negative width literally (a frame -1 px wide that draws
+// nothing), so the width is resolved here: `width` <= 0 means the available width plus it.
+// Returns where the plot was drawn.
+ScreenRect plot_lines(const char* id, const std::vector<float>& values, float lo, float hi,
+                      float width, float height);
 void help_overlay(EditorState& state);
 
 }  // namespace manimo::ui

@@ -62,21 +62,26 @@ void draw_axes(ImDrawList* dl, const PlotView& view, const ScreenRect& r, const 
     const float y = static_cast<float>(space_to_screen(view, r, {0, t}).y);
     dl->AddLine(ImVec2(static_cast<float>(r.x0), y), ImVec2(static_cast<float>(r.x1), y), grid);
     std::snprintf(buf, sizeof buf, "%g", t);
-    // On the right edge (the legend sits on the left), below the range text's band.
-    if (y - 14 > r.y0 + 20 && y < r.y1 - 18)
+    // On the right edge, clear of the axis labels in its top and bottom corners.
+    if (y - 14 > r.y0 + 20 && y < r.y1 - 36)
       dl->AddText(ImVec2(static_cast<float>(r.x1) - ImGui::CalcTextSize(buf).x - 4, y - 14), text,
                   buf);
   }
-  std::snprintf(buf, sizeof buf, "%s %.3g .. %.3g   %s %.3g .. %.3g", x_name, range.x0, range.x1,
-                y_name, range.y0, range.y1);
-  const ImVec2 sz = ImGui::CalcTextSize(buf);
-  dl->AddText(ImVec2(static_cast<float>(r.x1) - sz.x - 6, static_cast<float>(r.y0) + 4), text, buf);
+  // What the axes are: ISOMAP's coordinates have no unit, they are the space's own axes.
+  const ImU32 label = IM_COL32(225, 225, 225, 210);
+  std::snprintf(buf, sizeof buf, "horizontal: %s", x_name);
+  ImVec2 sz = ImGui::CalcTextSize(buf);
+  dl->AddText(ImVec2(static_cast<float>(r.x1) - sz.x - 6, static_cast<float>(r.y1) - 32), label,
+              buf);
+  std::snprintf(buf, sizeof buf, "vertical: %s", y_name);
+  sz = ImGui::CalcTextSize(buf);
+  dl->AddText(ImVec2(static_cast<float>(r.x1) - sz.x - 6, static_cast<float>(r.y0) + 4), label,
+              buf);
 }
 
 void draw_legend(ImDrawList* dl, const SpaceView& s, const PlotState& plot, const ScreenRect& r,
+                 const std::vector<Vec2d>& screen_points, const std::vector<double>& weights,
                  double q_lo, double q_hi) {
-  float y = static_cast<float>(r.y0) + 6;
-  const float x = static_cast<float>(r.x0) + 8;
   // A translucent backing so points under the legend do not hide its text.
   int rows = 2;
   float width = 110;
@@ -89,7 +94,13 @@ void draw_legend(ImDrawList* dl, const SpaceView& s, const PlotState& plot, cons
     rows += 3;
     width = std::max(130.0f, 8 + ImGui::CalcTextSize(s.quantities[plot.quantity].name.c_str()).x);
   }
-  dl->AddRectFilled(ImVec2(x - 4, y - 3), ImVec2(x + width + 4, y + rows * 16.0f + 2),
+  // In the corner where it hides the fewest points.
+  const ScreenRect box =
+      plot_legend_rect(screen_points, r, width + 8, rows * 16.0f + 5, 6, weights);
+  const float x = static_cast<float>(box.x0) + 4;
+  float y = static_cast<float>(box.y0) + 3;
+  dl->AddRectFilled(ImVec2(static_cast<float>(box.x0), static_cast<float>(box.y0)),
+                    ImVec2(static_cast<float>(box.x1), static_cast<float>(box.y1)),
                     IM_COL32(20, 22, 26, 190), 4);
   const ImU32 text = IM_COL32(230, 230, 230, 230);
   auto entry = [&](ImU32 col, const char* label, float radius) {
@@ -156,7 +167,8 @@ void plot_panel(EditorState& state, const Engine& engine) {
   dl->AddRectFilled(origin, ImVec2(origin.x + size.x, origin.y + size.y),
                     IM_COL32(28, 30, 36, 255));
   dl->AddRect(origin, ImVec2(origin.x + size.x, origin.y + size.y), IM_COL32(255, 255, 255, 50));
-  state.plot_focused = hovered;
+  // Clicking the canvas focuses it; the arrows nudge the point while it is hovered or focused.
+  state.plot_focused = hovered || ImGui::IsItemFocused();
   if (!space) {
     dl->AddText(ImVec2(origin.x + 12, origin.y + 12), IM_COL32(220, 220, 220, 255),
                 "No space loaded. Open a space file (Ctrl+O) or add BVH clips and build one.");
@@ -196,8 +208,8 @@ void plot_panel(EditorState& state, const Engine& engine) {
 
   // --- Drawing.
   dl->PushClipRect(origin, ImVec2(origin.x + size.x, origin.y + size.y), true);
-  const std::string x_name = dims > 2 ? plot_axis_name(plot.axes.horizontal) : "x";
-  const std::string y_name = dims > 2 ? plot_axis_name(plot.axes.vertical) : "y";
+  const std::string x_name = "semantic " + plot_axis_name(dims > 2 ? plot.axes.horizontal : 0);
+  const std::string y_name = "semantic " + plot_axis_name(dims > 2 ? plot.axes.vertical : 1);
   draw_axes(dl, plot.view, rect, x_name.c_str(), y_name.c_str());
   double q_lo = 0, q_hi = 1;
   if (plot.color_mode == ColorMode::Quantity && plot.quantity >= 0 &&
@@ -255,6 +267,7 @@ void plot_panel(EditorState& state, const Engine& engine) {
       const int n = out.neighbors[i];
       if (n < 0 || n >= static_cast<int>(pts.size())) continue;
       const double w = std::clamp(i < out.weights.size() ? out.weights[i] : 0.0, 0.0, 1.0);
+      if (w <= 0) continue;  // only the samples that contribute to the blend
       const ImVec2 q = to_im(space_to_screen(plot.view, rect, pts[n]));
       const ImU32 c = IM_COL32(255, 255, 255, static_cast<int>(80 + 175 * w));
       dl->AddLine(m, q, c, 1.0f + 3.0f * static_cast<float>(w));
@@ -265,9 +278,10 @@ void plot_panel(EditorState& state, const Engine& engine) {
     dl->AddCircle(m, 9, IM_COL32(255, 60, 60, 255), 16, 2);
     char line[96];
     std::vector<std::string> rows;
-    for (size_t i = 0; i < out.neighbors.size() && i < 8; ++i) {
+    for (size_t i = 0; i < out.neighbors.size() && rows.size() < 8; ++i) {
       const int n = out.neighbors[i];
       if (n < 0 || n >= static_cast<int>(s.point_names.size())) continue;
+      if (!(i < out.weights.size() && out.weights[i] > 0)) continue;  // non-zero weights only
       std::snprintf(line, sizeof line, "%.2f  %s", i < out.weights.size() ? out.weights[i] : 0.0,
                     s.point_names[n].c_str());
       rows.emplace_back(line);
@@ -280,6 +294,8 @@ void plot_panel(EditorState& state, const Engine& engine) {
       float bx = m.x + 14, by = m.y + 10;
       if (bx + w + 8 > rect.x1) bx = m.x - 14 - w - 8;
       if (by + h + 6 > rect.y1) by = m.y - 10 - h - 6;
+      bx = std::clamp(bx, static_cast<float>(rect.x0) + 2, static_cast<float>(rect.x1) - w - 10);
+      by = std::clamp(by, static_cast<float>(rect.y0) + 2, static_cast<float>(rect.y1) - h - 8);
       dl->AddRectFilled(ImVec2(bx, by), ImVec2(bx + w + 8, by + h + 6), IM_COL32(20, 22, 26, 200),
                         4);
       for (size_t i = 0; i < rows.size(); ++i)
@@ -287,7 +303,18 @@ void plot_panel(EditorState& state, const Engine& engine) {
                     rows[i].c_str());
     }
   }
-  draw_legend(dl, s, plot, rect, q_lo, q_hi);
+  if (state.options.show_legend) {
+    // A source clip hidden costs as much as 25 dense samples.
+    std::vector<Vec2d> on_screen;
+    std::vector<double> weights;
+    for (size_t i = 0; i < pts.size(); ++i) {
+      const bool source = s.points[i].kind == PointKind::SourceClip;
+      if (!plot.show_dense && !source) continue;
+      on_screen.push_back(space_to_screen(plot.view, rect, pts[i]));
+      weights.push_back(source ? 25.0 : 1.0);
+    }
+    draw_legend(dl, s, plot, rect, on_screen, weights, q_lo, q_hi);
+  }
   dl->PopClipRect();
   if (plot.hovered >= 0) {
     const PlotPoint& p = s.points[plot.hovered];

@@ -3,6 +3,7 @@
 #include <imgui.h>
 #include <imgui_stdlib.h>
 
+#include <cstdio>
 #include <string>
 
 #include "ui/actions/editor_actions.h"
@@ -17,6 +18,26 @@ std::string axis_items(int dims) {
   for (int a = 0; a < dims; ++a) items += plot_axis_name(a) + '\0';
   return items + '\0';
 }
+
+// Where the synthesis is (every coordinate for d > 2) and whether it is outside the data.
+void synthesis_point_text(const EditorState& state) {
+  if (!state.synth.active) return;
+  // Each text on this row when it fits, else on a row of its own: never cut at the edge.
+  char text[160];
+  if (state.synth.point.size() > 2)
+    std::snprintf(text, sizeof text, "at %s", coordinates_text(state.synth.point).c_str());
+  else
+    std::snprintf(text, sizeof text, "at (%.4g, %.4g)", state.synth.at.x, state.synth.at.y);
+  same_line_if_fits(ImGui::CalcTextSize(text).x);
+  ImGui::TextUnformatted(text);
+  if (state.synth.output.outside_data) {
+    std::snprintf(text, sizeof text, "outside the data (%.3g from the nearest sample)",
+                  state.synth.output.nearest_distance);
+    same_line_if_fits(ImGui::CalcTextSize(text).x);
+    ImGui::TextColored(ImVec4(1, 0.5f, 0.4f, 1), "%s", text);
+  }
+}
+}  // namespace
 
 // Keeps the next widget on the current row when `width` pixels still fit before the
 // window's edge, else lets it start a new row (narrow panels wrap instead of clipping).
@@ -33,32 +54,27 @@ float button_width(const char* label) {
   return ImGui::CalcTextSize(label).x + 2 * ImGui::GetStyle().FramePadding.x;
 }
 
-// Where the synthesis is (every coordinate for d > 2) and whether it is outside the data.
-void synthesis_point_text(const EditorState& state) {
-  if (!state.synth.active) return;
-  ImGui::SameLine();
-  if (state.synth.point.size() > 2)
-    ImGui::Text("at %s", coordinates_text(state.synth.point).c_str());
-  else
-    ImGui::Text("at (%.4g, %.4g)", state.synth.at.x, state.synth.at.y);
-  if (state.synth.output.outside_data) {
-    ImGui::SameLine();
-    ImGui::TextColored(ImVec4(1, 0.5f, 0.4f, 1), "outside the data (%.3g from the nearest sample)",
-                       state.synth.output.nearest_distance);
-  }
-}
-}  // namespace
-
 void point_panel(EditorState& state, const Engine& engine) {
   const LoadedSpace* shown = active_space(state);
   const int dims = shown ? space_dims(shown->view) : 2;
+  // The fields show the current point after each synthesis (a click, a drag, a nudge), so
+  // it can be read, copied or edited.
+  if (state.synth.active && state.synth.calls != state.typed_shows_call) {
+    state.typed_shows_call = state.synth.calls;
+    state.typed_x = log_number(state.synth.at.x);
+    state.typed_y = log_number(state.synth.at.y);
+    if (state.synth.point.size() > 2) {
+      state.typed_coords.clear();
+      for (double c : state.synth.point) state.typed_coords.push_back(log_number(c));
+    }
+  }
   ImGui::PushItemWidth(80);
   bool enter = false;
   if (dims > 2) {  // one field per axis, so any point of the space can be typed
     state.typed_coords.resize(dims);
     for (int a = 0; a < dims; ++a) {
       if (a) ImGui::SameLine();
-      ImGui::SetNextItemWidth(64);
+      ImGui::SetNextItemWidth(84);  // room for the 6 significant digits a click fills in
       enter |= ImGui::InputText(std::to_string(a + 1).c_str(), &state.typed_coords[a],
                                 ImGuiInputTextFlags_EnterReturnsTrue);
     }

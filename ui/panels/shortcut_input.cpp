@@ -9,23 +9,45 @@ bool pressed(int key, bool repeat = false) {
   return key >= 0 && key < 512 && ImGui::IsKeyPressed(key, repeat);
 }
 bool named_pressed(ImGuiKey key, bool repeat) { return pressed(ImGui::GetKeyIndex(key), repeat); }
+
+int key_code(const KeyCodes& keys, Key key) {
+  switch (key) {
+    case Key::F:
+      return keys.key_f;
+    case Key::R:
+      return keys.key_r;
+    case Key::P:
+      return keys.key_p;
+    case Key::O:
+      return keys.key_o;
+    case Key::S:
+      return keys.key_s;
+    case Key::E:
+      return keys.key_e;
+    case Key::F1:
+      return keys.key_f1;
+    case Key::F12:
+      return keys.key_f12;
+    case Key::Space:
+      return ImGui::GetKeyIndex(ImGuiKey_Space);
+    default:
+      return -1;
+  }
+}
+bool is_function_key(Key key) { return key == Key::F1 || key == Key::F12; }
 }  // namespace
 
 ShortcutActions read_shortcuts(const KeyCodes& keys, bool plot_focused) {
   ShortcutActions a;
   const ImGuiIO& io = ImGui::GetIO();
-  // Ctrl shortcuts work everywhere; plain keys not while typing in a text field.
-  if (io.KeyCtrl) {
-    a.save_space = pressed(keys.key_s);
-    a.open_space = pressed(keys.key_o);
-    a.export_bvh = pressed(keys.key_e);
+  // Ctrl shortcuts and F-keys work everywhere; plain keys not while typing in a text field.
+  const bool typing = io.WantTextInput || io.KeyCtrl;
+  for (const Shortcut& s : shortcut_table()) {
+    if (s.command == Command::None || s.key == Key::LeftRight) continue;
+    if (s.ctrl ? !io.KeyCtrl : (typing && !is_function_key(s.key))) continue;
+    if (pressed(key_code(keys, s.key))) a.run[static_cast<int>(s.command)] = true;
   }
-  a.screenshot = pressed(keys.key_f12);
-  a.toggle_help = pressed(keys.key_f1);
-  if (io.WantTextInput || io.KeyCtrl) return a;
-  a.toggle_play = named_pressed(ImGuiKey_Space, false);
-  a.frame_character = pressed(keys.key_f);
-  a.pin_point = pressed(keys.key_p);
+  if (typing) return a;
   const double step_px = io.KeyShift ? 10.0 : 1.0;
   const int left = named_pressed(ImGuiKey_LeftArrow, true),
             right = named_pressed(ImGuiKey_RightArrow, true);

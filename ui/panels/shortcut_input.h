@@ -4,8 +4,9 @@
 
 namespace manimo::ui {
 
-// Reads the current ImGui io. `plot_focused`: arrows nudge the synthesis point instead of
-// stepping frames. Plain keys are ignored while a text field has the keyboard.
+// Reads the current ImGui io against shortcut_table(). `plot_focused` (hovered or focused): arrows
+// nudge the synthesis point instead of stepping frames. Plain keys are ignored while a text field
+// has the keyboard.
 ShortcutActions read_shortcuts(const KeyCodes& keys, bool plot_focused);
 
 }  // namespace manimo::ui

@@ -7,6 +7,28 @@
 
 namespace manimo::ui {
 
+std::string elide_middle(const std::string& text, float width_px) {
+  if (ImGui::CalcTextSize(text.c_str()).x <= width_px || text.size() < 5) return text;
+  // Keep equal parts of the head and the tail, as many characters as fit.
+  for (size_t keep = text.size() - 1; keep >= 2; --keep) {
+    const std::string s =
+        text.substr(0, keep / 2) + "..." + text.substr(text.size() - keep + keep / 2);
+    if (ImGui::CalcTextSize(s.c_str()).x <= width_px) return s;
+  }
+  return text.substr(0, 1) + "..." + text.substr(text.size() - 1);
+}
+
+std::string status_text(const EditorState& state) {
+  // The space on screen first: a message about another one (a background build, an
+  // opened file) must not read as if it were the one shown.
+  const LoadedSpace* shown = active_space(state);
+  std::string text = shown ? "showing " + shown->view.name : std::string();
+  if (shown && !shown->view.file.empty()) text += " (" + shown->view.file + ")";
+  const std::string& m = state.messages.status;
+  const std::string last = m.empty() ? "Ready. F1 shows the shortcuts." : m;
+  return text.empty() ? last : text + "  |  " + last;
+}
+
 void status_bar(EditorState& state) {
   Messages& m = state.messages;
   if (!m.errors.empty()) {
@@ -53,7 +75,7 @@ void status_bar(EditorState& state) {
   if (state.build.job && build_job_running(*state.build.job)) show_job(*state.build.job);
   for (BackgroundBuild& b : state.build.background)
     if (build_job_running(*b.job)) show_job(*b.job);
-  ImGui::TextUnformatted(m.status.empty() ? "Ready. F1 shows the shortcuts." : m.status.c_str());
+  ImGui::TextUnformatted(status_text(state).c_str());
 }
 
 void help_overlay(EditorState& state) {
@@ -65,9 +87,7 @@ void help_overlay(EditorState& state) {
   if (ImGui::Begin("Shortcuts (F1)", &state.options.show_help,
                    ImGuiWindowFlags_AlwaysAutoResize | ImGuiWindowFlags_NoCollapse |
                        ImGuiWindowFlags_NoSavedSettings)) {
-    int n = 0;
-    const char* const* lines = shortcut_help_lines(&n);
-    for (int i = 0; i < n; ++i) ImGui::TextUnformatted(lines[i]);
+    for (const std::string& line : shortcut_help_lines()) ImGui::TextUnformatted(line.c_str());
     ImGui::Separator();
     ImGui::TextDisabled("Drop BVH files, folders or a space file onto the window to open them.");
   }

@@ -11,6 +11,7 @@ namespace manimo::ui {
 
 void target_panel(EditorState& state, const Engine& engine) {
   TargetState& t = state.target;
+  if (!t.enabled) same_line_if_fits(checkbox_width("target"));  // no row of its own while off
   bool changed = ImGui::Checkbox("target", &t.enabled);
   if (!t.enabled) return;
   ImGui::SameLine();

@@ -1,0 +1,228 @@
+// The panels drawn headless: the small line plots have a size, and the keyboard reaches the
+// editor's shortcuts, never a widget the user did not touch.
+#include <doctest/doctest.h>
+#include <imgui_internal.h>
+
+#include <algorithm>
+
+#include "test_support.h"
+#include "ui/panels/panels.h"
+#include "fake_engine.h"
+#include "ui_test_harness.h"
+
+using namespace manimo;
+using namespace manimo::ui;
+using namespace manimo::test;
+
+namespace {
+// The fake engine with equal weights on its two neighbours.
+struct SynthEngine {
+  FakeEngine fake;
+  Engine engine;
+  SynthEngine() {
+    fake.weights = {0.5, 0.5};
+    engine = fake.hooks();
+  }
+};
+
+SpaceView small_space() {
+  SpaceView v;
+  v.name = "walks";
+  v.frames = 20;
+  const double xy[4][2] = {{-1, -1}, {1, -1}, {0, 1}, {0, 0}};
+  for (int i = 0; i < 4; ++i) {
+    v.points.push_back({xy[i][0], xy[i][1], PointKind::SourceClip, -1});
+    v.point_names.push_back("clip" + std::to_string(i));
+  }
+  v.residual_variance = {0.4, 0.1, 0.05, 0.04, 0.03};
+  for (int i = 0; i < 3; ++i) {
+    ClipInfo c;
+    c.name = "clip" + std::to_string(i);
+    c.source_frames = 60, c.cycle_begin = 5, c.cycle_end = 45;
+    for (int f = 0; f < 20; ++f) c.warp.push_back(5 + 2.0 * f);
+    v.clips.push_back(c);
+  }
+  return v;
+}
+
+// One frame with `panel` drawn alone in a 500 x 600 window.
+template <class Panel>
+void draw_alone(Panel panel) {
+  ImGui::NewFrame();
+  ImGui::SetNextWindowPos(ImVec2(0, 0));
+  ImGui::SetNextWindowSize(ImVec2(500, 600));
+  ImGui::Begin("panel");
+  panel();
+  ImGui::End();
+  ImGui::Render();
+}
+
+// The box of every vertex drawn in ImGui's line-plot colour last frame: the curves of the
+// panel's PlotLines, whatever the widget's own rectangle says.
+ScreenRect plotted_lines_extent() {
+  const ImU32 colour = ImGui::GetColorU32(ImGuiCol_PlotLines) & ~IM_COL32_A_MASK;
+  ScreenRect r{1e9, 1e9, -1e9, -1e9};
+  const ImDrawData* data = ImGui::GetDrawData();
+  for (int l = 0; data && l < data->CmdListsCount; ++l)
+    for (const ImDrawVert& v : data->CmdLists[l]->VtxBuffer)
+      if ((v.col & ~IM_COL32_A_MASK) == colour && (v.col & IM_COL32_A_MASK) != 0) {
+        r.x0 = std::min<double>(r.x0, v.pos.x), r.y0 = std::min<double>(r.y0, v.pos.y);
+        r.x1 = std::max<double>(r.x1, v.pos.x), r.y1 = std::max<double>(r.y1, v.pos.y);
+      }
+  return r;
+}
+}  // namespace
+
+TEST_CASE("the residual-variance and time-warp plots are drawn with a width and a height") {
+  HeadlessImGui imgui;
+  SynthEngine synth;
+  const Engine& engine = synth.engine;
+  EditorState state;
+  editor_add_space(state, small_space(), true);
+  // Residual variance falls 0.4 -> 0.03 over five dimensions: a curve across most of the
+  // 500 px panel, falling through most of its 80 px height.
+  draw_alone([&] { build_panel(state, engine); });
+  const ScreenRect rv = plotted_lines_extent();
+  CHECK(rv.width() > 300);
+  CHECK(rv.height() >= 50);
+  // Each clip's warp rises from frame 5 to 43: a curve in its table cell, 18 px tall.
+  draw_alone([&] { clips_panel(state, engine); });
+  const ScreenRect warp = plotted_lines_extent();
+  CHECK(warp.width() > 40);
+  CHECK(warp.height() >= 10);
+}
+
+TEST_CASE("after Go, arrows over the plot and Space play/pause; k stays as it was") {
+  HeadlessImGui imgui;
+  ImGui::GetIO().ConfigFlags |= ImGuiConfigFlags_NavEnableKeyboard;  // as the GLFW window had it
+  SynthEngine synth;
+  const Engine& engine = synth.engine;
+  EditorState state;
+  editor_init(state, Settings{}, false);
+  state.options.preview_on_open = false;
+  editor_add_space(state, small_space(), true);
+  settle(state, engine);
+  state.typed_x = "0.2", state.typed_y = "0.1";
+  // The Go button: the first button of the plot window, found by its label's position.
+  ImGuiWindow* window = ImGui::FindWindowByName("Semantic space");
+  REQUIRE(window != nullptr);
+  bool clicked = false;
+  for (float y = window->Pos.y + 20; y < window->Pos.y + 60 && !clicked; y += 4)
+    for (float x = window->Pos.x; x < window->Pos.x + 300 && !clicked; x += 6) {
+      mouse_at(x, y);
+      editor_step(state, engine);
+      if (ImGui::GetHoveredID() == window->GetID("Go")) {
+        click(state, engine, {x, y}, ImGuiMouseButton_Left);
+        clicked = true;
+      }
+    }
+  REQUIRE(clicked);
+  REQUIRE(state.synth.active);
+  const int k = state.options.neighbors_k;
+  const Vec2d at = state.synth.at;
+  const double ppu = active_space(state)->plot.view.pixels_per_unit;
+  mouse_at(screen_of(state, {0.5, -0.5}).x, screen_of(state, {0.5, -0.5}).y);
+  editor_step(state, engine);
+  for (int i = 0; i < 3; ++i) {
+    editor_step(state, engine, {kKeyRight});
+    editor_step(state, engine);
+  }
+  CHECK(state.synth.at.x == doctest::Approx(at.x + 3 / ppu));  // the arrows nudged the point
+  const bool playing = state.playback.playing;
+  editor_step(state, engine, {kKeySpace});
+  editor_step(state, engine);
+  CHECK(state.playback.playing != playing);
+  CHECK(state.options.neighbors_k == k);
+  CHECK((ImGui::GetIO().ConfigFlags & ImGuiConfigFlags_NavEnableKeyboard) == 0);
+}
+
+TEST_CASE("the status bar names the space shown, not the one loaded last") {
+  EditorState state;
+  SpaceView a = small_space(), b = small_space();
+  a.name = "grabs", b.name = "walks";
+  b.file = "/tmp/walks.space";
+  editor_add_space(state, a, true);
+  editor_add_space(state, b, false);  // loaded in the background
+  editor_status(state, "opened walks: 4 samples in 0.10 s");
+  CHECK(status_text(state).rfind("showing grabs  |  ", 0) == 0);
+  SynthEngine synth;
+  const Engine& engine = synth.engine;
+  editor_set_active_space(state, engine, 1);
+  CHECK(status_text(state).rfind("showing walks (/tmp/walks.space)", 0) == 0);
+}
+
+TEST_CASE("Enter in the path field opens the path typed") {
+  HeadlessImGui imgui;
+  constexpr int kKeyEnter = 257;  // GLFW_KEY_ENTER
+  ImGui::GetIO().KeyMap[ImGuiKey_Enter] = kKeyEnter;
+  SynthEngine synth;
+  Engine engine = synth.engine;
+  std::vector<std::string> opened;
+  engine.open_space = [&](const std::string& path) -> Result<SpaceView> {
+    opened.push_back(path);
+    return Error{path + ": not a Manimo space file (bad magic)"};
+  };
+  EditorState state;
+  editor_init(state, Settings{}, false);
+  // Windows appearing take the focus, which would drop the field's focus request: the
+  // editor has been open a while when the user presses Ctrl+O.
+  editor_step(state, engine);
+  editor_step(state, engine);
+  state.want_open_field = true;  // Ctrl+O: the Library tab with its path field focused
+  // The tab is selected, drawn and its field focused over the next few frames.
+  for (int i = 0; i < 6 && !ImGui::GetIO().WantTextInput; ++i) editor_step(state, engine);
+  REQUIRE(ImGui::GetIO().WantTextInput);
+  for (char c : std::string("x.space")) ImGui::GetIO().AddInputCharacter(c);
+  editor_step(state, engine);
+  CHECK(state.library.path_input == "x.space");
+  editor_step(state, engine, {kKeyEnter});
+  REQUIRE(opened.size() == 1);
+  CHECK(opened[0] == "x.space");
+}
+
+TEST_CASE("after a click in the plot the x/y fields show the point synthesised") {
+  HeadlessImGui imgui;
+  SynthEngine synth;
+  const Engine& engine = synth.engine;
+  EditorState state;
+  state.options.preview_on_open = false;
+  editor_add_space(state, small_space(), true);
+  settle(state, engine);
+  click(state, engine, screen_of(state, {0.3, -0.4}), ImGuiMouseButton_Left);
+  REQUIRE(state.synth.active);
+  editor_step(state, engine);
+  CHECK(state.typed_x == log_number(state.synth.at.x));
+  CHECK(state.typed_y == log_number(state.synth.at.y));
+}
+
+TEST_CASE("long clip names lose their middle, so their distinct ends stay readable") {
+  HeadlessImGui imgui;
+  ImGui::NewFrame();
+  const float w = ImGui::CalcTextSize("dataset-2_walk_0").x;
+  const std::string a = elide_middle("dataset-2_walk_normal_001", w),
+                    b = elide_middle("dataset-2_walk_normal_005", w);
+  CHECK(a != b);
+  CHECK(a.find("...") != std::string::npos);
+  CHECK(a.back() == '1');
+  CHECK(b.back() == '5');
+  CHECK(ImGui::CalcTextSize(a.c_str()).x <= w);
+  CHECK(elide_middle("short", 1000) == "short");
+  ImGui::Render();
+}
+
+TEST_CASE("in an 800 x 600 window the plot is at least 300 px tall and inside the window") {
+  HeadlessImGui imgui(800, 600);
+  SynthEngine synth;
+  const Engine& engine = synth.engine;
+  EditorState state;
+  editor_add_space(state, small_space(), true);
+  const ScreenRect r = settle(state, engine);
+  CHECK(r.height() >= 300);
+  CHECK(r.width() >= 300);
+  CHECK(r.y1 <= 600 - 26);  // above the status bar
+  // With a synthesis its "at (x, y)" text takes a row of its own: still 300 px.
+  click(state, engine, screen_of(state, {0.2, 0.1}), ImGuiMouseButton_Left);
+  REQUIRE(state.synth.active);
+  editor_step(state, engine);
+  CHECK(active_space(state)->plot.last_rect.height() >= 300);
+}
