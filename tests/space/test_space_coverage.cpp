@@ -39,7 +39,7 @@ TEST_CASE("holes are filled with placed samples within the threshold; the file k
   CHECK(added > 0);
   CHECK(s.placed_samples == added);
   CHECK(s.sample_count() == samples + added);
-  CHECK(space_problem(s) == "");
+  CHECK(validate_space(s).ok());
   Space at_threshold = s;
   at_threshold.max_spacing = threshold;
   CHECK(space_coverage(at_threshold, 100).uncovered == 0);
