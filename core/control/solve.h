@@ -18,7 +18,7 @@ namespace manimo {
 
 struct SolveOptions {
   int neighbors = 4;          // k of the synthesis, as `manimo synth` uses
-  int starts = 3;             // local searches, from the best well-separated samples
+  int starts = 6;             // local searches, from the best well-separated samples
   int max_evaluations = 400;  // syntheses over all starts
 };
 

@@ -65,13 +65,10 @@ TEST_CASE("grabs: each sidecar target is met, at that clip's point") {
   }
 }
 
-// Expected to fail for now, reported: the grab space built from smoothly warped clips
-// (core/prep/warp_fit.h) lays its dense samples out differently, and the default search
-// (3 starts) stops at 0.89 cm on one of the 50 targets; 6 starts reach 0.49 cm, the best
-// the space gets there (a 200 x 200 grid of syntheses finds no closer point). The space
-// built from the raw DTW warp reached 0.42 cm with 3 starts.
-TEST_CASE("grabs: random targets in the grid, left-right and up-down within 0.5 cm" *
-          doctest::may_fail()) {
+// The grab space built from smoothly warped clips (core/prep/warp_fit.h): with 3 starts
+// the search stopped at 0.89 cm on one of the 50 targets; 6 starts (the default) reach
+// 0.49 cm there, the best the space gets (a 200 x 200 grid of syntheses finds no closer point).
+TEST_CASE("grabs: random targets in the grid, left-right and up-down within 0.5 cm") {
   // A 2-D space controls two of the wrist's three coordinates (the paper's H and V): its
   // reachable wrist positions form a surface. Asked for x and y, it meets them.
   const Loaded& g = demo("grab");

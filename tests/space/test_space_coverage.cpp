@@ -47,7 +47,8 @@ TEST_CASE("holes are filled with placed samples within the threshold; the file k
   // Each placed sample lies within the threshold of an earlier sample.
   for (int i = samples; i < s.sample_count(); ++i) {
     double nearest = 1e300;
-    for (int j = 0; j < i; ++j) nearest = std::min(nearest, (s.coords.row(i) - s.coords.row(j)).norm());
+    for (int j = 0; j < i; ++j)
+      nearest = std::min(nearest, (s.coords.row(i) - s.coords.row(j)).norm());
     CHECK(nearest <= threshold * (1 + 1e-9));
   }
   // A placed sample is the synthesis at its point.

@@ -5,9 +5,9 @@
 
 #include <algorithm>
 
+#include "fake_engine.h"
 #include "test_support.h"
 #include "ui/panels/panels.h"
-#include "fake_engine.h"
 #include "ui_test_harness.h"
 
 using namespace manimo;
