@@ -271,7 +271,8 @@ TEST_CASE("trails are sampled only once shown; options change the scene, not the
 
 TEST_CASE("the trails stay under a looping walker: shifted by the same loop displacement") {
   EditorState s;
-  const Engine engine = walking_engine();
+  WalkingEngine walking;
+  const Engine& engine = walking.engine;
   editor_add_space(s, two_point_space(), true);
   REQUIRE(editor_synthesize_at(s, engine, {2, 0}, false));
   REQUIRE(editor_preview_sample(s, engine, 1, true));
