@@ -38,7 +38,9 @@ struct FakeEngine {
       };
   std::vector<int> neighbors{0, 1};
   std::vector<double> weights{0.75, 0.25};
-  std::function<Motion(int point)> sample = [](int point) { return tiny_motion(20, 100.0 * point); };
+  std::function<Motion(int point)> sample = [](int point) {
+    return tiny_motion(20, 100.0 * point);
+  };
 
   // Space files: save_space writes "space:NAME"; open_space reads such a file back as
   // `opened(stem)`, and refuses anything else as not a space file.
@@ -48,7 +50,8 @@ struct FakeEngine {
     ui::Engine e;
     e.synthesize = [this](const ui::SpaceView& space, const std::vector<double>& point,
                           int k) -> Result<SynthesisResult> {
-      synth_calls.push_back({point, point.empty() ? 0.0 : point[0], point.size() > 1 ? point[1] : 0.0, k});
+      synth_calls.push_back(
+          {point, point.empty() ? 0.0 : point[0], point.size() > 1 ? point[1] : 0.0, k});
       if (fail_synthesis) return Error{"synthesis failed: test"};
       SynthesisResult out;
       out.motion = synth_motion(space, point);
