@@ -178,15 +178,19 @@ SpaceView two_point_space() {
   v.point_names = {"a", "b"};
   return v;
 }
+// The two-point space, a walking synthesis standing at x, and sample 1 previewed beside it.
+void walk_and_preview(EditorState& s, const Engine& engine, double x) {
+  editor_add_space(s, two_point_space(), true);
+  REQUIRE(editor_synthesize_at(s, engine, {x, 0}, false));
+  REQUIRE(editor_preview_sample(s, engine, 1, true));
+}
 }  // namespace
 
 TEST_CASE("fill_scene derives trails and the cycle step once per motion, not every frame") {
   EditorState s;
   WalkingEngine walking;
   const Engine& engine = walking.engine;
-  editor_add_space(s, two_point_space(), true);
-  REQUIRE(editor_synthesize_at(s, engine, {2, 0}, false));
-  REQUIRE(editor_preview_sample(s, engine, 1, true));
+  walk_and_preview(s, engine, 2);
   REQUIRE(s.playback.cyclic);
   render::ViewRequest first;
   fill_scene(s, first);
@@ -242,9 +246,7 @@ TEST_CASE("trails are sampled only once shown; options change the scene, not the
   EditorState s;
   WalkingEngine walking;
   const Engine& engine = walking.engine;
-  editor_add_space(s, two_point_space(), true);
-  REQUIRE(editor_synthesize_at(s, engine, {1, 0}, false));
-  REQUIRE(editor_preview_sample(s, engine, 1, true));
+  walk_and_preview(s, engine, 1);
   s.options.show_trails = false;
   render::ViewRequest none;
   fill_scene(s, none);
@@ -273,9 +275,7 @@ TEST_CASE("the trails stay under a looping walker: shifted by the same loop disp
   EditorState s;
   WalkingEngine walking;
   const Engine& engine = walking.engine;
-  editor_add_space(s, two_point_space(), true);
-  REQUIRE(editor_synthesize_at(s, engine, {2, 0}, false));
-  REQUIRE(editor_preview_sample(s, engine, 1, true));
+  walk_and_preview(s, engine, 2);
   s.options.side_by_side = true;
   REQUIRE(s.playback.cyclic);
   // At the same phase of loop 0 and of loop 3, each skeleton's root relative to the start of
