@@ -26,10 +26,6 @@ void for_each_bone(const SkeletonPose& pose, F&& f) {
   }
 }
 
-float bone_radius(double length, float scale) {
-  return std::clamp(0.11f * static_cast<float>(length), 0.010f * scale, 0.026f * scale);
-}
-
 void set3(float* dst, const Eigen::Vector3d& p, float w) {
   dst[0] = static_cast<float>(p.x());
   dst[1] = static_cast<float>(p.y());
@@ -52,16 +48,69 @@ float character_scale(const SkeletonPose& pose) {
   return std::max(1.0f, static_cast<float>(total / 2.3));
 }
 
+// Bone thickness by limb, not by bone: a limb is a chain of bones from the root or a joint
+// where the body branches to where it ends. Limbs that end free (arms, legs, the neck) all
+// get one radius, tapering evenly along each, so a thigh and a shin meet at the knee with
+// the same width and a short first bone (a clavicle, a hip offset) is no thinner than the
+// rest of its arm or leg; chains between two branch points (the spine) are the torso.
+namespace {
+struct LimbRadii {
+  std::vector<float> from, to;  // per bone, at its two ends
+};
+
+template <class BoneList>
+LimbRadii limb_radii(const BoneList& list, int joints, float scale) {
+  const int n = static_cast<int>(list.size());
+  std::vector<int> out_count(joints, 0), in_bone(joints, -1), out_bone(joints, -1);
+  for (int i = 0; i < n; ++i) {
+    ++out_count[list[i].from_joint];
+    out_bone[list[i].from_joint] = i;
+    if (list[i].to_joint >= 0) in_bone[list[i].to_joint] = i;
+  }
+  auto length = [&](int i) { return (list[i].to - list[i].from).norm(); };
+  const float limb = 0.018f * scale, torso = 0.026f * scale, tip = 0.65f;
+  LimbRadii r;
+  r.from.resize(n), r.to.resize(n);
+  for (int i = 0; i < n; ++i) {
+    // Up to where its chain starts (the root or a branch), down to where it ends.
+    double before = 0, after = 0;
+    for (int j = list[i].from_joint; out_count[j] == 1 && in_bone[j] >= 0;
+         j = list[in_bone[j]].from_joint)
+      before += length(in_bone[j]);
+    int last = i;
+    while (list[last].to_joint >= 0 && out_count[list[last].to_joint] == 1) {
+      last = out_bone[list[last].to_joint];
+      after += length(last);
+    }
+    const bool free_end = list[last].to_joint < 0 || out_count[list[last].to_joint] == 0;
+    const double total = before + length(i) + after;
+    if (!free_end || total <= 0) {
+      r.from[i] = r.to[i] = torso;
+      continue;
+    }
+    // A short limb (a toe, a finger) is not drawn thicker than a fifth of its length.
+    const float base = std::min(limb, std::max(0.004f * scale, 0.2f * static_cast<float>(total)));
+    r.from[i] = base * (1 - (1 - tip) * static_cast<float>(before / total));
+    r.to[i] = base * (1 - (1 - tip) * static_cast<float>((before + length(i)) / total));
+  }
+  return r;
+}
+}  // namespace
+
 void append_skeleton_instances(const SkeletonPose& pose, float scale,
                                std::vector<MeshInstance>& bones,
                                std::vector<MeshInstance>& joints) {
   const size_t n = pose.joint_positions.size();
+  thread_local std::vector<Bone> list;
+  list.clear();
+  for_each_bone(pose, [&](const Bone& b) { list.push_back(b); });
+  const LimbRadii radii = limb_radii(list, static_cast<int>(n), scale);
   // Each joint's sphere must cover the widest bone end meeting it; 0 means no bone.
   thread_local std::vector<float> joint_radius;
   joint_radius.assign(n, 0.0f);
-  for_each_bone(pose, [&](const Bone& b) {
-    const float r_from = bone_radius((b.to - b.from).norm(), scale);
-    const float r_to = 0.7f * r_from;
+  for (size_t i = 0; i < list.size(); ++i) {
+    const Bone& b = list[i];
+    const float r_from = radii.from[i], r_to = radii.to[i];
     MeshInstance inst{};
     set3(inst.p0, b.from, r_from);
     set3(inst.p1, b.to, r_to);
@@ -76,7 +125,7 @@ void append_skeleton_instances(const SkeletonPose& pose, float scale,
       set_color(cap.color, pose.color, 0.25f);
       joints.push_back(cap);
     }
-  });
+  }
   for (int h : pose.heads) {
     if (h < 0 || h >= static_cast<int>(n) || h >= static_cast<int>(pose.parents.size())) continue;
     const int p = pose.parents[h];

@@ -10,7 +10,8 @@ target_include_directories(test_main PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/support)
 
 # The libraries a test folder links besides all of core/.
 set(TEST_LIBS_render manimo_render)
-set(TEST_LIBS_ui manimo_ui_panels)
+set(TEST_LIBS_ui manimo_ui_panels manimo_render)  # render: the camera the view requests drive
+set(TEST_LIBS_platform manimo_platform)
 
 file(GLOB TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*/test_*.cpp)
 foreach(src ${TEST_SOURCES})

@@ -9,6 +9,8 @@
 
 #include <cstdio>
 
+#include "app/platform/key_latch.h"
+
 namespace manimo::app {
 
 namespace {
@@ -22,6 +24,21 @@ void on_drop(GLFWwindow* handle, int count, const char** paths) {
   auto* w = static_cast<Window*>(glfwGetWindowUserPointer(handle));
   if (!w) return;
   for (int i = 0; i < count; ++i) w->dropped_paths.emplace_back(paths[i]);
+}
+
+// Installed before ImGui's backend, which calls it first and then sets io.KeysDown.
+void on_key(GLFWwindow* handle, int key, int, int action, int) {
+  auto* w = static_cast<Window*>(glfwGetWindowUserPointer(handle));
+  if (w && action != GLFW_REPEAT) key_latch_event(*w->keys, key, action == GLFW_PRESS);
+}
+
+// ImGui 1.86's GLFW backend derives the modifiers from io.KeysDown in its key callback.
+void update_modifiers(ImGuiIO& io) {
+  const bool* k = io.KeysDown;
+  io.KeyCtrl = k[GLFW_KEY_LEFT_CONTROL] || k[GLFW_KEY_RIGHT_CONTROL];
+  io.KeyShift = k[GLFW_KEY_LEFT_SHIFT] || k[GLFW_KEY_RIGHT_SHIFT];
+  io.KeyAlt = k[GLFW_KEY_LEFT_ALT] || k[GLFW_KEY_RIGHT_ALT];
+  io.KeySuper = k[GLFW_KEY_LEFT_SUPER] || k[GLFW_KEY_RIGHT_SUPER];
 }
 }  // namespace
 
@@ -49,6 +66,8 @@ Status window_create(Window& w, const WindowOptions& options) {
   glfwSwapInterval(options.vsync ? 1 : 0);
   glfwSetWindowUserPointer(w.handle, &w);
   glfwSetDropCallback(w.handle, on_drop);
+  w.keys = std::make_shared<KeyLatch>();
+  glfwSetKeyCallback(w.handle, on_key);
 
   IMGUI_CHECKVERSION();
   ImGui::CreateContext();
@@ -75,10 +94,15 @@ void window_destroy(Window& w) {
 
 bool window_should_close(const Window& w) { return glfwWindowShouldClose(w.handle); }
 
-void window_begin_frame(Window&) {
+void window_begin_frame(Window& w) {
+  ImGuiIO& io = ImGui::GetIO();
+  key_latch_begin_poll(*w.keys, io.KeysDown);
+  update_modifiers(io);
   glfwPollEvents();
   ImGui_ImplOpenGL3_NewFrame();
   ImGui_ImplGlfw_NewFrame();
+  key_latch_end_poll(*w.keys, io.KeysDown);  // a key tapped since the last frame is seen
+  update_modifiers(io);
   ImGui::NewFrame();
 }
 

@@ -2,6 +2,7 @@
 // by glad, and a Dear ImGui context on the GLFW/OpenGL3 backends. Paths dropped onto the
 // window are queued for the ui.
 #pragma once
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -10,6 +11,8 @@
 struct GLFWwindow;
 
 namespace manimo::app {
+
+struct KeyLatch;
 
 struct WindowOptions {
   int width_px = 1280, height_px = 720;
@@ -23,6 +26,7 @@ struct Window {
   GLFWwindow* handle = nullptr;
   std::vector<std::string> dropped_paths;  // filled by the drop callback, drained by the app
   std::string imgui_ini_path;              // kept alive: ImGui holds a pointer to it
+  std::shared_ptr<KeyLatch> keys;          // taps shorter than a frame (app/platform/key_latch.h)
 };
 
 Status window_create(Window& w, const WindowOptions& options);

@@ -41,6 +41,11 @@ if(XVFB_RUN)
                      $<TARGET_FILE:manimo> $<TARGET_FILE:gui_png_check> ${CMAKE_CURRENT_BINARY_DIR}/gui_target
                      ${CMAKE_SOURCE_DIR})
     set_tests_properties(gui_editor_target PROPERTIES RESOURCE_LOCK xvfb TIMEOUT 120)
+    # Keys tapped faster than a frame still act (Ctrl+O, Enter, keypad Enter in the path fields).
+    add_test(NAME gui_editor_keys
+             COMMAND ${XVFB_RUN} ${XVFB_ARGS} bash ${CMAKE_SOURCE_DIR}/scripts/gui_test_keys.sh
+                     $<TARGET_FILE:manimo> ${CMAKE_CURRENT_BINARY_DIR}/gui_keys ${CMAKE_SOURCE_DIR}/assets)
+    set_tests_properties(gui_editor_keys PROPERTIES RESOURCE_LOCK xvfb TIMEOUT 120)
     # The first-use tour: eight screenshots into docs/tour/, shown in docs/editor.md.
     add_test(NAME gui_editor_tour
              COMMAND ${XVFB_RUN} ${XVFB_ARGS} bash ${CMAKE_SOURCE_DIR}/scripts/gui_test_tour.sh

@@ -2,7 +2,11 @@
 #include <doctest/doctest.h>
 
 #include <Eigen/Geometry>
+#include <algorithm>
 #include <cmath>
+#include <string>
+#include <utility>
+#include <vector>
 
 #include "render/instances.h"
 #include "render/mesh.h"
@@ -89,8 +93,10 @@ TEST_CASE("one tapered cylinder per bone and one sphere per joint a bone meets")
   const MeshInstance& b = bones[0];
   CHECK(b.p0[1] == 90);
   CHECK(b.p1[1] == 140);
-  CHECK(b.p0[3] == doctest::Approx(std::min(0.11f * 50, 0.026f * scale)));
-  CHECK(b.p1[3] == doctest::Approx(0.7f * b.p0[3]));
+  // A limb (Hips -> Chest -> Head -> End Site ends free): the limb radius, tapering.
+  CHECK(b.p0[3] == doctest::Approx(0.018f * scale));
+  CHECK(b.p1[3] < b.p0[3]);
+  CHECK(bones[1].p0[3] == doctest::Approx(b.p1[3]));  // Chest -> Head goes on at that width
   CHECK(b.color[0] == 0.5f);
   CHECK(b.color[3] == 1.0f);
   // Each joint sphere covers the widest bone end at that joint.
@@ -184,4 +190,94 @@ TEST_CASE("a head joint with a zero-length End Site is drawn as a head past the 
   sk.joints[1].end_site_offset = {0, 12, 0};
   wp.end_sites[1] = {0, 172, 0};
   CHECK(make_skeleton_pose(sk, wp, {1, 1, 1, 1}, false, {}).heads.empty());
+}
+
+namespace {
+// A skeleton shaped like the Bandai clips' (rounded bone lengths, cm, standing): Hips
+// branches into the spine and two legs, Chest into the neck and two arms; a short
+// clavicle (Shoulder) and hip offset (UpperLeg) start the limbs, Head and Hands end at
+// the joint (zero-length End Sites).
+struct Body {
+  SkeletonPose pose;
+  std::vector<std::string> names;
+  int add(const std::string& name, int parent, Eigen::Vector3d offset) {
+    const Eigen::Vector3d at =
+        parent < 0 ? offset : pose.joint_positions[static_cast<size_t>(parent)] + offset;
+    pose.joint_positions.push_back(at);
+    pose.end_sites.push_back(at);
+    pose.parents.push_back(parent);
+    names.push_back(name);
+    return static_cast<int>(names.size()) - 1;
+  }
+};
+
+Body bandai_like_body() {
+  Body b;
+  const int hips = b.add("Hips", -1, {0, 92, 0});
+  const int spine = b.add("Spine", hips, {0, 16, 0});
+  const int chest = b.add("Chest", spine, {0, 9, 0});
+  const int neck = b.add("Neck", chest, {0, 16, 0});
+  b.add("Head", neck, {0, 6.5, 0});
+  for (int side : {1, -1}) {
+    const std::string s = side > 0 ? "_L" : "_R";
+    const int shoulder = b.add("Shoulder" + s, chest, {side * 5.0, 13, 0});
+    const int upper = b.add("UpperArm" + s, shoulder, {side * 5.0, 0, 0});
+    const int lower = b.add("LowerArm" + s, upper, {side * 24.0, 0, 0});
+    b.add("Hand" + s, lower, {side * 22.0, 0, 0});
+    const int leg = b.add("UpperLeg" + s, hips, {side * 6.5, -2, 0});
+    const int knee = b.add("LowerLeg" + s, leg, {0, -39, 0});
+    const int foot = b.add("Foot" + s, knee, {0, -41, 0});
+    b.add("Toes" + s, foot, {0, -3, 11});
+  }
+  b.pose.color = {1, 0.5f, 0.2f, 1};
+  return b;
+}
+
+// The radius at each end of the bone that ends at joint `to`.
+std::pair<float, float> bone_radii(const Body& b, const std::vector<MeshInstance>& bones,
+                                   const std::string& to) {
+  const size_t j = std::find(b.names.begin(), b.names.end(), to) - b.names.begin();
+  REQUIRE(j < b.names.size());
+  const Eigen::Vector3d& p = b.pose.joint_positions[j];
+  for (const MeshInstance& m : bones)
+    if ((Eigen::Vector3d(m.p1[0], m.p1[1], m.p1[2]) - p).norm() < 1e-4) return {m.p0[3], m.p1[3]};
+  FAIL("no bone ends at " << to);
+  return {0, 0};
+}
+}  // namespace
+
+TEST_CASE("arms and legs keep one thickness along them: no step at a joint, left as right") {
+  const Body body = bandai_like_body();
+  const float scale = character_scale(body.pose);
+  std::vector<MeshInstance> bones, joints;
+  append_skeleton_instances(body.pose, scale, bones, joints);
+  const std::vector<std::vector<std::string>> limbs = {
+      {"Shoulder_L", "UpperArm_L", "LowerArm_L", "Hand_L"},
+      {"Shoulder_R", "UpperArm_R", "LowerArm_R", "Hand_R"},
+      {"UpperLeg_L", "LowerLeg_L", "Foot_L", "Toes_L"},
+      {"UpperLeg_R", "LowerLeg_R", "Foot_R", "Toes_R"},
+      {"Neck", "Head"}};
+  float thickest_arm = 0, thickest_leg = 0;
+  for (const std::vector<std::string>& limb : limbs) {
+    CAPTURE(limb[0]);
+    float thickest = 0, thinnest = 1e9f;
+    for (size_t i = 0; i < limb.size(); ++i) {
+      const auto [from, to] = bone_radii(body, bones, limb[i]);
+      thickest = std::max(thickest, from), thinnest = std::min(thinnest, to);
+      CHECK(to <= from);  // tapering toward the hand or foot
+      // The next bone starts as wide as this one ends: no step at the elbow or knee.
+      if (i + 1 < limb.size())
+        CHECK(bone_radii(body, bones, limb[i + 1]).first == doctest::Approx(to));
+    }
+    // No needle: a short first bone (clavicle, hip offset) is as thick as the rest.
+    CHECK(thinnest >= 0.6f * thickest);
+    float& of_kind = limb[0].rfind("Shoulder", 0) == 0 ? thickest_arm : thickest_leg;
+    of_kind = std::max(of_kind, thickest);
+  }
+  // Arms as thick as legs where they start; left and right alike.
+  CHECK(thickest_arm == doctest::Approx(thickest_leg));
+  CHECK(bone_radii(body, bones, "LowerLeg_L").first ==
+        doctest::Approx(bone_radii(body, bones, "LowerLeg_R").first));
+  // The torso (Hips -> Spine -> Chest, between two branches) is thicker than the limbs.
+  CHECK(bone_radii(body, bones, "Chest").first > thickest_leg);
 }

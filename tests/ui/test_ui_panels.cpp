@@ -6,6 +6,7 @@
 #include <algorithm>
 
 #include "fake_engine.h"
+#include "render/camera.h"
 #include "test_support.h"
 #include "ui/panels/panels.h"
 #include "ui_test_harness.h"
@@ -225,4 +226,78 @@ TEST_CASE("in an 800 x 600 window the plot is at least 300 px tall and inside th
   REQUIRE(state.synth.active);
   editor_step(state, engine);
   CHECK(active_space(state)->plot.last_rect.height() >= 300);
+}
+
+TEST_CASE("50 px of drag in the view turns it 50 px worth, however fast the cursor got there") {
+  HeadlessImGui imgui;
+  SynthEngine synth;
+  const Engine& engine = synth.engine;
+  EditorState state;
+  editor_add_space(state, small_space(), true);
+  settle(state, engine);
+  render::OrbitCamera cam;
+  const float pitch0 = cam.pitch_rad;
+  // The cursor comes from the far corner onto the view and presses in the same frame (a
+  // quick move and click, or any at a low frame rate), then drags 50 px down.
+  mouse_at(5, 5);
+  editor_step(state, engine);
+  mouse_at(900, 250);
+  mouse_button(ImGuiMouseButton_Left, true);
+  float dragged_px = 0;
+  for (int i = 0; i <= 10; ++i) {
+    if (i > 0) mouse_at(900, 250 + 5 * i);
+    const SceneRequest req = editor_step(state, engine);
+    dragged_px += req.view.camera.orbit_dy_px;
+    render::ViewRequest only_orbit;
+    only_orbit.camera.orbit_dx_px = req.view.camera.orbit_dx_px;
+    only_orbit.camera.orbit_dy_px = req.view.camera.orbit_dy_px;
+    render::camera_apply(cam, only_orbit);
+  }
+  mouse_button(ImGuiMouseButton_Left, false);
+  editor_step(state, engine);
+  CHECK(dragged_px == doctest::Approx(50));
+  CHECK(cam.pitch_rad - pitch0 == doctest::Approx(50 * cam.orbit_rad_per_px));
+  CHECK(cam.pitch_rad < 0.6f);  // about 29 degrees down: far from top-down (1.5)
+}
+
+TEST_CASE("at 800 x 600 a build's progress bar shows its stage, and its text fits the bar") {
+  HeadlessImGui imgui(800, 600);
+  SynthEngine synth;
+  Engine engine = synth.engine;
+  Gate gate;
+  engine.build_space = [&gate](const BuildRequest&, const BuildProgressFn& progress,
+                               const std::atomic<bool>&) -> Result<SpaceView> {
+    progress(0.63, "ISOMAP of the dense samples");
+    gate.opened.wait();
+    return Error{"stopped by the test"};
+  };
+  EditorState state;
+  editor_add_space(state, small_space(), true);
+  settle(state, engine);
+  BuildRequest request;
+  request.name = "dataset-2_walk_bandai_all_styles";
+  request.files = {"a.bvh", "b.bvh", "c.bvh"};
+  REQUIRE(editor_start_build(state, engine, request));
+  for (int i = 0; i < 2000 && state.build.job->progress.load() < 0.6; ++i)
+    std::this_thread::yield();
+  editor_step(state, engine);
+  editor_step(state, engine);
+  CHECK(state.progress_text == "63%  ISOMAP of the dense samples");
+  const ScreenRect bar = state.progress_rect;
+  const float text_w = ImGui::CalcTextSize(state.progress_text.c_str()).x;
+  CHECK(bar.width() >= text_w + 2 * ImGui::GetStyle().FramePadding.x);
+  CHECK(bar.x0 >= 0);
+  CHECK(bar.x1 <= 800);
+  CHECK(bar.y1 <= 600);
+  CHECK(bar.height() >= ImGui::GetTextLineHeight());
+  // A stage too long for the bar loses its middle, not its ends.
+  const std::string shown = progress_overlay(0.5, std::string(200, 'x') + " end", 200);
+  CHECK(shown.rfind("50%  xx", 0) == 0);
+  CHECK(shown.size() > 10);
+  CHECK(shown.find("...") != std::string::npos);
+  CHECK(shown.substr(shown.size() - 3) == "end");
+  CHECK(ImGui::CalcTextSize(shown.c_str()).x <= 200);
+  gate.open();
+  editor_cancel_build(state);
+  step_until_built(state, engine);
 }

@@ -79,6 +79,12 @@ bool path_is_bvh_input(const std::string& path);
 void editor_open_path(EditorState& state, const Engine& engine, const std::string& path);
 // Adds BVH files (and the .bvh files of folders) to the library list.
 void editor_add_clips(EditorState& state, const Engine& engine, const std::string& path);
+// The file dialog: Open (space files, clips, folders; Ctrl+O) starts in the folder of the
+// last path opened, Save space as (.space) in the active space's folder.
+void editor_show_open_dialog(EditorState& state);
+void editor_show_save_dialog(EditorState& state);
+// Acts on the dialog's pick, if there is one (opens the path or saves the space there).
+void editor_take_file_choice(EditorState& state, const Engine& engine);
 
 // Starts a build on a worker thread (refused while one runs).
 bool editor_start_build(EditorState& state, const Engine& engine, BuildRequest request);

@@ -15,10 +15,12 @@
 #include "ui/engine/job.h"
 #include "ui/model/action_log.h"
 #include "ui/model/engine.h"
+#include "ui/model/file_browser.h"
 #include "ui/model/pin_store.h"
 #include "ui/model/playback.h"
 #include "ui/model/plot_axes.h"
 #include "ui/model/plot_view.h"
+#include "ui/model/quantity_direction.h"
 #include "ui/model/settings.h"
 #include "ui/model/shortcuts.h"
 #include "ui/model/target_state.h"
@@ -41,6 +43,10 @@ struct PlotState {
   int hovered = -1;                   // point under the mouse, -1 for none
   ScreenRect last_rect;               // the canvas rectangle of the last frame (for tests)
   bool axis_selectors_shown = false;  // the point panel drew the axis selectors last frame
+  // Which way the colour quantity grows in the projection shown (ColorMode::Quantity), and
+  // the axis labels as drawn last frame (horizontal, vertical).
+  QuantityDirection quantity_direction;
+  std::string axis_labels[2];
 };
 
 // A space the user can switch to, with what the user did in it (kept across switches).
@@ -181,6 +187,9 @@ struct EditorOptions {
   bool preview_on_open = true;
 };
 
+// What the file dialog's pick is for.
+enum class FilePurpose { Open, SaveSpace };
+
 struct EditorState {
   std::vector<LoadedSpace> spaces;
   int active_space = -1;
@@ -208,7 +217,9 @@ struct EditorState {
   bool want_reset_view = false;
   std::string want_screenshot_path;
   bool want_quit = false;
-  bool want_open_field = false;  // Ctrl+O: show the Library tab and focus its path field
+  bool want_open_field = false;  // show the Library tab and focus its path field
+  FileBrowser file_dialog;       // Open (Ctrl+O) and Save space as (ui/model/file_browser.h)
+  FilePurpose file_purpose = FilePurpose::Open;
   // The display size the panel layout was made for: when the window is resized, the
   // default layout is applied again at the new size (otherwise the user's layout stays).
   float layout_width = 0, layout_height = 0;
@@ -216,6 +227,9 @@ struct EditorState {
   bool dragging_synthesis = false;
   // Where the small line plots were last drawn (screen pixels), so tests see their size.
   ScreenRect residual_plot_rect, warp_plot_rect;
+  // The status bar's progress bar as last drawn, and the text in it (tests check it fits).
+  ScreenRect progress_rect;
+  std::string progress_text;
 };
 
 LoadedSpace* active_space(EditorState& state);

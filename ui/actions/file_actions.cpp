@@ -117,4 +117,55 @@ void editor_add_clips(EditorState& state, const Engine& engine, const std::strin
   editor_status(state, "added " + std::to_string(added) + " clips from " + path);
 }
 
+namespace {
+// The folder of `path` when it names one that exists ("" otherwise).
+std::string existing_folder_of(const std::string& path) {
+  if (path.empty()) return "";
+  std::error_code ec;
+  const fs::path p = fs::absolute(typed_path(path), ec);
+  if (ec) return "";
+  if (fs::is_directory(p, ec)) return p.string();
+  const fs::path parent = p.parent_path();
+  return fs::is_directory(parent, ec) ? parent.string() : "";
+}
+
+std::vector<std::string> openable_extensions() {
+  return {".space", ".manimo", ".bvh", ".fbx", ".gltf", ".glb", ".dae"};
+}
+}  // namespace
+
+void editor_show_open_dialog(EditorState& state) {
+  std::string folder = existing_folder_of(state.library.path_input);
+  if (folder.empty() && !state.settings.recent.empty())
+    folder = existing_folder_of(state.settings.recent.front());
+  state.file_purpose = FilePurpose::Open;
+  file_browser_show(state.file_dialog, FileDialogMode::Open, "Open", folder, openable_extensions(),
+                    /*pick_folders=*/true);
+}
+
+void editor_show_save_dialog(EditorState& state) {
+  const LoadedSpace* space = active_space(state);
+  std::string folder, name = "space.space";
+  if (space) {
+    name = (space->view.name.empty() ? std::string("space") : space->view.name) + ".space";
+    folder = existing_folder_of(space->view.file);
+  }
+  if (folder.empty()) folder = existing_folder_of(editor_output_path(state, "."));
+  state.file_purpose = FilePurpose::SaveSpace;
+  file_browser_show(state.file_dialog, FileDialogMode::Save, "Save space as", folder, {".space"},
+                    /*pick_folders=*/false, name);
+}
+
+void editor_take_file_choice(EditorState& state, const Engine& engine) {
+  if (state.file_dialog.chosen.empty()) return;
+  const std::string path = state.file_dialog.chosen;
+  state.file_dialog.chosen.clear();
+  if (state.file_purpose == FilePurpose::SaveSpace) {
+    editor_save_space(state, engine, path);
+  } else {
+    state.library.path_input = path;
+    editor_open_path(state, engine, path);
+  }
+}
+
 }  // namespace manimo::ui

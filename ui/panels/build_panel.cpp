@@ -22,6 +22,26 @@ ScreenRect plot_lines(const char* id, const std::vector<float>& values, float lo
 void build_panel(EditorState& state, const Engine& engine) {
   SpaceParameters& p = state.build.params;
   const bool running = state.build.job && build_job_running(*state.build.job);
+  // The build in progress first: in a small window the parameters scroll, it stays in view.
+  if (running) {
+    BuildJob& job = *state.build.job;
+    const std::string stage = build_job_stage(job);
+    const float bar_w = std::max(60.0f, ImGui::GetContentRegionAvail().x - 80);
+    const std::string overlay = progress_overlay(job.progress.load(), stage,
+                                                 bar_w - 2 * ImGui::GetStyle().FramePadding.x - 8);
+    ImGui::ProgressBar(static_cast<float>(job.progress.load()), ImVec2(bar_w, 0), overlay.c_str());
+    ImGui::SameLine();
+    if (job.cancel)
+      ImGui::TextDisabled("cancelling");
+    else if (ImGui::Button("Cancel"))
+      editor_cancel_build(state);
+    ImGui::Text("building %s", job.request.name.c_str());
+    if (!state.build.queue.empty()) {
+      ImGui::SameLine();
+      ImGui::TextDisabled("(%zu more queued)", state.build.queue.size());
+    }
+    ImGui::Separator();
+  }
   if (running) ImGui::BeginDisabled();
   ImGui::PushItemWidth(120);
   ImGui::InputInt("dims", &p.dims);
@@ -48,23 +68,6 @@ void build_panel(EditorState& state, const Engine& engine) {
       editor_start_build(state, engine, editor_rebuild_request(state));
   }
   if (running) ImGui::EndDisabled();
-  if (running) {
-    BuildJob& job = *state.build.job;
-    const std::string stage = build_job_stage(job);
-    char overlay[96];
-    std::snprintf(overlay, sizeof overlay, "%.0f%%  %s", 100 * job.progress.load(), stage.c_str());
-    ImGui::ProgressBar(static_cast<float>(job.progress.load()), ImVec2(-80, 0), overlay);
-    ImGui::SameLine();
-    if (job.cancel)
-      ImGui::TextDisabled("cancelling");
-    else if (ImGui::Button("Cancel"))
-      editor_cancel_build(state);
-    ImGui::Text("building %s", job.request.name.c_str());
-    if (!state.build.queue.empty()) {
-      ImGui::SameLine();
-      ImGui::TextDisabled("(%zu more queued)", state.build.queue.size());
-    }
-  }
   const std::vector<double>& rv = state.build.last_residual_variance.empty() && active_space(state)
                                       ? active_space(state)->view.residual_variance
                                       : state.build.last_residual_variance;

@@ -121,6 +121,7 @@ void on_space_shown(EditorState& state, const Engine& engine) {
 }
 
 void apply_shortcuts(EditorState& state, const Engine& engine) {
+  if (state.file_dialog.visible) return;  // its keys are its own (Enter, Escape, typing)
   const ShortcutActions a = read_shortcuts(state.keys, state.plot_focused);
   for (int c = 0; c < kCommandCount; ++c)
     if (a.run[c]) editor_run_command(state, engine, static_cast<Command>(c));
@@ -166,6 +167,8 @@ void menu_bar(EditorState& state, const Engine& engine) {
   if (ImGui::BeginMenu("File")) {
     command_item(state, engine, Command::OpenSpace);
     command_item(state, engine, Command::SaveSpace, active_space(state) != nullptr);
+    if (ImGui::MenuItem("Save space as...", nullptr, false, active_space(state) != nullptr))
+      editor_show_save_dialog(state);
     command_item(state, engine, Command::ExportBvh, state.synth.active);
     command_item(state, engine, Command::Screenshot);
     ImGui::Separator();
@@ -218,7 +221,10 @@ void viewport_window(EditorState& state, const render::ViewportImage& viewport,
                                ImGuiButtonFlags_MouseButtonMiddle);
     const ImGuiIO& io = ImGui::GetIO();
     render::CameraInput& cam = req.camera;
-    if (ImGui::IsItemActive()) {
+    // Not on the frame the press starts: the cursor's move onto the view (a fast move and
+    // press land in one frame, at a low frame rate always) is not a drag and turned the
+    // view top-down.
+    if (ImGui::IsItemActive() && !ImGui::IsItemActivated()) {
       const bool pan = ImGui::IsMouseDown(ImGuiMouseButton_Middle) ||
                        ImGui::IsMouseDown(ImGuiMouseButton_Right) ||
                        (ImGui::IsMouseDown(ImGuiMouseButton_Left) && io.KeyShift);
@@ -274,7 +280,7 @@ void editor_run_command(EditorState& state, const Engine& engine, Command comman
       editor_pin_current(state);
       break;
     case Command::OpenSpace:
-      state.want_open_field = true;
+      editor_show_open_dialog(state);
       break;
     case Command::SaveSpace: {
       const LoadedSpace* space = active_space(state);
@@ -379,6 +385,8 @@ SceneRequest editor_frame(EditorState& state, const Engine& engine,
 
   help_overlay(state);
   overwrite_dialog(state, engine);
+  file_dialog(state.file_dialog);
+  editor_take_file_choice(state, engine);
   apply_shortcuts(state, engine);
 
   fill_scene(state, req.view);

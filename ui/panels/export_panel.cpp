@@ -68,10 +68,13 @@ void export_panel(EditorState& state, const Engine& engine) {
   ImGui::Separator();
 
   ImGui::TextUnformatted("Space file (Ctrl+S save, Ctrl+O open)");
-  ImGui::SetNextItemWidth(-130);
+  ImGui::SetNextItemWidth(
+      -(button_width("Save") + button_width("Save as...") + button_width("Open") + 24));
   ImGui::InputText("##space_path", &e.space_path);
   ImGui::SameLine();
   if (ImGui::Button("Save")) editor_save_space(state, engine, e.space_path);
+  ImGui::SameLine();
+  if (ImGui::Button("Save as...")) editor_show_save_dialog(state);
   ImGui::SameLine();
   if (ImGui::Button("Open")) editor_open_space(state, engine, e.space_path);
 }

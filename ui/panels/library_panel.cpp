@@ -23,15 +23,17 @@ void library_panel(EditorState& state, const Engine& engine) {
   }
   ImGui::Separator();
   ImGui::TextUnformatted("Open a space file, BVH files or a folder of BVH files");
-  ImGui::SetNextItemWidth(-70);
+  ImGui::SetNextItemWidth(-(button_width("Open") + button_width("Browse...") + 16));
   if (state.want_open_field) ImGui::SetKeyboardFocusHere();
   state.want_open_field = false;
   const bool enter =
       ImGui::InputText("##path", &state.library.path_input, ImGuiInputTextFlags_EnterReturnsTrue);
   ImGui::SameLine();
-  if ((ImGui::Button("Open") || enter) && !state.library.path_input.empty()) {
-    editor_open_path(state, engine, state.library.path_input);
-  }
+  // As the shell would have given it: "~/clips", a pasted path with quotes or a blank.
+  if ((ImGui::Button("Open") || enter) && !typed_path(state.library.path_input).empty())
+    editor_open_path(state, engine, typed_path(state.library.path_input));
+  ImGui::SameLine();
+  if (ImGui::Button("Browse...")) editor_show_open_dialog(state);
   if (!state.settings.recent.empty() && ImGui::BeginCombo("Recent", "choose...")) {
     for (const std::string& r : std::vector<std::string>(state.settings.recent))
       if (ImGui::Selectable(r.c_str())) state.library.path_input = r;

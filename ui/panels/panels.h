@@ -25,6 +25,8 @@ void point_panel(EditorState& state, const Engine& engine);  // typed coordinate
 void status_bar(EditorState& state);
 // `text` shortened to fit `width_px` by replacing its middle with "...".
 std::string elide_middle(const std::string& text, float width_px);
+// A progress bar's text: "63%  STAGE", the stage's middle elided to fit `width_px`.
+std::string progress_overlay(double fraction, const std::string& stage, float width_px);
 // The status bar's text: the space shown (and its file), then the last message.
 std::string status_text(const EditorState& state);
 // ImGui 1.86's PlotLines takes a negative width literally (a frame -1 px wide that draws
@@ -33,5 +35,8 @@ std::string status_text(const EditorState& state);
 ScreenRect plot_lines(const char* id, const std::vector<float>& values, float lo, float hi,
                       float width, float height);
 void help_overlay(EditorState& state);
+// The Open / Save modal drawn from its plain state (ui/model/file_browser.h); the caller
+// acts on FileBrowser::chosen.
+void file_dialog(FileBrowser& browser);
 
 }  // namespace manimo::ui

@@ -47,8 +47,8 @@ unsigned with_alpha(unsigned c, int a) {
   return (c & ~IM_COL32_A_MASK) | (static_cast<unsigned>(a) << IM_COL32_A_SHIFT);
 }
 
-void draw_axes(ImDrawList* dl, const PlotView& view, const ScreenRect& r, const char* x_name,
-               const char* y_name) {
+void draw_axes(ImDrawList* dl, const PlotView& view, const ScreenRect& r,
+               const std::string& x_label, const std::string& y_label) {
   const SpaceRange range = plot_visible_range(view, r);
   const ImU32 grid = IM_COL32(255, 255, 255, 22), text = IM_COL32(200, 200, 200, 160);
   char buf[128];
@@ -69,14 +69,12 @@ void draw_axes(ImDrawList* dl, const PlotView& view, const ScreenRect& r, const 
   }
   // What the axes are: ISOMAP's coordinates have no unit, they are the space's own axes.
   const ImU32 label = IM_COL32(225, 225, 225, 210);
-  std::snprintf(buf, sizeof buf, "horizontal: %s", x_name);
-  ImVec2 sz = ImGui::CalcTextSize(buf);
+  ImVec2 sz = ImGui::CalcTextSize(x_label.c_str());
   dl->AddText(ImVec2(static_cast<float>(r.x1) - sz.x - 6, static_cast<float>(r.y1) - 32), label,
-              buf);
-  std::snprintf(buf, sizeof buf, "vertical: %s", y_name);
-  sz = ImGui::CalcTextSize(buf);
+              x_label.c_str());
+  sz = ImGui::CalcTextSize(y_label.c_str());
   dl->AddText(ImVec2(static_cast<float>(r.x1) - sz.x - 6, static_cast<float>(r.y0) + 4), label,
-              buf);
+              y_label.c_str());
 }
 
 void draw_legend(ImDrawList* dl, const SpaceView& s, const PlotState& plot, const ScreenRect& r,
@@ -91,7 +89,7 @@ void draw_legend(ImDrawList* dl, const SpaceView& s, const PlotState& plot, cons
       width = std::max(width, 22 + ImGui::CalcTextSize(s.labels[i].c_str()).x);
   } else if (plot.color_mode == ColorMode::Quantity && plot.quantity >= 0 &&
              plot.quantity < static_cast<int>(s.quantities.size())) {
-    rows += 3;
+    rows += plot.quantity_direction.valid ? 4 : 3;
     width = std::max(130.0f, 8 + ImGui::CalcTextSize(s.quantities[plot.quantity].name.c_str()).x);
   }
   // In the corner where it hides the fewest points.
@@ -127,6 +125,18 @@ void draw_legend(ImDrawList* dl, const SpaceView& s, const PlotState& plot, cons
   dl->AddText(ImVec2(x, y + 10), text, buf);
   std::snprintf(buf, sizeof buf, "%.3g", q_hi);
   dl->AddText(ImVec2(x + 120 - ImGui::CalcTextSize(buf).x, y + 10), text, buf);
+  // Which way it grows on the plot (screen y points down).
+  const QuantityDirection& d = plot.quantity_direction;
+  if (!d.valid) return;
+  y += 28;
+  const ImVec2 c(x + 8, y + 7);
+  const float ux = static_cast<float>(d.dx), uy = static_cast<float>(-d.dy);
+  const ImVec2 tip(c.x + 7 * ux, c.y + 7 * uy);
+  const ImU32 col = IM_COL32(255, 230, 120, 255);
+  dl->AddLine(ImVec2(c.x - 7 * ux, c.y - 7 * uy), tip, col, 2);
+  dl->AddTriangleFilled(tip, ImVec2(tip.x - 5 * (ux - 0.6f * uy), tip.y - 5 * (uy + 0.6f * ux)),
+                        ImVec2(tip.x - 5 * (ux + 0.6f * uy), tip.y - 5 * (uy - 0.6f * ux)), col);
+  dl->AddText(ImVec2(x + 22, y), text, "grows this way");
 }
 }  // namespace
 
@@ -208,13 +218,25 @@ void plot_panel(EditorState& state, const Engine& engine) {
 
   // --- Drawing.
   dl->PushClipRect(origin, ImVec2(origin.x + size.x, origin.y + size.y), true);
-  const std::string x_name = "semantic " + plot_axis_name(dims > 2 ? plot.axes.horizontal : 0);
-  const std::string y_name = "semantic " + plot_axis_name(dims > 2 ? plot.axes.vertical : 1);
-  draw_axes(dl, plot.view, rect, x_name.c_str(), y_name.c_str());
   double q_lo = 0, q_hi = 1;
+  const QuantityColumn* quantity = nullptr;
   if (plot.color_mode == ColorMode::Quantity && plot.quantity >= 0 &&
-      plot.quantity < static_cast<int>(s.quantities.size()))
-    quantity_range(s.quantities[plot.quantity], q_lo, q_hi);
+      plot.quantity < static_cast<int>(s.quantities.size())) {
+    quantity = &s.quantities[plot.quantity];
+    quantity_range(*quantity, q_lo, q_hi);
+  }
+  // The chosen quantity's direction in this projection: named on the axis it follows.
+  plot.quantity_direction = quantity && !quantity->constant
+                                ? quantity_direction(pts, quantity->values)
+                                : QuantityDirection{};
+  const std::string q_name = quantity ? quantity->name : "";
+  plot.axis_labels[0] = quantity_axis_label(
+      "horizontal: semantic " + plot_axis_name(dims > 2 ? plot.axes.horizontal : 0), q_name,
+      plot.quantity_direction, false);
+  plot.axis_labels[1] =
+      quantity_axis_label("vertical: semantic " + plot_axis_name(dims > 2 ? plot.axes.vertical : 1),
+                          q_name, plot.quantity_direction, true);
+  draw_axes(dl, plot.view, rect, plot.axis_labels[0], plot.axis_labels[1]);
   if (plot.show_influence) {
     editor_influence_radii(*space);
     for (size_t i = 0; i < s.points.size(); ++i) {

@@ -2,6 +2,10 @@
 // the F1 help overlay.
 #include <imgui.h>
 
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
 #include "ui/model/shortcuts.h"
 #include "ui/panels/panels.h"
 
@@ -16,6 +20,15 @@ std::string elide_middle(const std::string& text, float width_px) {
     if (ImGui::CalcTextSize(s.c_str()).x <= width_px) return s;
   }
   return text.substr(0, 1) + "..." + text.substr(text.size() - 1);
+}
+
+std::string progress_overlay(double fraction, const std::string& stage, float width_px) {
+  char head[16];
+  std::snprintf(head, sizeof head, "%.0f%%",
+                100 * std::clamp(std::isfinite(fraction) ? fraction : 0.0, 0.0, 1.0));
+  if (stage.empty()) return head;
+  const std::string with_gap = std::string(head) + "  ";
+  return with_gap + elide_middle(stage, width_px - ImGui::CalcTextSize(with_gap.c_str()).x);
 }
 
 std::string status_text(const EditorState& state) {
@@ -63,15 +76,29 @@ void status_bar(EditorState& state) {
     ImGui::TextDisabled("|");
     ImGui::SameLine();
   }
-  auto show_job = [](BuildJob& job) {
-    ImGui::ProgressBar(static_cast<float>(job.progress.load()), ImVec2(100, 0));
-    ImGui::SameLine();
+  auto show_job = [&state](BuildJob& job) {
     ImGui::Text("%s %s", job.request.open_path.empty() ? "building" : "opening",
                 job.request.name.c_str());
+    ImGui::SameLine();
+    // The bar is as wide as its text ("63%  ISOMAP of the dense samples"), within half the
+    // bar's line; a stage too long for that loses its middle, never its ends.
+    const float pad = 2 * ImGui::GetStyle().FramePadding.x + 8;
+    const float room = std::max(100.0f, ImGui::GetContentRegionAvail().x * 0.5f);
+    const std::string text =
+        progress_overlay(job.progress.load(), build_job_stage(job), room - pad);
+    const float width = std::clamp(ImGui::CalcTextSize(text.c_str()).x + pad, 100.0f, room);
+    // A line of text high, not a frame: a framed widget overflows the 26 px status bar.
+    ImGui::ProgressBar(static_cast<float>(job.progress.load()),
+                       ImVec2(width, ImGui::GetTextLineHeight() + 4), text.c_str());
+    const ImVec2 a = ImGui::GetItemRectMin(), b = ImGui::GetItemRectMax();
+    state.progress_rect = {a.x, a.y, b.x, b.y};
+    state.progress_text = text;
     ImGui::SameLine();
     ImGui::TextDisabled("|");
     ImGui::SameLine();
   };
+  state.progress_rect = {};
+  state.progress_text.clear();
   if (state.build.job && build_job_running(*state.build.job)) show_job(*state.build.job);
   for (BackgroundBuild& b : state.build.background)
     if (build_job_running(*b.job)) show_job(*b.job);

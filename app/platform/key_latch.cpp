@@ -1,0 +1,36 @@
+#include "app/platform/key_latch.h"
+
+#include <algorithm>
+
+namespace manimo::app {
+
+namespace {
+bool valid(int key) { return key >= 0 && key < KeyLatch::kKeys; }
+}  // namespace
+
+void key_latch_begin_poll(KeyLatch& latch, bool* keys_down) {
+  for (int k : latch.releases) keys_down[k] = false;
+  latch.releases.clear();
+  latch.tapped.clear();
+  std::fill(latch.pressed_in_poll.begin(), latch.pressed_in_poll.end(), false);
+}
+
+void key_latch_event(KeyLatch& latch, int key, bool pressed) {
+  if (!valid(key)) return;
+  if (pressed) {
+    latch.pressed_in_poll[key] = true;
+    // Pressed again after a tap in the same poll: it is down now, not tapped.
+    latch.tapped.erase(std::remove(latch.tapped.begin(), latch.tapped.end(), key),
+                       latch.tapped.end());
+  } else if (latch.pressed_in_poll[key] &&
+             std::find(latch.tapped.begin(), latch.tapped.end(), key) == latch.tapped.end()) {
+    latch.tapped.push_back(key);
+  }
+}
+
+void key_latch_end_poll(KeyLatch& latch, bool* keys_down) {
+  for (int k : latch.tapped) keys_down[k] = true;
+  latch.releases = latch.tapped;
+}
+
+}  // namespace manimo::app
