@@ -281,6 +281,8 @@ TEST_CASE_FIXTURE(FakeEditor, "Escape closes the dialog; shortcuts wait while it
   const bool playing = state.playback.playing;
   editor_step(state, engine, {kKeySpace});
   CHECK(state.playback.playing == playing);
+  const SceneRequest shot = editor_step(state, engine, {state.keys.key_f12});  // F12 still works
+  CHECK_FALSE(shot.screenshot_path.empty());
   editor_step(state, engine, {kKeyEscape});
   CHECK_FALSE(state.file_dialog.visible);
   editor_step(state, engine);

@@ -121,8 +121,12 @@ void on_space_shown(EditorState& state, const Engine& engine) {
 }
 
 void apply_shortcuts(EditorState& state, const Engine& engine) {
-  if (state.file_dialog.visible) return;  // its keys are its own (Enter, Escape, typing)
   const ShortcutActions a = read_shortcuts(state.keys, state.plot_focused);
+  // The file dialog's keys are its own (Enter, Escape, typing); only F12 still acts.
+  if (state.file_dialog.visible) {
+    if (a.fired(Command::Screenshot)) editor_run_command(state, engine, Command::Screenshot);
+    return;
+  }
   for (int c = 0; c < kCommandCount; ++c)
     if (a.run[c]) editor_run_command(state, engine, static_cast<Command>(c));
   if (a.frame_step) playback_step(state.playback, a.frame_step);
