@@ -32,7 +32,9 @@ SpaceView six_point_space(const std::string& name = "grabs") {
         {xy[i][0], xy[i][1], i < 3 ? PointKind::SourceClip : PointKind::DenseSample, i % 2});
     v.point_names.push_back(i < 3 ? "clip" + std::to_string(i) : "sample" + std::to_string(i));
   }
-  v.quantities.push_back({"wrist height", {1, 2, 3, 4, 5, 6}});
+  QuantityColumn height;
+  height.name = "wrist height", height.values = {1, 2, 3, 4, 5, 6};
+  v.quantities.push_back(height);
   return v;
 }
 
