@@ -301,3 +301,65 @@ TEST_CASE("at 800 x 600 a build's progress bar shows its stage, and its text fit
   editor_cancel_build(state);
   step_until_built(state, engine);
 }
+
+namespace {
+// How far the items of `window` (its widgets, not its child windows) reach past its visible
+// area last frame, right and down, in pixels (0 when everything is inside).
+struct Overflow {
+  float right = 0, down = 0;
+};
+Overflow overflow_of(const char* name) {
+  const ImGuiWindow* w = ImGui::FindWindowByName(name);
+  REQUIRE_MESSAGE(w != nullptr, "no window named " << name);
+  return {std::max(0.0f, w->DC.CursorMaxPos.x - w->InnerClipRect.Max.x),
+          std::max(0.0f, w->DC.CursorMaxPos.y - w->InnerClipRect.Max.y)};
+}
+
+// Clicks the tab labelled `label` of the first tab bar (the Tools window's).
+void click_tab(EditorState& state, const Engine& engine, const char* label) {
+  ImGuiTabBar* bar = ImGui::GetCurrentContext()->TabBars.GetByIndex(0);
+  REQUIRE(bar != nullptr);
+  for (const ImGuiTabItem& tab : bar->Tabs)
+    if (std::string(bar->GetTabName(&tab)) == label) {
+      click(state, engine,
+            {bar->BarRect.Min.x + tab.Offset + tab.Width / 2, bar->BarRect.GetCenter().y},
+            ImGuiMouseButton_Left);
+      return;
+    }
+  FAIL("no tab " << label);
+}
+}  // namespace
+
+TEST_CASE("at 800 x 600 no window cuts its controls: playback, plot, status and every tool tab") {
+  HeadlessImGui imgui(800, 600);
+  SynthEngine synth;
+  const Engine& engine = synth.engine;
+  EditorState state;
+  state.options.preview_on_open = false;
+  // A long export folder (the Export tab shows its whole path).
+  state.settings.export_dir = "/home/animator/projects/a-rather-long-project-name/exports/walks";
+  SpaceView v = small_space();
+  v.labels = {"walk"};
+  QuantityColumn speed;
+  speed.name = "root speed", speed.unit = "cm/s", speed.values = {1, 2, 3, 4};
+  v.quantities.push_back(speed);
+  editor_add_space(state, v, true);
+  settle(state, engine);
+  click(state, engine, screen_of(state, {0.2, 0.1}), ImGuiMouseButton_Left);
+  REQUIRE(state.synth.active);
+  editor_step(state, engine);
+  // The fixed windows, down and right; the tools scroll down, so only rightwards. (The
+  // skeleton view is a picture that fills its window to the border: no controls to cut.)
+  for (const std::string name : {"Playback", "Semantic space", "##status"}) {
+    CAPTURE(name);
+    const Overflow o = overflow_of(name.c_str());
+    CHECK(o.right == 0);
+    CHECK(o.down == 0);
+  }
+  for (const std::string tab : {"Library", "Clips", "Build", "Export"}) {
+    CAPTURE(tab);
+    click_tab(state, engine, tab.c_str());
+    editor_step(state, engine);
+    CHECK(overflow_of("Tools").right == 0);
+  }
+}

@@ -80,7 +80,7 @@ void build_panel(EditorState& state, const Engine& engine) {
     std::string line;
     char buf[400];
     for (size_t d = 0; d < rv.size(); ++d) {
-      std::snprintf(buf, sizeof buf, "d=%zu: %.4f  ", d + 1, rv[d]);
+      std::snprintf(buf, sizeof buf, "%sd=%zu: %.4f", d > 0 ? "  " : "", d + 1, rv[d]);
       line += buf;
     }
     ImGui::TextWrapped("%s", line.c_str());

@@ -13,7 +13,10 @@ void export_panel(EditorState& state, const Engine& engine) {
   ImGui::TextUnformatted("Export folder (relative names below go here)");
   ImGui::SetNextItemWidth(-1);
   ImGui::InputTextWithHint("##export_dir", "the current directory", &state.settings.export_dir);
-  ImGui::TextDisabled("%s", editor_output_path(state, ".").c_str());
+  // The whole path, wrapped: a long one must not lose its end.
+  ImGui::PushStyleColor(ImGuiCol_Text, ImGui::GetStyle().Colors[ImGuiCol_TextDisabled]);
+  ImGui::TextWrapped("%s", editor_output_path(state, ".").c_str());
+  ImGui::PopStyleColor();
   ImGui::Separator();
   ImGui::TextUnformatted("Synthesised motion (Ctrl+E)");
   ImGui::SetNextItemWidth(-90);

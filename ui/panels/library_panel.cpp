@@ -22,7 +22,7 @@ void library_panel(EditorState& state, const Engine& engine) {
     }
   }
   ImGui::Separator();
-  ImGui::TextUnformatted("Open a space file, BVH files or a folder of BVH files");
+  ImGui::TextWrapped("Open a space file, BVH files or a folder of BVH files");
   ImGui::SetNextItemWidth(-(button_width("Open") + button_width("Browse...") + 16));
   if (state.want_open_field) ImGui::SetKeyboardFocusHere();
   state.want_open_field = false;
@@ -40,10 +40,13 @@ void library_panel(EditorState& state, const Engine& engine) {
     ImGui::EndCombo();
   }
   ImGui::Separator();
-  if (state.library.clips.empty())
-    ImGui::TextDisabled("No clips loaded: open or drop BVH files or a folder to build a space");
-  else
+  if (state.library.clips.empty()) {
+    ImGui::PushStyleColor(ImGuiCol_Text, ImGui::GetStyle().Colors[ImGuiCol_TextDisabled]);
+    ImGui::TextWrapped("No clips loaded: open or drop BVH files or a folder to build a space");
+    ImGui::PopStyleColor();
+  } else {
     ImGui::Text("Loaded clips: %zu", state.library.clips.size());
+  }
   // The next step first: building is what opening clips is for, not a row below a long table.
   if (!state.library.clips.empty()) {
     ImGui::SetNextItemWidth(140);

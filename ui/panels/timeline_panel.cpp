@@ -1,13 +1,17 @@
 // Playback controls: play/pause, loop, speed, frame step and a scrubber with frame and time.
 #include <imgui.h>
 
+#include <algorithm>
+#include <cstdio>
+
 #include "ui/panels/panels.h"
 
 namespace manimo::ui {
 
 void timeline_panel(EditorState& state) {
   Playback& p = state.playback;
-  if (ImGui::Button(p.playing ? "Pause" : "Play", ImVec2(60, 0))) {
+  // Play and Pause share the width of the longer, so the row does not jump.
+  if (ImGui::Button(p.playing ? "Pause" : "Play", ImVec2(button_width("Pause"), 0))) {
     if (!p.playing && !p.loop && !p.cyclic && p.time_s >= playback_duration_s(p)) p.time_s = 0;
     p.playing = !p.playing;
   }
@@ -17,8 +21,16 @@ void timeline_panel(EditorState& state) {
   if (ImGui::ArrowButton("##next", ImGuiDir_Right)) playback_step(p, 1);
   ImGui::SameLine();
   ImGui::Checkbox("loop", &p.loop);
-  ImGui::SameLine();
-  ImGui::SetNextItemWidth(110);
+  // The speed slider takes what is left of the row (60..110 px), with its label and the
+  // 1x button after it; in a narrower window the three start a row of their own.
+  const ImGuiStyle& style = ImGui::GetStyle();
+  const float after_slider = style.ItemInnerSpacing.x + ImGui::CalcTextSize("speed").x +
+                             style.ItemSpacing.x + ImGui::CalcTextSize("1x").x +
+                             2 * style.FramePadding.x;
+  const float min_slider = 60, max_slider = 110;
+  same_line_if_fits(min_slider + after_slider);
+  ImGui::SetNextItemWidth(
+      std::clamp(ImGui::GetContentRegionAvail().x - after_slider, min_slider, max_slider));
   float speed = static_cast<float>(p.speed);
   if (ImGui::SliderFloat("speed", &speed, -2.0f, 3.0f, "%.2fx")) p.speed = speed;
   ImGui::SameLine();
