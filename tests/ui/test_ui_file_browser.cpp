@@ -65,12 +65,16 @@ TEST_CASE("the browser lists folders first, then the files the filter keeps") {
   CHECK(b.error.empty());
   CHECK(names(b) == std::vector<std::string>{"sub/", "zdir/", "B.BVH", "a.bvh", "c.space"});
   CHECK(b.hidden_files == 1);  // notes.txt; dot files are not counted
+  CHECK(file_browser_hidden_note(b) == "1 other file not shown (showing .bvh .space)");
+  b.hidden_files = 3;
+  CHECK(file_browser_hidden_note(b) == "3 other files not shown (showing .bvh .space)");
   CHECK(b.entries[3].size_bytes == 9);
   b.extensions.clear();  // no filter: every file
   REQUIRE(file_browser_list(b, dir + "/"));
   CHECK(b.folder == dir);  // no trailing slash
   CHECK(names(b).size() == 6);
   CHECK(b.hidden_files == 0);
+  CHECK(file_browser_hidden_note(b).empty());
 }
 
 TEST_CASE("folders are entered and left; the root has no parent") {

@@ -14,6 +14,7 @@
 #include "ui/engine/build_job.h"
 #include "ui/engine/job.h"
 #include "ui/model/action_log.h"
+#include "ui/model/blend_list.h"
 #include "ui/model/engine.h"
 #include "ui/model/file_browser.h"
 #include "ui/model/pin_store.h"
@@ -47,6 +48,10 @@ struct PlotState {
   // the axis labels as drawn last frame (horizontal, vertical).
   QuantityDirection quantity_direction;
   std::string axis_labels[2];
+  // The synthesis' contributing samples drawn last frame (a line to each) and the weight
+  // list's lines beside the marker.
+  std::vector<BlendRow> blend;
+  std::vector<std::string> blend_list;
 };
 
 // A space the user can switch to, with what the user did in it (kept across switches).

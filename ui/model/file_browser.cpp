@@ -211,4 +211,12 @@ void file_browser_cancel(FileBrowser& b) {
   b.error.clear();
 }
 
+std::string file_browser_hidden_note(const FileBrowser& b) {
+  if (b.hidden_files <= 0) return "";
+  std::string filter;
+  for (const std::string& e : b.extensions) filter += (filter.empty() ? "" : " ") + e;
+  return std::to_string(b.hidden_files) + (b.hidden_files == 1 ? " other file" : " other files") +
+         " not shown (showing " + filter + ")";
+}
+
 }  // namespace manimo::ui

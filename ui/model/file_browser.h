@@ -60,6 +60,10 @@ bool file_browser_pick_folder(FileBrowser& b);
 // Escape or Cancel: hides the dialog, picks nothing.
 void file_browser_cancel(FileBrowser& b);
 
+// The line under the list when the filter hides files: "1 other file not shown (showing
+// .bvh .space)", "3 other files ..."; "" when it hides none.
+std::string file_browser_hidden_note(const FileBrowser& b);
+
 // Whether `file_name` passes the filter `extensions` (any case; empty keeps everything).
 bool file_browser_keeps(const std::vector<std::string>& extensions, const std::string& file_name);
 // A path as typed or pasted, as the shell would have given it: surrounding blanks and

@@ -79,9 +79,7 @@ void file_dialog(FileBrowser& b) {
   ImGui::EndChild();
   if (activate >= 0) file_browser_activate(b, activate);
   if (b.hidden_files > 0) {
-    std::string filter;
-    for (const std::string& e : b.extensions) filter += (filter.empty() ? "" : " ") + e;
-    ImGui::TextDisabled("%d other files not shown (showing %s)", b.hidden_files, filter.c_str());
+    ImGui::TextDisabled("%s", file_browser_hidden_note(b).c_str());
   } else {
     ImGui::NewLine();
   }

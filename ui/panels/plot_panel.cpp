@@ -285,29 +285,19 @@ void plot_panel(EditorState& state, const Engine& engine) {
   if (state.synth.active) {
     const ImVec2 m = to_im(space_to_screen(plot.view, rect, state.synth.at));
     const SynthesisResult& out = state.synth.output;
-    for (size_t i = 0; i < out.neighbors.size(); ++i) {
-      const int n = out.neighbors[i];
-      if (n < 0 || n >= static_cast<int>(pts.size())) continue;
-      const double w = std::clamp(i < out.weights.size() ? out.weights[i] : 0.0, 0.0, 1.0);
-      if (w <= 0) continue;  // only the samples that contribute to the blend
-      const ImVec2 q = to_im(space_to_screen(plot.view, rect, pts[n]));
-      const ImU32 c = IM_COL32(255, 255, 255, static_cast<int>(80 + 175 * w));
-      dl->AddLine(m, q, c, 1.0f + 3.0f * static_cast<float>(w));
-      dl->AddCircle(q, 4.0f + 5.0f * static_cast<float>(w), c, 12, 1.5f);
+    plot.blend =
+        blend_rows(out.neighbors, out.weights, s.point_names, static_cast<int>(pts.size()));
+    for (const BlendRow& b : plot.blend) {
+      const ImVec2 q = to_im(space_to_screen(plot.view, rect, pts[b.point]));
+      const ImU32 c = IM_COL32(255, 255, 255, static_cast<int>(80 + 175 * b.weight));
+      dl->AddLine(m, q, c, 1.0f + 3.0f * static_cast<float>(b.weight));
+      dl->AddCircle(q, 4.0f + 5.0f * static_cast<float>(b.weight), c, 12, 1.5f);
     }
     dl->AddCircleFilled(
         m, 6, out.outside_data ? IM_COL32(255, 80, 80, 255) : IM_COL32(255, 255, 255, 255), 16);
     dl->AddCircle(m, 9, IM_COL32(255, 60, 60, 255), 16, 2);
-    char line[96];
-    std::vector<std::string> rows;
-    for (size_t i = 0; i < out.neighbors.size() && rows.size() < 8; ++i) {
-      const int n = out.neighbors[i];
-      if (n < 0 || n >= static_cast<int>(s.point_names.size())) continue;
-      if (!(i < out.weights.size() && out.weights[i] > 0)) continue;  // non-zero weights only
-      std::snprintf(line, sizeof line, "%.2f  %s", i < out.weights.size() ? out.weights[i] : 0.0,
-                    s.point_names[n].c_str());
-      rows.emplace_back(line);
-    }
+    plot.blend_list = blend_list_lines(plot.blend, 8);
+    const std::vector<std::string>& rows = plot.blend_list;
     if (!rows.empty()) {
       float w = 0;
       for (const std::string& r : rows) w = std::max(w, ImGui::CalcTextSize(r.c_str()).x);
@@ -324,6 +314,8 @@ void plot_panel(EditorState& state, const Engine& engine) {
         dl->AddText(ImVec2(bx + 4, by + 3 + 15.0f * i), IM_COL32(255, 255, 210, 235),
                     rows[i].c_str());
     }
+  } else {
+    plot.blend.clear(), plot.blend_list.clear();
   }
   if (state.options.show_legend) {
     // A source clip hidden costs as much as 25 dense samples.
