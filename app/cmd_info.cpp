@@ -21,7 +21,7 @@ namespace {
 using nlohmann::json;
 
 int print_space_info(const std::string& path) {
-  auto space = load_space(path);
+  auto space = load_space(path, DenseSamples::OnDemand);  // no motion is shown
   if (!space) return fail(space.error());
   const Space& s = *space;
   const SpaceParameters& p = s.parameters;

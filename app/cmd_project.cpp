@@ -9,6 +9,7 @@
 #include "app/commands.h"
 #include "app/json_numbers.h"
 #include "app/json_output.h"
+#include "core/space/sample_replay.h"
 #include "core/space/space_file.h"
 #include "core/space/space_projection.h"
 
@@ -24,10 +25,13 @@ struct ProjectArgs {
 };
 
 int run_project(const ProjectArgs& a) {
-  auto space = load_space(a.space);
+  // Dense samples are replayed as projection needs them (the nearest samples' features).
+  auto space = load_space(a.space, DenseSamples::OnDemand);
   if (!space) return fail(space.error());
   auto clips = read_clips(a.clips, a.convention, "project");
   if (!clips) return fail(clips.error());
+  if (!space->projection.stored() && space->embedded_count() <= kMaxRebuiltProjectionSamples)
+    replay_all_samples(*space);  // an older file: its ISOMAP is re-run over every sample
   auto projector = make_space_projector(*space);
   if (!projector) return fail(a.space + ": " + projector.error());
   for (const SourceClip& c : *clips) {

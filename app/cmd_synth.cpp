@@ -13,6 +13,7 @@
 #include "core/base/output_path.h"
 #include "core/bvh/bvh.h"
 #include "core/bvh/clip_file.h"
+#include "core/space/sample_replay.h"
 #include "core/space/space_file.h"
 #include "core/space/synthesis.h"
 
@@ -30,7 +31,8 @@ int run_synth(const SynthArgs& a) {
   auto point = parse_point(a.at);
   if (!point) return fail(point.error());
   if (auto w = check_writable_target(a.output); !w) return fail(w.error());
-  auto space = load_space(a.space);
+  // Only the samples the point blends are replayed (sample_replay.h).
+  auto space = load_space(a.space, DenseSamples::OnDemand);
   if (!space) return fail(space.error());
   if (point->size() != space->dims())
     return fail("--at: the space has " + std::to_string(space->dims()) + " dimensions, got " +
@@ -39,7 +41,7 @@ int run_synth(const SynthArgs& a) {
     return fail("--neighbors must be at least 1 (got " + std::to_string(a.neighbors) + ")");
   SynthesisOptions o;
   o.neighbors = a.neighbors;
-  auto r = synthesize(*space, *point, o);
+  auto r = synthesize_replaying(*space, *point, o);
   if (!r) return fail(r.error());
   if (auto w = write_clip_file(a.output, r->motion, space->source_convention); !w)
     return fail(w.error());

@@ -252,6 +252,8 @@ def parse_space(file_bytes):
         for s in ("source_frames", "cycle_begin", "cycle_end"):
             f.take(f"clip{c}.{s}", "i")
         f.doubles(f"clip{c}.warp")
+        if version >= 3:
+            f.take(f"clip{c}.frame_time", "d")
         for i in range(frames * joints * 7):
             f.take(f"clip{c}.motion[{i}]", "d")
     for r in range(f.take("recipes", "I")):
@@ -264,9 +266,11 @@ def parse_space(file_bytes):
     f.doubles("clip_residual_variance")
     for n in range(f.take("notes", "I")):
         f.text(f"note{n}")
-    if version == 2:
+    if version >= 2:
         f.take("up", "B")
         f.take("unit", "B")
+    if version >= 3:
+        f.take("placed_samples", "i")
     assert f.pos == len(f.data), (f.pos, len(f.data))
     return version, f.items
 

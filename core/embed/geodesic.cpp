@@ -196,6 +196,32 @@ Eigen::VectorXd geodesic_row(const NeighborGraph& graph, int source) {
   return dist;
 }
 
+Eigen::VectorXd geodesic_from_sources(const NeighborGraph& graph, const std::vector<int>& sources,
+                                      const std::vector<double>& start) {
+  const int n = graph.node_count;
+  Eigen::VectorXd dist = Eigen::VectorXd::Constant(n, kInf);
+  MinHeap heap;
+  for (size_t i = 0; i < sources.size() && i < start.size(); ++i)
+    if (start[i] < dist[sources[i]]) {
+      dist[sources[i]] = start[i];
+      heap.push({start[i], sources[i]});
+    }
+  while (!heap.empty()) {
+    const HeapEntry top = heap.pop();
+    const int u = top.node;
+    if (top.key != dist[u]) continue;
+    for (int e = graph.offsets[u]; e < graph.offsets[u + 1]; ++e) {
+      const int v = graph.targets[e];
+      const double nd = top.key + graph.weights[e];
+      if (nd < dist[v]) {
+        dist[v] = nd;
+        heap.push({nd, v});
+      }
+    }
+  }
+  return dist;
+}
+
 Eigen::MatrixXd geodesic_distances(const NeighborGraph& graph, CancelFlag cancel) {
   const int n = graph.node_count;
   const std::vector<int> order = source_order(n);

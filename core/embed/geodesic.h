@@ -29,4 +29,10 @@ Eigen::MatrixXd geodesic_distances(const NeighborGraph& graph, CancelFlag cancel
 // unreachable). One row of geodesic_distances; used for landmarks and as its reference.
 Eigen::VectorXd geodesic_row(const NeighborGraph& graph, int source);
 
+// Shortest-path lengths from a point outside the graph joined to node sources[i] by an edge
+// of length start[i]: min over i of start[i] + d(sources[i], t), in one Dijkstra run (the
+// out-of-sample geodesics of core/embed/projection.h without the n x n matrix).
+Eigen::VectorXd geodesic_from_sources(const NeighborGraph& graph, const std::vector<int>& sources,
+                                      const std::vector<double>& start);
+
 }  // namespace manimo

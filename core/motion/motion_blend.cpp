@@ -23,8 +23,14 @@ Eigen::Quaterniond average_quaternions(const Eigen::Quaterniond* q, const double
   return Eigen::Quaterniond(sum.w(), sum.x(), sum.y(), sum.z());
 }
 
-void blend_motions(const std::vector<const Motion*>& motions, const std::vector<double>& weights_in,
+void blend_motions(const std::vector<const Motion*>& motions, const std::vector<double>& weights,
                    const BodyRoot& body, Motion& out) {
+  blend_motions(motions, weights, body, out, {});
+}
+
+void blend_motions(const std::vector<const Motion*>& motions, const std::vector<double>& weights_in,
+                   const BodyRoot& body, Motion& out,
+                   const std::vector<const RootMotion*>& given_tracks) {
   assert(!motions.empty() && motions.size() == weights_in.size());
   const int k = static_cast<int>(motions.size());
   const Motion& first = *motions[0];
@@ -64,9 +70,15 @@ void blend_motions(const std::vector<const Motion*>& motions, const std::vector<
   }
 
   // The body root: blend its track in the body frame, then integrate.
-  std::vector<RootMotion> tracks(k);
-  for (int i = 0; i < k; ++i)
-    tracks[i] = root_motion_of(*motions[i], body.joint, body.forward_local);
+  std::vector<RootMotion> own(given_tracks.empty() ? k : 0);
+  std::vector<const RootMotion*> track_of = given_tracks;
+  if (given_tracks.empty())
+    for (int i = 0; i < k; ++i) {
+      own[i] = root_motion_of(*motions[i], body.joint, body.forward_local);
+      track_of.push_back(&own[i]);
+    }
+  assert(static_cast<int>(track_of.size()) == k);
+  auto tracks = [&](int i) -> const RootMotion& { return *track_of[i]; };
   RootMotion blended;
   blended.step_xz.assign(frames, Eigen::Vector2d::Zero());
   blended.turn_rad.assign(frames, 0.0);
@@ -75,18 +87,18 @@ void blend_motions(const std::vector<const Motion*>& motions, const std::vector<
   // Start heading: circular mean, so headings near +-pi do not average to 0.
   double s = 0.0, c = 0.0;
   for (int i = 0; i < k; ++i) {
-    s += w[i] * std::sin(tracks[i].start_heading_rad);
-    c += w[i] * std::cos(tracks[i].start_heading_rad);
-    blended.start_xz += w[i] * tracks[i].start_xz;
+    s += w[i] * std::sin(tracks(i).start_heading_rad);
+    c += w[i] * std::cos(tracks(i).start_heading_rad);
+    blended.start_xz += w[i] * tracks(i).start_xz;
   }
   blended.start_heading_rad =
-      (s * s + c * c > 1e-24) ? std::atan2(s, c) : tracks[0].start_heading_rad;
+      (s * s + c * c > 1e-24) ? std::atan2(s, c) : tracks(0).start_heading_rad;
   for (int f = 0; f < frames; ++f) {
     for (int i = 0; i < k; ++i) {
-      blended.step_xz[f] += w[i] * tracks[i].step_xz[f];
-      blended.turn_rad[f] += w[i] * tracks[i].turn_rad[f];
-      blended.height[f] += w[i] * tracks[i].height[f];
-      q[i] = tracks[i].tilt[f];
+      blended.step_xz[f] += w[i] * tracks(i).step_xz[f];
+      blended.turn_rad[f] += w[i] * tracks(i).turn_rad[f];
+      blended.height[f] += w[i] * tracks(i).height[f];
+      q[i] = tracks(i).tilt[f];
     }
     blended.tilt[f] = average_quaternions(q.data(), w.data(), k);
   }

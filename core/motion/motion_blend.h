@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "core/motion/motion.h"
+#include "core/motion/root_motion.h"
 
 namespace manimo {
 
@@ -29,6 +30,10 @@ void blend_motions(const std::vector<const Motion*>& motions, const std::vector<
                    const BodyRoot& body, Motion& out);
 Motion blend_motions(const std::vector<const Motion*>& motions, const std::vector<double>& weights,
                      const BodyRoot& body);
+// The same with each source's root track given (tracks[i] = root_motion_of(*motions[i], body)),
+// for callers that blend one motion into many (replaying a space's recipes): the same result.
+void blend_motions(const std::vector<const Motion*>& motions, const std::vector<double>& weights,
+                   const BodyRoot& body, Motion& out, const std::vector<const RootMotion*>& tracks);
 
 // Sign-aligned, normalised weighted average of unit quaternions (aligned to the one with
 // the largest weight); returns that quaternion if the sum degenerates.

@@ -13,18 +13,6 @@
 
 namespace manimo {
 
-void rebuild_dense_samples(Space& space) {
-  const size_t n0 = space.clips.size();
-  space.samples.resize(n0 + space.recipes.size());
-  std::vector<const Motion*> sources;
-  for (size_t i = 0; i < space.recipes.size(); ++i) {
-    const SampleRecipe& r = space.recipes[i];
-    sources.clear();
-    for (int s : r.sources) sources.push_back(&space.samples[s]);
-    blend_motions(sources, r.weights, space.body(), space.samples[n0 + i]);
-  }
-}
-
 Status validate_space_size(std::uint64_t samples, int frames, int joints) {
   if (samples > static_cast<std::uint64_t>(kMaxSpaceSamples))
     return Error{std::to_string(samples) + " samples; a space holds at most " +

@@ -13,6 +13,7 @@
 #include "core/motion/motion.h"
 #include "core/motion/motion_blend.h"
 #include "core/prep/preprocess.h"
+#include "core/space/projection_terms.h"
 
 namespace manimo {
 
@@ -78,6 +79,13 @@ struct Space {
   // (space_coverage.h): their coordinates are placed, not embedded, so projecting a clip
   // into the space uses the samples before them.
   int placed_samples = 0;
+  // What projecting a clip needs without re-running ISOMAP (projection_terms.h): made by the
+  // builder, stored from file version 4; none (projection.samples == 0) for older files.
+  ProjectionTerms projection;
+  // Dense samples not replayed yet, for a space loaded with DenseSamples::OnDemand
+  // (space_file.h): samples[i] is an empty motion while pending[i] (sample_replay.h replays
+  // them). Empty when every sample is there.
+  std::vector<bool> pending;
   // Derived (not stored): max_nearest_spacing(coords), set by the builder and on load.
   // Synthesis flags points farther than this from every sample as outside the data.
   double max_spacing = 0.0;
@@ -86,10 +94,12 @@ struct Space {
   BodyRoot body() const { return BodyRoot(body_root, body_forward_local); }
   int clip_count() const { return static_cast<int>(clips.size()); }
   int sample_count() const { return static_cast<int>(samples.size()); }
+  int embedded_count() const { return sample_count() - placed_samples; }
+  bool sample_ready(int i) const { return pending.empty() || !pending[i]; }
 };
 
-// Replays the recipes: fills samples[clip_count()..] from the clips' motions.
-// Requires samples.size() >= clip_count().
+// Replays the recipes: fills samples[clip_count()..] from the clips' motions (all of them;
+// sample_replay.h replays only some). Requires samples.size() >= clip_count().
 void rebuild_dense_samples(Space& space);
 
 // Ok when `space` satisfies the validity rules above, else the first violation. Checks

@@ -6,10 +6,12 @@
 #include <cstdio>
 #include <optional>
 #include <string>
+#include <utility>
 
 #include "core/base/number_text.h"
 #include "core/embed/features.h"
 #include "core/embed/isomap.h"
+#include "core/space/projection_terms.h"
 #include "core/space/resample.h"
 #include "core/space/space_coverage.h"
 #include "core/space/space_limits.h"
@@ -53,13 +55,20 @@ Eigen::MatrixXd sample_features(const std::vector<Motion>& samples, const Featur
   return feature_matrix(ptrs, basis, cancel);
 }
 
-// The samples' distances; nullopt once cancelled (features and distances stop part-way).
-std::optional<Eigen::MatrixXd> sample_distances(const std::vector<Motion>& samples,
+// The samples' distances and the projection pivots among them; nullopt once cancelled
+// (features and distances stop part-way).
+struct SampleDistances {
+  Eigen::MatrixXd distances;
+  ProjectionPivots pivots;
+};
+std::optional<SampleDistances> sample_distances(const std::vector<Motion>& samples, int clip_count,
                                                 const FeatureBasis& basis, CancelFlag cancel) {
   const Eigen::MatrixXd features = sample_features(samples, basis, cancel);
   if (cancel_requested(cancel)) return std::nullopt;
-  Eigen::MatrixXd d = pairwise_distances(features, cancel);
+  SampleDistances d;
+  d.distances = pairwise_distances(features, cancel);
   if (cancel_requested(cancel)) return std::nullopt;
+  d.pivots = choose_projection_pivots(features, d.distances, clip_count);
   return d;
 }
 
@@ -177,9 +186,10 @@ Result<Space> build_space(const std::vector<SourceClip>& clips, const SpaceParam
   const auto t_embed = Clock::now();
   if (progress) progress(pre_end, "ISOMAP of the clips");
   const FeatureBasis basis = space_feature_basis(s);
-  const std::optional<Eigen::MatrixXd> clip_distances = sample_distances(s.samples, basis, cancel);
+  std::optional<SampleDistances> clip_distances =
+      sample_distances(s.samples, s.clip_count(), basis, cancel);
   if (!clip_distances) return Error{kCancelledError};
-  auto clip_space = isomap(*clip_distances, isomap_options(p, cancel));
+  auto clip_space = isomap(clip_distances->distances, isomap_options(p, cancel));
   if (!clip_space) return Error{clip_space.error()};
   for (const std::string& n : clip_space->notes) s.notes.push_back(n);
   s.clip_coords = clip_space->coords;
@@ -188,6 +198,10 @@ Result<Space> build_space(const std::vector<SourceClip>& clips, const SpaceParam
   s.resample_coords = s.clip_coords;
   s.residual_variance = clip_space->residual_variance;
   s.neighbors_used = clip_space->neighbors_used;
+  if (!resample)
+    s.projection = make_projection_terms(*clip_space, clip_distances->distances, s.coords,
+                                         std::move(clip_distances->pivots));
+  clip_distances.reset();
   stats.embed_s = since(t_embed);
   if (cancelled()) return Error{kCancelledError};
 
@@ -232,13 +246,15 @@ Result<Space> build_space(const std::vector<SourceClip>& clips, const SpaceParam
       // 4. Re-embed the dense set.
       const auto t_re = Clock::now();
       if (progress) progress(lo + span * 0.4, "ISOMAP of the dense samples");
-      const std::optional<Eigen::MatrixXd> distances = sample_distances(s.samples, basis, cancel);
+      std::optional<SampleDistances> distances = sample_distances(s.samples, n0, basis, cancel);
       if (!distances) return Error{kCancelledError};
-      auto dense = isomap(*distances, isomap_options(p, cancel));
+      auto dense = isomap(distances->distances, isomap_options(p, cancel));
       if (!dense) return Error{dense.error()};
       if (cancelled()) return Error{kCancelledError};
       for (const std::string& n : dense->notes) s.notes.push_back("dense set: " + n);
       current = align_to(dense->coords, s.clip_coords);
+      s.projection = make_projection_terms(*dense, distances->distances, current,
+                                           std::move(distances->pivots));
       s.residual_variance = dense->residual_variance;
       s.neighbors_used = dense->neighbors_used;
       stats.reembed_s += since(t_re);

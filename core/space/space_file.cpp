@@ -2,12 +2,15 @@
 
 #include <sys/stat.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
 #include <cstring>
 #include <type_traits>
+#include <utility>
+#include <vector>
 
 #include "core/base/atomic_file.h"
 #include "core/base/fnv1a.h"
@@ -175,6 +178,100 @@ Skeleton read_skeleton(Reader& r) {
   return s;
 }
 
+void write_projection_terms(Writer& w, const ProjectionTerms& t) {
+  w.i32(t.samples);
+  if (!t.stored()) return;
+  const NeighborGraph& g = t.graph;
+  for (int i = 0; i < t.samples; ++i) {
+    // Each edge once, from its lower end; sorted, as knn_graph() and epsilon_graph() keep them.
+    std::vector<std::pair<int, double>> up;
+    for (int e = g.offsets[i]; e < g.offsets[i + 1]; ++e)
+      if (g.targets[e] > i) up.push_back({g.targets[e], g.weights[e]});
+    std::sort(up.begin(), up.end());
+    w.u32(up.size());
+    for (const auto& [j, weight] : up) w.i32(j), w.f64(weight);
+  }
+  w.u32(t.mean_sq_geodesic.size());
+  for (Eigen::Index i = 0; i < t.mean_sq_geodesic.size(); ++i) w.f64(t.mean_sq_geodesic[i]);
+  w.matrix(t.axis_weights);
+  w.u32(t.offset.size());
+  for (Eigen::Index k = 0; k < t.offset.size(); ++k) w.f64(t.offset[k]);
+  w.u32(t.pivots.size());
+  for (int p : t.pivots) w.i32(p);
+  for (Eigen::Index p = 0; p < t.pivot_distances.rows(); ++p)
+    for (Eigen::Index i = 0; i < t.pivot_distances.cols(); ++i) w.f64(t.pivot_distances(p, i));
+}
+
+// Reads what write_projection_terms() wrote; the caller validates the result against the
+// space (validate_projection_terms).
+ProjectionTerms read_projection_terms(Reader& r) {
+  ProjectionTerms t;
+  t.samples = r.i32();
+  if (!r.ok() || t.samples == 0) return t;
+  if (t.samples < 0 || t.samples > kMaxSpaceSamples) {
+    r.fail("projection terms for " + std::to_string(t.samples) + " samples");
+    return t;
+  }
+  const int n = t.samples;
+  std::vector<std::pair<int, int>> edges;  // (lower, higher)
+  std::vector<double> edge_weights;
+  for (int i = 0; i < n && r.ok(); ++i) {
+    const size_t k = r.count(12);
+    int last = i;
+    for (size_t e = 0; e < k && r.ok(); ++e) {
+      const int j = r.i32();
+      const double weight = r.f64();
+      if (r.ok() && (j <= last || j >= n || !(weight >= 0)))
+        r.fail("projection graph edge " + std::to_string(i) + "-" + std::to_string(j) +
+               " is out of order or out of range");
+      last = j;
+      edges.push_back({i, j});
+      edge_weights.push_back(weight);
+    }
+  }
+  if (!r.ok()) return t;
+  // Both directions, each node's edges in increasing target order.
+  NeighborGraph& g = t.graph;
+  g.node_count = n;
+  g.offsets.assign(static_cast<size_t>(n) + 1, 0);
+  for (const auto& [a, b] : edges) ++g.offsets[a + 1], ++g.offsets[b + 1];
+  for (int i = 0; i < n; ++i) g.offsets[i + 1] += g.offsets[i];
+  g.targets.resize(2 * edges.size());
+  g.weights.resize(2 * edges.size());
+  std::vector<int> fill(g.offsets.begin(), g.offsets.end() - 1);
+  for (size_t e = 0; e < edges.size(); ++e) {  // lower ends first: targets below i come sorted
+    const auto [a, b] = edges[e];
+    g.targets[fill[b]] = a, g.weights[fill[b]++] = edge_weights[e];
+  }
+  for (size_t e = 0; e < edges.size(); ++e) {
+    const auto [a, b] = edges[e];
+    g.targets[fill[a]] = b, g.weights[fill[a]++] = edge_weights[e];
+  }
+  const size_t means = r.count(8);
+  if (r.ok() && means != static_cast<size_t>(n))
+    r.fail(std::to_string(means) + " projection geodesic means for " + std::to_string(n) +
+           " samples");
+  t.mean_sq_geodesic.resize(static_cast<Eigen::Index>(means));
+  for (size_t i = 0; i < means && r.ok(); ++i) t.mean_sq_geodesic[i] = r.f64();
+  t.axis_weights = r.matrix();
+  const size_t dims = r.count(8);
+  if (r.ok() && dims > 16) r.fail("a projection offset of " + std::to_string(dims) + " values");
+  t.offset.resize(static_cast<Eigen::Index>(r.ok() ? dims : 0));
+  for (Eigen::Index k = 0; k < t.offset.size() && r.ok(); ++k) t.offset[k] = r.f64();
+  const size_t pivots = r.count(4);
+  if (r.ok() && (pivots < 1 || pivots > static_cast<size_t>(kMaxProjectionPivots)))
+    r.fail(std::to_string(pivots) + " projection pivots (1 to " +
+           std::to_string(kMaxProjectionPivots) + ")");
+  for (size_t p = 0; p < pivots && r.ok(); ++p) t.pivots.push_back(r.i32());
+  // pivots <= 32 and n <= kMaxSpaceSamples: the product cannot overflow.
+  if (r.ok() && pivots * static_cast<size_t>(n) > r.left / 8) r.fail("payload ends early");
+  if (!r.ok()) return t;
+  t.pivot_distances.resize(static_cast<Eigen::Index>(pivots), n);
+  for (size_t p = 0; p < pivots; ++p)
+    for (int i = 0; i < n; ++i) t.pivot_distances(p, i) = r.f64();
+  return t;
+}
+
 void write_motion_frames(Writer& w, const Motion& m) {
   for (const auto& q : m.rotations) w.f64(q.w()), w.f64(q.x()), w.f64(q.y()), w.f64(q.z());
   for (const auto& t : m.translations) w.vec3(t);
@@ -233,6 +330,7 @@ std::string encode_space(const Space& s) {
   w.pod<std::uint8_t>(static_cast<std::uint8_t>(s.source_convention.up));
   w.pod<std::uint8_t>(static_cast<std::uint8_t>(s.source_convention.unit));
   w.i32(s.placed_samples);
+  write_projection_terms(w, s.projection);
 
   return space_file_with_payload(w.out, kSpaceFileVersion);
 }
@@ -248,7 +346,7 @@ std::string space_file_with_payload(std::string_view payload, unsigned version) 
   return file.out;
 }
 
-Result<Space> decode_space(const std::string& bytes, const std::string& name) {
+Result<Space> decode_space(const std::string& bytes, const std::string& name, DenseSamples dense) {
   if (bytes.size() < sizeof(kMagic) || std::memcmp(bytes.data(), kMagic, sizeof(kMagic)) != 0)
     return Error{name + ": not a Manimo space file (no MANIMO-SPACE header)"};
   if (bytes.size() < kHeaderBytes)
@@ -258,11 +356,12 @@ Result<Space> decode_space(const std::string& bytes, const std::string& name) {
   std::memcpy(&version, bytes.data() + 12, 4);
   std::memcpy(&size, bytes.data() + 16, 8);
   std::memcpy(&checksum, bytes.data() + 24, 8);
-  if (version < kSpaceFileVersionFirst || version > kSpaceFileVersionClipFrameTimes)
+  if (version < kSpaceFileVersionFirst || version > kSpaceFileVersion)
     return Error{name + ": space file version " + std::to_string(version) +
                  " is not supported (this build reads versions " +
                  std::to_string(kSpaceFileVersionFirst) + " to " +
-                 std::to_string(kSpaceFileVersionClipFrameTimes) + ")"};
+                 std::to_string(kSpaceFileVersion) + ")"};
+  const bool projection_terms = version >= kSpaceFileVersionProjectionTerms;
   const bool clip_frame_times = version >= kSpaceFileVersionClipFrameTimes;
   const bool with_convention = version >= kSpaceFileVersionWithConvention;
   const std::uint64_t have = bytes.size() - kHeaderBytes;
@@ -393,6 +492,7 @@ Result<Space> decode_space(const std::string& bytes, const std::string& name) {
       r.fail(std::to_string(s.placed_samples) + " placed samples but " +
              std::to_string(s.recipes.size()) + " dense samples");
   }
+  if (projection_terms && r.ok()) s.projection = read_projection_terms(r);
   if (r.ok() && r.left != 0) r.fail("unread bytes at the end of the payload");
   if (!r.ok()) return Error{name + ": corrupt space file (" + r.problem + ")"};
 
@@ -405,8 +505,16 @@ Result<Space> decode_space(const std::string& bytes, const std::string& name) {
   if (problem.empty() && (s.neighbors_used < k_min || s.neighbors_used > n - 1))
     problem = "neighbors_used " + std::to_string(s.neighbors_used) + " is not between " +
               std::to_string(k_min) + " and " + std::to_string(n - 1);
+  if (problem.empty() && s.projection.stored())
+    problem = validate_projection_terms(s.projection, s.clip_count(), s.embedded_count(), s.dims())
+                  .error();
   if (!problem.empty()) return Error{name + ": corrupt space file (" + problem + ")"};
-  rebuild_dense_samples(s);
+  if (dense == DenseSamples::Replay) {
+    rebuild_dense_samples(s);
+  } else if (!s.recipes.empty()) {
+    s.pending.assign(s.samples.size(), true);
+    std::fill(s.pending.begin(), s.pending.begin() + s.clip_count(), false);
+  }
   s.max_spacing = max_nearest_spacing(s.coords);
   return s;
 }
@@ -415,7 +523,7 @@ Status save_space(const std::string& path, const Space& space) {
   return write_file_atomically(path, encode_space(space));
 }
 
-Result<Space> load_space(const std::string& path) {
+Result<Space> load_space(const std::string& path, DenseSamples dense) {
   struct stat st;
   if (::stat(path.c_str(), &st) == 0 && S_ISREG(st.st_mode) &&
       static_cast<std::uint64_t>(st.st_size) > kMaxSpaceFileBytes)
@@ -424,7 +532,7 @@ Result<Space> load_space(const std::string& path) {
                  std::to_string(kMaxSpaceFileBytes) + ")"};
   auto bytes = read_file(path);
   if (!bytes) return Error{bytes.error()};
-  return decode_space(*bytes, path);
+  return decode_space(*bytes, path, dense);
 }
 
 }  // namespace manimo

@@ -7,7 +7,8 @@
 //   u64 FNV-1a 64 checksum of the payload
 //   payload: parameters, skeleton, clips (names, files, labels, cycles, frame times, the
 //            preprocessed motions as doubles), dense-sample recipes, coordinates (final,
-//            clips-only, resampling-time), residual variances, notes.
+//            clips-only, resampling-time), residual variances, notes, the source
+//            convention, the placed-sample count, the projection terms (projection_terms.h).
 // Dense samples are stored as recipes (indices of earlier samples + weights), not as
 // motions: a 2000-sample walk space is ~2 MB instead of ~80 MB, and replaying the recipes
 // on load (the same blend code, in the same order) reproduces the built motions bit for
@@ -32,11 +33,17 @@ namespace manimo {
 // Versions this build reads: 1 (the first layout); 2 (1 + the source convention, u8 up
 // axis and u8 unit, after the notes); 3 (2 + each clip's own frame time before its
 // frames, as clips keep their cycle duration, and an i32 count of placed samples, the
-// trailing ones that fill holes in the hull, after the convention). It writes version 3.
+// trailing ones that fill holes in the hull, after the convention); 4 (3 + the projection
+// terms at the end: i32 embedded sample count n, 0 when none are stored; then per sample i
+// a u32 count and (i32 j > i, f64 weight) per graph edge; u32 n and n f64 geodesic means;
+// u32 n, u32 dims and n x dims f64 axis weights (row-major); u32 dims and dims f64 offset;
+// u32 pivot count P and P i32 clip indices; P x n f64 pivot distances, row by row).
+// It writes version 4. Spaces of versions 1-3 are projected by re-running their ISOMAP.
 constexpr unsigned kSpaceFileVersionFirst = 1;
 constexpr unsigned kSpaceFileVersionWithConvention = 2;
 constexpr unsigned kSpaceFileVersionClipFrameTimes = 3;
-constexpr unsigned kSpaceFileVersion = kSpaceFileVersionClipFrameTimes;  // written
+constexpr unsigned kSpaceFileVersionProjectionTerms = 4;
+constexpr unsigned kSpaceFileVersion = kSpaceFileVersionProjectionTerms;  // written
 
 constexpr std::size_t kSpaceFileHeaderBytes = 32;
 constexpr std::uint64_t kMaxSpaceFileBytes = 128ull << 20;
@@ -45,11 +52,19 @@ constexpr int kMaxRecipeSources = 16;  // resampling blends dims + 1 <= 11
 // The header (magic, version, payload size and checksum) followed by `payload`.
 std::string space_file_with_payload(std::string_view payload, unsigned version = kSpaceFileVersion);
 
+// What loading does with the dense samples: Replay them all (the space is complete), or
+// leave them pending (Space::pending) for sample_replay.h to replay the ones a command
+// needs; every field is read and checked either way.
+enum class DenseSamples { Replay, OnDemand };
+
+// Writes version kSpaceFileVersion. A space with pending samples is written the same (its
+// recipes are all there).
 std::string encode_space(const Space& space);
 // `name` is used in messages (normally the path).
-Result<Space> decode_space(const std::string& bytes, const std::string& name);
+Result<Space> decode_space(const std::string& bytes, const std::string& name,
+                           DenseSamples dense = DenseSamples::Replay);
 
 Status save_space(const std::string& path, const Space& space);
-Result<Space> load_space(const std::string& path);
+Result<Space> load_space(const std::string& path, DenseSamples dense = DenseSamples::Replay);
 
 }  // namespace manimo

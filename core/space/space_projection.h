@@ -1,8 +1,10 @@
 // Placing a new clip in an existing space (`manimo project`): the clip is prepared like the
 // space's clips (same skeleton check, one cycle when the space is cyclic, DTW time warp to
-// the space's reference clip, L frames, common frame), its feature distances to all
+// the space's reference clip, L frames, common frame), its feature distances to the
 // samples go through the ISOMAP out-of-sample extension (core/embed/projection.h), and the
-// result is mapped into the space's stored coordinates.
+// result is mapped into the space's stored coordinates. A space with projection terms
+// (projection_terms.h: every space built or saved by this version) is projected from them
+// in milliseconds; an older one has its ISOMAP re-run once, by make_space_projector().
 #pragma once
 #include <Eigen/Core>
 #include <string>
@@ -12,6 +14,7 @@
 #include "core/embed/features.h"
 #include "core/embed/projection.h"
 #include "core/prep/preprocess.h"
+#include "core/space/projection_terms.h"
 #include "core/space/space.h"
 
 namespace manimo {
@@ -21,25 +24,38 @@ namespace manimo {
 // fewer than 2 frames.
 Result<Motion> prepare_clip_for_space(const Space& space, const SourceClip& clip);
 
-// What projection needs of a space, computed once (features and geodesics of all samples).
+// What projection needs of a space, computed once.
 struct SpaceProjector {
-  Eigen::MatrixXd features;  // one row per embedded sample (Space::placed_samples)
   FeatureBasis basis;
-  ProjectionModel model;
-  // Maps the re-computed embedding onto space.coords: x_space = (x - from_mean) * rotation +
-  // to_mean.
-  Eigen::RowVectorXd from_mean, to_mean;
-  Eigen::MatrixXd rotation;
-  double fit_error = 0;  // max |mapped recomputed coords - stored coords| (should be ~0)
+  Eigen::MatrixXd clip_features;  // one row per source clip
+  ProjectionTerms terms;          // the space's own, or made by re-running its ISOMAP
+  // Re-run only (a space without terms, or ProjectorSource::Rebuild): every embedded sample's
+  // feature, and max |re-run coords mapped onto the space - stored coords| (should be ~0).
+  bool rebuilt = false;
+  Eigen::MatrixXd features;
+  double fit_error = 0;
 };
-Result<SpaceProjector> make_space_projector(const Space& space);
+
+// Stored: the space's terms when it has them, else a re-run. Rebuild: always re-run ISOMAP
+// of the embedded samples (what older versions did; the reference the stored terms are
+// checked against). A re-run needs every sample replayed and is refused for spaces past
+// kMaxRebuiltProjectionSamples (n^2 memory), naming the limit.
+enum class ProjectorSource { Stored, Rebuild };
+constexpr int kMaxRebuiltProjectionSamples = 5000;
+Result<SpaceProjector> make_space_projector(const Space& space,
+                                            ProjectorSource source = ProjectorSource::Stored);
 
 struct ClipProjection {
   Eigen::VectorXd coordinates;
   int nearest_clip = -1;        // the source clip nearest in feature distance
   double nearest_distance = 0;  // that feature distance (pose distance, radians RMS)
+  int compared = 0;             // dense samples whose feature distance was computed
 };
+// Errors: those of prepare_clip_for_space(); with the const form, a space whose samples
+// are pending (Space::pending); the other form replays the ones it needs.
 Result<ClipProjection> project_clip(const Space& space, const SpaceProjector& projector,
+                                    const SourceClip& clip);
+Result<ClipProjection> project_clip(Space& space, const SpaceProjector& projector,
                                     const SourceClip& clip);
 
 // Orthogonal Procrustes with translation: rotation/reflection R and means so that

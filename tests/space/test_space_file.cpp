@@ -120,7 +120,9 @@ TEST_CASE("payload damage behind a valid checksum is still caught by validation"
   CHECK(decode_space(with_fixed_checksum(nan), "f.space").error() ==
         "f.space: corrupt space file (a non-finite number)");
   // Cut the payload short but keep header size/checksum consistent.
-  std::string shorter = bytes.substr(0, bytes.size() - 8);
+  // (16 bytes: the projection-terms count, the placed-sample count, the convention and the end
+  // of the last note, whose length then exceeds the data.)
+  std::string shorter = bytes.substr(0, bytes.size() - 16);
   const std::uint64_t size = shorter.size() - 32;
   std::memcpy(&shorter[16], &size, 8);
   CHECK(decode_space(with_fixed_checksum(shorter), "f.space").error() ==
@@ -142,7 +144,7 @@ TEST_CASE("payload damage behind a valid checksum is still caught by validation"
   std::string version = bytes;
   version[12] = 9;
   CHECK(decode_space(version, "f.space").error() ==
-        "f.space: space file version 9 is not supported (this build reads versions 1 to 3)");
+        "f.space: space file version 9 is not supported (this build reads versions 1 to 4)");
 }
 
 TEST_CASE("loading a missing file or a non-space file") {

@@ -41,19 +41,24 @@ TEST_CASE("a space's own clips project onto their own points, nearest to themsel
   p.samples = 40;
   auto space = build_space(clips, p);
   REQUIRE_MESSAGE(space.ok(), space.error());
-  auto projector = make_space_projector(*space);
-  REQUIRE_MESSAGE(projector.ok(), projector.error());
-  CHECK(projector->fit_error < 1e-6);
-  CHECK(projector->features.rows() == space->sample_count() - space->placed_samples);
-  const double extent =
-      (space->coords.colwise().maxCoeff() - space->coords.colwise().minCoeff()).norm();
-  for (int i = 0; i < space->clip_count(); ++i) {
-    auto r = project_clip(*space, *projector, clips[i]);
-    REQUIRE_MESSAGE(r.ok(), r.error());
-    CHECK(r->nearest_clip == i);
-    CHECK(r->nearest_distance < 1e-6);
-    REQUIRE(r->coordinates.size() == space->dims());
-    CHECK((r->coordinates.transpose() - space->coords.row(i)).norm() < 1e-6 * extent);
+  // From the terms the builder stored, and by re-running the ISOMAP (older space files).
+  for (ProjectorSource source : {ProjectorSource::Stored, ProjectorSource::Rebuild}) {
+    auto projector = make_space_projector(*space, source);
+    REQUIRE_MESSAGE(projector.ok(), projector.error());
+    CHECK(projector->rebuilt == (source == ProjectorSource::Rebuild));
+    CHECK(projector->fit_error < 1e-6);
+    if (source == ProjectorSource::Rebuild)
+      CHECK(projector->features.rows() == space->sample_count() - space->placed_samples);
+    const double extent =
+        (space->coords.colwise().maxCoeff() - space->coords.colwise().minCoeff()).norm();
+    for (int i = 0; i < space->clip_count(); ++i) {
+      auto r = project_clip(*space, *projector, clips[i]);
+      REQUIRE_MESSAGE(r.ok(), r.error());
+      CHECK(r->nearest_clip == i);
+      CHECK(r->nearest_distance < 1e-6);
+      REQUIRE(r->coordinates.size() == space->dims());
+      CHECK((r->coordinates.transpose() - space->coords.row(i)).norm() < 1e-6 * extent);
+    }
   }
   // Prepared like the space's clips: the space's frame count, frame time and skeleton.
   auto prepared = prepare_clip_for_space(*space, clips[3]);
