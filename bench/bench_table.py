@@ -213,6 +213,39 @@ def rows_for(d):
         rows.append((what, mine, fmt_time(Bench.seconds(b, "cpu_time")), "16.7 ms frame (60 fps)",
                      f"{FRAME_BUDGET_MS:.1f} ms", fmt_ratio(FRAME_BUDGET_MS * 1e3 / b["p95_us"]) + " (p95)"))
 
+    # 4b. `project` and `synth` end to end after start-up (read, decode, work, write), beside
+    # the old path measured in the same run; ratio = old / new.
+    for new_name, old_name, what, old_what, budget in [
+        ("BM_ProjectClip_BandaiWalks2000/stored:1", "BM_ProjectClip_BandaiWalks2000/stored:0",
+         "`project` of one clip, Bandai walk space: stored projection terms, samples replayed on demand",
+         "re-running its ISOMAP (space files of versions 1-3)", 0.050),
+        ("BM_SynthEndToEnd_BandaiWalks2000/on_demand:1", "BM_SynthEndToEnd_BandaiWalks2000/on_demand:0",
+         "`synth` end to end, Bandai walk space: the blended samples replayed on demand",
+         "replaying every dense sample on load", 0.100)]:
+        new, why = bench.get(new_name)
+        old, _ = bench.get(old_name)
+        if not new:
+            skipped(what, why, old_what)
+            continue
+        wall, cpu = Bench.seconds(new, "real_time"), Bench.seconds(new, "cpu_time")
+        mine = f"{fmt_time(wall)} (budget {fmt_time(budget)})"
+        if "compared" in new:
+            mine += f", {int(new['compared'])} dense samples compared"
+        if old:
+            old_wall, old_cpu = Bench.seconds(old, "real_time"), Bench.seconds(old, "cpu_time")
+            rows.append((what, mine, fmt_time(cpu), old_what, fmt_time(old_wall),
+                         fmt_ratio(old_wall / wall, old_cpu / cpu if cpu > 0 else None)))
+        else:
+            rows.append((what, mine, fmt_time(cpu), old_what, "-", "-"))
+    agree, why = bench.get("BM_ProjectAgreement_BandaiWalks2000")
+    what = "`project`: stored terms against re-running ISOMAP, leave-one-out walks (distance / extent)"
+    if agree:
+        rows.append((what, f"max {agree['max_rel_diff']:.1e}, mean {agree['mean_rel_diff']:.1e} "
+                           f"({int(agree['clips'])} clips; {100 * agree['compared_share']:.1f} % of the dense "
+                           f"samples compared)", "", "the same projection", "0", "-"))
+    else:
+        skipped(what, why, "the same projection")
+
     # 6. ISOMAP on swiss rolls (`manimo embed --from-distances`) beside scikit-learn.
     rows.extend(swiss_rows(load_json(os.path.join(d, "swiss_roll.json"))))
 

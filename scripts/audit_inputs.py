@@ -271,6 +271,21 @@ def parse_space(file_bytes):
         f.take("unit", "B")
     if version >= 3:
         f.take("placed_samples", "i")
+    if version >= 4:  # the projection terms (core/space/space_file.h)
+        n = f.take("projection.samples", "i")
+        if n:
+            for i in range(n):
+                for e in range(f.take(f"projection.node{i}.edges", "I")):
+                    f.take(f"projection.node{i}.edge{e}.to", "i")
+                    f.take(f"projection.node{i}.edge{e}.weight", "d")
+            f.doubles("projection.mean_sq_geodesic")
+            f.matrix("projection.axis_weights")
+            f.doubles("projection.offset")
+            pivots = f.take("projection.pivots", "I")
+            for p in range(pivots):
+                f.take(f"projection.pivot{p}", "i")
+            for k in range(pivots * n):
+                f.take(f"projection.pivot_distances[{k}]", "d")
     assert f.pos == len(f.data), (f.pos, len(f.data))
     return version, f.items
 
@@ -304,6 +319,9 @@ def last_of(prefix):
 # recipe: a field is checked the same way in every record.
 kept_records = {"joint": {0, 1, last_of("joint")}, "clip": {0, last_of("clip")},
                 "recipe": {0, last_of("recipe")}}
+if any(n.startswith("projection.node") for n, _, _ in items):
+    kept_records["projection.node"] = {0, last_of("projection.node")}
+    kept_records["projection.pivot"] = {0, last_of("projection.pivot")}
 
 
 def interesting(index, name):
@@ -423,6 +441,21 @@ def bomb(frames, recipes):
             i += 1
             while i + 1 < len(items) and items[i + 1][0].startswith("clip_coords["):
                 i += 1
+        elif n == "projection.samples" and v:
+            # Terms for the bomb's samples: a chain graph, zero axes, one pivot (clip 0).
+            embedded = 1 + recipes - next(x for nn, _, x in items if nn == "placed_samples")
+            dims = next(x for nn, _, x in items if nn == "coords.cols")
+            out.append([n, fmt, embedded])
+            for k in range(embedded):
+                out += [["e", "I", 1 if k + 1 < embedded else 0]]
+                if k + 1 < embedded:
+                    out += [["to", "i", k + 1], ["w", "d", 1.0]]
+            out += [["m", "I", embedded]] + [["m", "d", 0.0]] * embedded
+            out += [["a", "I", embedded], ["a", "I", dims]] + [["a", "d", 0.0]] * (embedded * dims)
+            out += [["o", "I", dims]] + [["o", "d", 0.0]] * dims
+            out += [["p", "I", 1], ["p", "i", 0]] + [["p", "d", 0.0]] * embedded
+            while i + 1 < len(items) and items[i + 1][0].startswith("projection."):
+                i += 1
         elif n == "neighbors_used":
             out.append([n, fmt, 1])
         elif n == "reference":
@@ -440,7 +473,7 @@ def bomb(frames, recipes):
 
 
 joints = next(v for n, _, v in items if n == "joints")
-largest = (512 << 20) // (10000 * joints * 56)  # samples that fit the 512 MiB decode limit
+largest = (256 << 20) // (10000 * joints * 56)  # samples that fit the 256 MiB decode limit
 for frames, recipes in [(20000, 3000), (10000, 3000), (10000, largest - 1), (10000, largest),
                         (2000, 19999), (2, 19999), (2, 20000)]:
     try_space(f"bomb {frames} frames x {1 + recipes} samples", bomb(frames, recipes))

@@ -24,6 +24,9 @@ struct WarpFitOptions {
   double smoothness = 16.0;  // weight of the squared change of rate
   bool loop = false;
   int iterations = 400;
+  // Up to this many frames the fit forms its n x n Hessian; longer warps use a matrix-free
+  // form (O(n) memory and time per iteration; the same minimiser up to rounding).
+  int dense_frames = 512;
 };
 
 // `alignment`: per output frame the source frame (fractional, non-decreasing); its first and

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <memory>
 
+#include "core/base/huge_pages.h"
 #include "core/motion/motion_blend.h"
 #include "core/motion/root_motion.h"
 
@@ -29,7 +30,15 @@ void replay_marked(Space& space, const std::vector<bool>& needed) {
       sources.push_back(&space.samples[s]);
       source_tracks.push_back(tracks[s].get());
     }
-    blend_motions(sources, r.weights, body, space.samples[i], source_tracks);
+    // Sized before it is written so a long motion can get huge pages: 4 KB page faults are
+    // most of the cost of replaying long clips (a 10,000-frame copy: 9 MB).
+    Motion& out = space.samples[i];
+    const size_t count = static_cast<size_t>(space.frames) * space.skeleton.joint_count();
+    out.rotations.resize(count);
+    out.translations.resize(count);
+    advise_huge_pages(out.rotations.data(), count * sizeof(Eigen::Quaterniond));
+    advise_huge_pages(out.translations.data(), count * sizeof(Eigen::Vector3d));
+    blend_motions(sources, r.weights, body, out, source_tracks);
     if (!space.pending.empty()) space.pending[i] = false;
   }
 }

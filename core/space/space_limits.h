@@ -12,7 +12,9 @@ namespace manimo {
 constexpr int kMaxSpaceFrames = 10000;
 constexpr int kMaxSpaceSamples = 20000;
 // The memory the decoded motions of a space may take: samples x frames x joints x 56 bytes.
-constexpr std::uint64_t kMaxSpaceMotionBytes = 512ull << 20;
+// 256 MiB: what every command can replay and use within 2 s of CPU on a 2-core machine
+// (docs/RELIABILITY.md has the figures; 512 MiB took 2.1-2.3 s in `strip`).
+constexpr std::uint64_t kMaxSpaceMotionBytes = 256ull << 20;
 
 // Ok when `samples` motions of `frames` x `joints` fit the limits above, else why not, with
 // the numbers ("N samples x F frames x J joints of motion take X MiB; ...").

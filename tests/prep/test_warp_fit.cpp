@@ -71,3 +71,33 @@ TEST_CASE("degenerate alignments are returned unchanged") {
   CHECK(fit_smooth_warp({0.0, 4.0}) == std::vector<double>{0.0, 4.0});
   CHECK(fit_smooth_warp({2.0, 2.0, 2.0}) == std::vector<double>{2.0, 2.0, 2.0});
 }
+
+TEST_CASE("the matrix-free fit of long warps finds the dense fit's minimiser") {
+  // Staircases, open and looping, fitted both ways (dense_frames 0 forces the matrix-free form).
+  for (bool loop : {false, true}) {
+    CAPTURE(loop);
+    std::vector<double> stairs;
+    for (int i = 0; i < 120; ++i) stairs.push_back(3.0 * std::floor(i / 3.0) * 110.0 / 119.0);
+    stairs.back() = 110.0;
+    WarpFitOptions dense, free;
+    dense.loop = free.loop = loop;
+    dense.iterations = free.iterations = 3000;  // both converged, so they must agree
+    free.dense_frames = 0;
+    const std::vector<double> a = fit_smooth_warp(stairs, dense);
+    const std::vector<double> b = fit_smooth_warp(stairs, free);
+    REQUIRE(a.size() == b.size());
+    double worst = 0;
+    for (size_t i = 0; i < a.size(); ++i) worst = std::max(worst, std::abs(a[i] - b[i]));
+    CHECK(worst < 1e-6);
+  }
+  // 10,000 frames (a space's longest clips): fitted, strictly increasing, within the limits.
+  std::vector<double> long_stairs;
+  for (int i = 0; i < 10000; ++i) long_stairs.push_back(2.0 * std::floor(i / 2.0) * 0.5);
+  const std::vector<double> w = fit_smooth_warp(long_stairs);
+  REQUIRE(w.size() == long_stairs.size());
+  const double mean = (w.back() - w.front()) / (w.size() - 1);
+  for (double s : steps_of(w)) {
+    CHECK(s >= 0.7 * mean - 1e-9);
+    CHECK(s <= 1.4 * mean + 1e-9);
+  }
+}

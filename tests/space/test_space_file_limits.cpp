@@ -76,8 +76,8 @@ TEST_CASE("a decompression bomb (few bytes of recipes, gigabytes of motion) is r
   char expect[200];
   std::snprintf(expect, sizeof expect,
                 "b.space: corrupt space file (302 samples x 10000 frames x %d joints of motion "
-                "take %.0f MiB; a space holds at most 512 MiB)",
-                joints, mib);
+                "take %.0f MiB; a space holds at most %d MiB)",
+                joints, mib, static_cast<int>(kMaxSpaceMotionBytes >> 20));
   CHECK(decode_space(bytes, "b.space").error() == expect);
 }
 
