@@ -11,6 +11,7 @@
 #include <algorithm>
 #include <cstdio>
 #include <filesystem>
+#include <stdexcept>
 #include <string>
 
 #include "bench/bench_support.h"
@@ -46,6 +47,7 @@ const WalkFile* walk_file(std::string& why) {
 
 SourceClip read_clip(const std::string& path) {
   auto f = read_clip_file(path, ConventionChoice{});
+  if (!f) throw std::runtime_error(f.error());  // the bench's own data: a bug, not an input
   SourceClip c;
   c.name = std::filesystem::path(path).stem().string();
   c.file = path;
@@ -99,7 +101,7 @@ void BM_SynthEndToEnd_BandaiWalks2000(benchmark::State& state) {
   std::remove(out.c_str());
 }
 
-// Leave-one-out: the first clip of each walk style is left out of a space built from the
+// Leave-one-out: the first clip of each of the 7 walk styles is left out of a space built from the
 // other 34 (--samples 2000), then projected both ways. Reports the largest and the mean
 // distance between the two placements over the space's extent (the bounding-box diagonal).
 void BM_ProjectAgreement_BandaiWalks2000(benchmark::State& state) {
@@ -109,7 +111,8 @@ void BM_ProjectAgreement_BandaiWalks2000(benchmark::State& state) {
   double worst = 0, sum = 0;
   int count = 0, compared = 0, dense = 0;
   for (auto _ : state) {
-    for (const char* style : {"_active_001", "_normal_001", "_tired_001"}) {
+    for (const char* style : {"_active_001", "_elderly_001", "_exhausted_001", "_feminine_001",
+                              "_masculine_001", "_normal_001", "_youthful_001"}) {
       std::vector<std::string> rest;
       std::string left_out;
       for (const std::string& file : files) {

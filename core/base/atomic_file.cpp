@@ -9,6 +9,7 @@
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 
@@ -117,10 +118,19 @@ Status write_file_atomically(const std::string& path, std::string_view contents)
 Result<std::string> read_file(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   if (!in) return Error{path + ": cannot open: " + std::strerror(errno)};
-  std::stringstream ss;
-  ss << in.rdbuf();
+  // Reserved to the file's size and read in chunks: a stringstream copied a space file
+  // three times (10 ms of a 2 MB file's `synth`).
+  std::string out;
+  std::error_code ec;
+  if (std::filesystem::is_regular_file(path, ec)) {
+    const auto size = std::filesystem::file_size(path, ec);
+    if (!ec && size <= (std::uintmax_t{1} << 30)) out.reserve(static_cast<size_t>(size));
+  }
+  char chunk[1 << 16];
+  while (in.read(chunk, sizeof chunk) || in.gcount() > 0)
+    out.append(chunk, static_cast<size_t>(in.gcount()));
   if (in.bad()) return Error{path + ": read failed"};
-  return ss.str();
+  return out;
 }
 
 }  // namespace manimo
