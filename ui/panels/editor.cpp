@@ -122,6 +122,11 @@ void on_space_shown(EditorState& state, const Engine& engine) {
 
 void apply_shortcuts(EditorState& state, const Engine& engine) {
   const ShortcutActions a = read_shortcuts(state.keys, state.plot_focused);
+  // The file dialog's keys are its own (Enter, Escape, typing); only F12 still acts.
+  if (state.file_dialog.visible) {
+    if (a.fired(Command::Screenshot)) editor_run_command(state, engine, Command::Screenshot);
+    return;
+  }
   for (int c = 0; c < kCommandCount; ++c)
     if (a.run[c]) editor_run_command(state, engine, static_cast<Command>(c));
   if (a.frame_step) playback_step(state.playback, a.frame_step);
@@ -166,6 +171,8 @@ void menu_bar(EditorState& state, const Engine& engine) {
   if (ImGui::BeginMenu("File")) {
     command_item(state, engine, Command::OpenSpace);
     command_item(state, engine, Command::SaveSpace, active_space(state) != nullptr);
+    if (ImGui::MenuItem("Save space as...", nullptr, false, active_space(state) != nullptr))
+      editor_show_save_dialog(state);
     command_item(state, engine, Command::ExportBvh, state.synth.active);
     command_item(state, engine, Command::Screenshot);
     ImGui::Separator();
@@ -218,7 +225,10 @@ void viewport_window(EditorState& state, const render::ViewportImage& viewport,
                                ImGuiButtonFlags_MouseButtonMiddle);
     const ImGuiIO& io = ImGui::GetIO();
     render::CameraInput& cam = req.camera;
-    if (ImGui::IsItemActive()) {
+    // Not on the frame the press starts: the cursor's move onto the view (a fast move and
+    // press land in one frame, at a low frame rate always) is not a drag and turned the
+    // view top-down.
+    if (ImGui::IsItemActive() && !ImGui::IsItemActivated()) {
       const bool pan = ImGui::IsMouseDown(ImGuiMouseButton_Middle) ||
                        ImGui::IsMouseDown(ImGuiMouseButton_Right) ||
                        (ImGui::IsMouseDown(ImGuiMouseButton_Left) && io.KeyShift);
@@ -274,7 +284,7 @@ void editor_run_command(EditorState& state, const Engine& engine, Command comman
       editor_pin_current(state);
       break;
     case Command::OpenSpace:
-      state.want_open_field = true;
+      editor_show_open_dialog(state);
       break;
     case Command::SaveSpace: {
       const LoadedSpace* space = active_space(state);
@@ -379,6 +389,8 @@ SceneRequest editor_frame(EditorState& state, const Engine& engine,
 
   help_overlay(state);
   overwrite_dialog(state, engine);
+  file_dialog(state.file_dialog);
+  editor_take_file_choice(state, engine);
   apply_shortcuts(state, engine);
 
   fill_scene(state, req.view);
