@@ -9,6 +9,7 @@
 #include "app/cli_support.h"
 #include "app/commands.h"
 #include "app/json_numbers.h"
+#include "core/base/utf8.h"
 #include "core/bvh/clip_file.h"
 
 namespace manimo::app {
@@ -32,8 +33,8 @@ int run_convert(const std::string& in, const std::string& out, const ConventionA
     std::fprintf(stderr, "%s\n", s.error().c_str());
     return 1;
   }
-  std::printf("%s: wrote %d joints, %d frames\n", out.c_str(), r->motion.joint_count(),
-              r->motion.frame_count);
+  std::printf("%s: wrote %d joints, %d frames\n", utf8_replacing_invalid(out).c_str(),
+              r->motion.joint_count(), r->motion.frame_count);
   return 0;
 }
 

@@ -18,6 +18,7 @@
 #include "app/embed_matrix.h"
 #include "core/base/atomic_file.h"
 #include "core/base/output_path.h"
+#include "core/base/utf8.h"
 #include "core/bvh/bvh.h"
 #include "core/bvh/clip_inputs.h"
 #include "core/embed/features.h"
@@ -79,7 +80,7 @@ void print_weights(const PreparedSet& set, const FeatureBasis& basis) {
   std::printf("joint,depth_below_body_root,weight\n");
   const int root_depth = set.skeleton.depth(set.body_root);
   for (int j = 0; j < set.skeleton.joint_count(); ++j)
-    std::printf("%s,%d,%.6g\n", set.skeleton.joints[j].name.c_str(),
+    std::printf("%s,%d,%.6g\n", utf8_replacing_invalid(set.skeleton.joints[j].name).c_str(),
                 set.skeleton.depth(j) - root_depth, basis.weights[j]);
   std::fflush(stdout);
 }

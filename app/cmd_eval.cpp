@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "app/commands.h"
+#include "app/json_output.h"
 #include "core/base/atomic_file.h"
 #include "core/bvh/clip_inputs.h"
 #include "core/eval/eval_chart.h"
@@ -73,7 +74,7 @@ int run_eval(EvalArgs a) {
   if (auto w = write_error_chart(a.chart, *report); !w) return fail(w.error());
   std::fprintf(stderr, "eval: wrote %s and %s\n", a.report.c_str(), a.chart.c_str());
   if (a.json)
-    std::printf("%s\n", json.dump().c_str());
+    print_json_line(json, "eval");
   else
     std::printf("%s", eval_summary_text(*report).c_str());
   return 0;

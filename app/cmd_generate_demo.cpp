@@ -3,6 +3,7 @@
 #include <memory>
 
 #include "app/commands.h"
+#include "core/base/utf8.h"
 #include "core/demo/demo_library.h"
 
 namespace manimo::app {
@@ -23,7 +24,8 @@ void add_generate_demo_command(CLI::App& cli, Action& action) {
         return 1;
       }
       std::printf("wrote %d clips and %d spaces (%d files, %zu bytes) to %s\n", r->clip_count,
-                  r->space_count, r->file_count, r->byte_count, dir->c_str());
+                  r->space_count, r->file_count, r->byte_count,
+                  utf8_replacing_invalid(*dir).c_str());
       return 0;
     };
   });

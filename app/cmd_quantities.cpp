@@ -10,6 +10,7 @@
 
 #include "app/cli_support.h"
 #include "app/commands.h"
+#include "app/json_output.h"
 #include "app/quantity_json.h"
 #include "core/bvh/bvh.h"
 #include "core/bvh/clip_inputs.h"
@@ -40,7 +41,7 @@ int run_quantities(const QuantitiesArgs& a) {
       for (int i = 0; i < space->clip_count(); ++i) {
         json line = {{"motion", space->clips[i].name}};
         line.update(quantities_json(q.samples[i]));
-        std::printf("%s\n", line.dump().c_str());
+        print_json_line(line, "quantities");
       }
       return 0;
     }
@@ -56,7 +57,7 @@ int run_quantities(const QuantitiesArgs& a) {
     const std::vector<double> at(point->data(), point->data() + point->size());
     json line = {{"motion", a.inputs[0]}, {"point", at}};
     line.update(quantities_json(measure_quantities(r->motion, q.joints, q.options)));
-    std::printf("%s\n", line.dump().c_str());
+    print_json_line(line, "quantities");
     return 0;
   }
   auto files = expand_bvh_inputs(a.inputs);
@@ -68,7 +69,7 @@ int run_quantities(const QuantitiesArgs& a) {
     const QuantityJoints joints = quantity_joints_of({&m});
     json line = {{"motion", f}};
     line.update(quantities_json(measure_quantities(m, joints)));
-    std::printf("%s\n", line.dump().c_str());
+    print_json_line(line, "quantities");
   }
   return 0;
 }

@@ -13,6 +13,7 @@
 
 #include "app/cli_support.h"
 #include "app/commands.h"
+#include "app/json_output.h"
 #include "app/quantity_json.h"
 #include "core/bvh/bvh.h"
 #include "core/control/solve.h"
@@ -115,7 +116,7 @@ int run_solve(const SolveArgs& a) {
                  "solve: note: a target lies outside what this space reaches; the point is the "
                  "nearest it gets (error %.4g)\n",
                  worst);
-  std::printf("%s\n", out.dump().c_str());
+  print_json_line(out, "solve");
   return 0;
 }
 

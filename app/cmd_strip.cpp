@@ -10,6 +10,7 @@
 
 #include "app/cli_support.h"
 #include "app/commands.h"
+#include "app/json_output.h"
 #include "app/quantity_json.h"
 #include "core/bvh/bvh.h"
 #include "core/control/semantic_directions.h"
@@ -61,7 +62,7 @@ int run_strip(const StripArgs& a) {
     const std::vector<double> p(points[i].data(), points[i].data() + points[i].size());
     json line = {{"file", file}, {"point", p}, {"outside", r->outside_data}};
     line.update(quantities_json(measure_quantities(r->motion, q.joints, q.options)));
-    std::printf("%s\n", line.dump().c_str());
+    print_json_line(line, "strip");
   }
   return 0;
 }

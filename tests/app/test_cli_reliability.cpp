@@ -97,6 +97,56 @@ TEST_CASE("clips with Latin-1 names: info, synth and project answer in valid JSO
   CHECK(p["nearest"] == "caf" + kReplacement + "_grab_low_left");
 }
 
+TEST_CASE("strip, quantities, solve and convert with non-UTF-8 names and paths print valid UTF-8") {
+  const Latin1Set& s = latin1_set();
+  const std::string bad = "caf" + kReplacement;
+  // strip: the -o folder is not UTF-8; every line names its file (before: type_error.316).
+  const std::string strip_dir = s.dir + "/" + kLatin1 + "_strip";
+  const RunResult info = run_manimo("info " + q(s.space));
+  REQUIRE(info.exit_code == 0);
+  const json i = json::parse(info.out);
+  char from[100], to[100];
+  std::snprintf(from, sizeof from, "%.17g,%.17g", i["clips"][0]["coordinates"][0].get<double>(),
+                i["clips"][0]["coordinates"][1].get<double>());
+  std::snprintf(to, sizeof to, "%.17g,%.17g", i["clips"][1]["coordinates"][0].get<double>(),
+                i["clips"][1]["coordinates"][1].get<double>());
+  const RunResult strip = run_manimo("strip " + q(s.space) + " --from " + from + " --to " + to +
+                                     " --count 2 -o " + q(strip_dir));
+  REQUIRE_MESSAGE(strip.exit_code == 0, strip.err);
+  CHECK(strip.err.find("strip: " + kNote) != std::string::npos);
+  const size_t nl = strip.out.find('\n');
+  REQUIRE(nl != std::string::npos);
+  CHECK(json::parse(strip.out.substr(0, nl))["file"] == s.dir + "/" + bad + "_strip/strip_00.bvh");
+  CHECK(read_bvh(strip_dir + "/strip_01.bvh").ok());
+
+  // quantities of the space: one line per clip, named by its (replaced) Latin-1 name.
+  const RunResult qs = run_manimo("quantities " + q(s.space));
+  REQUIRE_MESSAGE(qs.exit_code == 0, qs.err);
+  CHECK(qs.err.find("quantities: " + kNote) != std::string::npos);
+  CHECK(json::parse(qs.out.substr(0, qs.out.find('\n')))["motion"] == bad + "_grab_high_left");
+  // quantities of a clip file whose path is not UTF-8.
+  const std::string clip = s.clips + "/" + kLatin1 + "_grab_low_left.bvh";
+  const RunResult qc = run_manimo("quantities " + q(clip));
+  REQUIRE_MESSAGE(qc.exit_code == 0, qc.err);
+  CHECK(json::parse(qc.out)["motion"] ==
+        s.dir + "/" + bad + "_clips/" + bad + "_grab_low_left.bvh");
+
+  // solve -o a non-UTF-8 path.
+  const std::string solved = s.dir + "/" + kLatin1 + "_solved.bvh";
+  const RunResult sv =
+      run_manimo("solve " + q(s.space) + " --target wrist_end=-30,130,40 -o " + q(solved));
+  REQUIRE_MESSAGE(sv.exit_code == 0, sv.err);
+  CHECK(json::parse(sv.out)["file"] == s.dir + "/" + bad + "_solved.bvh");
+  CHECK(read_bvh(solved).ok());
+
+  // convert: its one stdout line names the output, replaced (before: the raw bytes).
+  const std::string converted = s.dir + "/" + kLatin1 + "_converted.bvh";
+  const RunResult cv = run_manimo("convert " + q(clip) + " " + q(converted));
+  REQUIRE_MESSAGE(cv.exit_code == 0, cv.err);
+  CHECK(cv.out.rfind(s.dir + "/" + bad + "_converted.bvh: wrote ", 0) == 0);
+  CHECK(read_bvh(converted).ok());
+}
+
 TEST_CASE("names that are not UTF-8 inside a space file are shown replaced, not fatal") {
   Space s = synthetic_space();
   s.clips[0].name = "walk_\xFF\xFE";
