@@ -1,6 +1,7 @@
 // `manimo build INPUT... -o SPACE [--dims 2] [--neighbors K | --epsilon E] [--samples N]
 //  [--lambda 1.0] [--time-limit SECONDS] [--frames L] [--cycle auto|none] [--seed S] [--passes P]`
 // Progress and notes go to stderr; the result is one JSON line on stdout.
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <memory>
@@ -16,12 +17,13 @@
 #include "core/bvh/clip_inputs.h"
 #include "core/space/space_builder.h"
 #include "core/space/space_file.h"
+#include "core/space/space_limits.h"
 
 namespace manimo::app {
 namespace {
 
-// Above this, build says up front what the n x n re-embedding costs.
-constexpr int kSamplesWorthAWarning = 4000;
+// Above this, build says up front what a large build costs.
+constexpr int kSamplesWorthAWarning = kMaxExactReembedSamples;
 
 using nlohmann::json;
 
@@ -39,11 +41,12 @@ int run_build(BuildArgs a) {
   a.p.cycle = a.cycle == "none" ? CycleMode::None : CycleMode::Auto;
   if (auto v = validate_space_parameters(a.p); !v) return fail(v.error());
   if (a.p.samples > kSamplesWorthAWarning) {
-    const double n = a.p.samples;
+    const double n = std::min(a.p.samples, kMaxExactReembedSamples);
     std::fprintf(stderr,
-                 "build: warning: --samples %d: the re-embedding keeps n x n matrices (about "
-                 "%.1f GB at n = %d, besides the motions) and takes minutes\n",
-                 a.p.samples, 4.0 * n * n * 8 / 1e9, a.p.samples);
+                 "build: warning: --samples %d: a large build takes tens of seconds; exact ISOMAP "
+                 "re-embeds up to %d samples (n x n matrices, %.2f GB there), landmark ISOMAP "
+                 "with %d landmarks beyond\n",
+                 a.p.samples, kMaxExactReembedSamples, 2.0 * n * n * 8 / 1e9, kReembedLandmarks);
   }
   // Checked now, not after the build: a wrong -o fails at once.
   if (auto w = check_writable_target(a.output); !w) return fail(w.error());

@@ -10,6 +10,7 @@
 #include "core/base/number_text.h"
 #include "core/embed/features.h"
 #include "core/embed/isomap.h"
+#include "core/embed/large_isomap.h"
 #include "core/space/resample.h"
 #include "core/space/space_coverage.h"
 #include "core/space/space_limits.h"
@@ -61,6 +62,21 @@ std::optional<Eigen::MatrixXd> sample_distances(const std::vector<Motion>& sampl
   Eigen::MatrixXd d = pairwise_distances(features, cancel);
   if (cancel_requested(cancel)) return std::nullopt;
   return d;
+}
+
+// The ISOMAP of all samples: exact up to kMaxExactReembedSamples; above, the n x n
+// matrices of exact ISOMAP (16 n^2 bytes) would dominate memory, so landmark ISOMAP of the
+// feature rows (core/embed/large_isomap.h) bounds it.
+Result<IsomapResult> reembed(const std::vector<Motion>& samples, const FeatureBasis& basis,
+                             const IsomapOptions& options) {
+  if (static_cast<int>(samples.size()) > kMaxExactReembedSamples) {
+    const Eigen::MatrixXd features = sample_features(samples, basis, options.cancel);
+    if (cancel_requested(options.cancel)) return Error{kCancelledError};
+    return landmark_isomap_of_rows(features, options, kReembedLandmarks);
+  }
+  const std::optional<Eigen::MatrixXd> distances = sample_distances(samples, basis, options.cancel);
+  if (!distances) return Error{kCancelledError};
+  return isomap(*distances, options);
 }
 
 }  // namespace
@@ -232,9 +248,7 @@ Result<Space> build_space(const std::vector<SourceClip>& clips, const SpaceParam
       // 4. Re-embed the dense set.
       const auto t_re = Clock::now();
       if (progress) progress(lo + span * 0.4, "ISOMAP of the dense samples");
-      const std::optional<Eigen::MatrixXd> distances = sample_distances(s.samples, basis, cancel);
-      if (!distances) return Error{kCancelledError};
-      auto dense = isomap(*distances, isomap_options(p, cancel));
+      auto dense = reembed(s.samples, basis, isomap_options(p, cancel));
       if (!dense) return Error{dense.error()};
       if (cancelled()) return Error{kCancelledError};
       for (const std::string& n : dense->notes) s.notes.push_back("dense set: " + n);

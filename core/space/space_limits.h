@@ -14,6 +14,12 @@ constexpr int kMaxSpaceSamples = 20000;
 // The memory the decoded motions of a space may take: samples x frames x joints x 56 bytes.
 constexpr std::uint64_t kMaxSpaceMotionBytes = 512ull << 20;
 
+// Dense sets up to this many samples are re-embedded by exact ISOMAP (its distance and
+// geodesic matrices take 16 n^2 bytes: 244 MiB here); larger ones by landmark ISOMAP with
+// kReembedLandmarks landmarks (memory O(n (k + M)); core/embed/large_isomap.h).
+constexpr int kMaxExactReembedSamples = 4000;
+constexpr int kReembedLandmarks = 300;
+
 // Ok when `samples` motions of `frames` x `joints` fit the limits above, else why not, with
 // the numbers ("N samples x F frames x J joints of motion take X MiB; ...").
 Status validate_space_size(std::uint64_t samples, int frames, int joints);

@@ -1,0 +1,198 @@
+#include "core/embed/large_isomap.h"
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+#include <utility>
+
+#include "core/base/number_text.h"
+#include "core/base/parallel_for.h"
+#include "core/embed/landmark_isomap.h"
+
+namespace manimo {
+
+namespace {
+
+constexpr Eigen::Index kTile = 128;  // rows per Gram tile: 128 x n doubles (10 MB at n = 10000)
+
+// Calls fn(i, d2) for every row i with d2 its squared distances to all rows (d2[i] = 0),
+// a tile of rows at a time, tiles shared among the threads. The Gram form loses digits for
+// pairs close relative to their norms; those are recomputed directly (as pairwise_distances).
+template <class Fn>
+void for_each_row_distances(const Eigen::MatrixXd& rows, CancelFlag cancel, Fn&& fn) {
+  const Eigen::Index n = rows.rows();
+  const Eigen::VectorXd sq = rows.rowwise().squaredNorm();
+  const int tiles = static_cast<int>((n + kTile - 1) / kTile);
+  parallel_for(tiles, [&](int t) {
+    if (cancel_requested(cancel)) return;
+    const Eigen::Index i0 = t * kTile, ni = std::min(kTile, n - i0);
+    const Eigen::MatrixXd g = rows.middleRows(i0, ni) * rows.transpose();  // ni x n
+    Eigen::VectorXd d2(n);
+    for (Eigen::Index a = 0; a < ni; ++a) {
+      const Eigen::Index i = i0 + a;
+      for (Eigen::Index j = 0; j < n; ++j) {
+        const double scale = sq[i] + sq[j];
+        double v = scale - 2.0 * g(a, j);
+        if (v < 1e-6 * scale) v = (rows.row(i) - rows.row(j)).squaredNorm();
+        d2[j] = std::max(v, 0.0);
+      }
+      d2[i] = 0.0;
+      fn(static_cast<int>(i), d2);
+    }
+  });
+}
+
+// 1 - R^2 between geodesic and embedded distances over the pairs (landmark, other point),
+// for the first d coordinates, d = 1..coords.cols() (isomap.h's definition on this subset).
+std::vector<double> landmark_residual_variances(const Eigen::MatrixXd& landmark_geodesic,
+                                                const std::vector<int>& landmarks,
+                                                const Eigen::MatrixXd& coords) {
+  const int dims = static_cast<int>(coords.cols());
+  const Eigen::Index n = coords.rows();
+  std::vector<double> out;
+  for (int d = 1; d <= dims; ++d) {
+    // Shifted sums (by the first pair) for stability, as residual_variances does.
+    double sx = 0, sy = 0, sxx = 0, syy = 0, sxy = 0, x0 = 0, y0 = 0;
+    long long count = 0;
+    for (size_t l = 0; l < landmarks.size(); ++l) {
+      const Eigen::RowVectorXd yl = coords.row(landmarks[l]).leftCols(d);
+      for (Eigen::Index j = 0; j < n; ++j) {
+        if (j == landmarks[l]) continue;
+        const double gx = landmark_geodesic(static_cast<Eigen::Index>(l), j);
+        const double gy = (coords.row(j).leftCols(d) - yl).norm();
+        if (count == 0) x0 = gx, y0 = gy;
+        const double x = gx - x0, y = gy - y0;
+        sx += x, sy += y, sxx += x * x, syy += y * y, sxy += x * y;
+        ++count;
+      }
+    }
+    const double c = static_cast<double>(count);
+    const double vx = sxx - sx * sx / c, vy = syy - sy * sy / c, cxy = sxy - sx * sy / c;
+    out.push_back(vx > 0 && vy > 0 ? 1.0 - cxy * cxy / (vx * vy) : 1.0);
+  }
+  return out;
+}
+
+}  // namespace
+
+std::vector<std::vector<int>> nearest_rows(const Eigen::MatrixXd& rows, int k, CancelFlag cancel) {
+  const int n = static_cast<int>(rows.rows());
+  std::vector<std::vector<int>> lists(n);
+  if (n < 2) return lists;
+  k = std::clamp(k, 1, n - 1);
+  for_each_row_distances(rows, cancel, [&](int i, const Eigen::VectorXd& d2) {
+    std::vector<std::pair<double, int>> c;
+    c.reserve(n - 1);
+    for (int j = 0; j < n; ++j)
+      if (j != i) c.emplace_back(d2[j], j);
+    std::nth_element(c.begin(), c.begin() + (k - 1), c.end());
+    std::sort(c.begin(), c.begin() + k);
+    std::vector<int>& out = lists[i];
+    for (int m = 0; m < k; ++m) out.push_back(c[m].second);
+  });
+  if (cancel_requested(cancel)) return {};
+  return lists;
+}
+
+std::vector<std::vector<int>> rows_within(const Eigen::MatrixXd& rows, double epsilon,
+                                          CancelFlag cancel) {
+  const int n = static_cast<int>(rows.rows());
+  std::vector<std::vector<int>> lists(n);
+  const double e2 = epsilon * epsilon;
+  for_each_row_distances(rows, cancel, [&](int i, const Eigen::VectorXd& d2) {
+    for (int j = 0; j < n; ++j)
+      if (j != i && d2[j] <= e2) lists[i].push_back(j);
+  });
+  if (cancel_requested(cancel)) return {};
+  return lists;
+}
+
+NeighborGraph graph_of_row_lists(const Eigen::MatrixXd& rows,
+                                 const std::vector<std::vector<int>>& lists, int k) {
+  std::vector<std::vector<int>> firsts(lists.size());
+  for (size_t i = 0; i < lists.size(); ++i)
+    firsts[i].assign(lists[i].begin(),
+                     lists[i].begin() + std::min<size_t>(lists[i].size(), static_cast<size_t>(k)));
+  return graph_from_lists(firsts,
+                          [&](int lo, int hi) { return (rows.row(lo) - rows.row(hi)).norm(); });
+}
+
+Result<IsomapResult> landmark_isomap_of_rows(const Eigen::MatrixXd& rows,
+                                             const IsomapOptions& options, int landmarks) {
+  const int n = static_cast<int>(rows.rows());
+  if (options.dims < 1)
+    return Error{"ISOMAP needs at least 1 dimension, got " + std::to_string(options.dims)};
+  const int min_n = std::max(3, options.dims + 1);
+  if (n < min_n)
+    return Error{"ISOMAP in " + std::to_string(options.dims) + " dimensions needs at least " +
+                 std::to_string(min_n) + " samples, got " + std::to_string(n)};
+  if (!rows.allFinite()) return Error{"ISOMAP: the features are not finite"};
+  IsomapResult r;
+  NeighborGraph graph;
+  if (options.epsilon > 0) {
+    const auto lists = rows_within(rows, options.epsilon, options.cancel);
+    if (cancel_requested(options.cancel)) return Error{kCancelledError};
+    graph = graph_of_row_lists(rows, lists, n);
+    r.epsilon_used = options.epsilon;
+    r.components_at_start = connected_components(graph);
+    if (r.components_at_start > 1)
+      return Error{"ISOMAP: the epsilon graph (epsilon " + number_text(options.epsilon) + ") has " +
+                   std::to_string(r.components_at_start) +
+                   " connected components; use a larger epsilon or --neighbors"};
+  } else {
+    const int requested =
+        options.neighbors > 0 ? std::min(options.neighbors, n - 1) : default_neighbor_count(n);
+    if (options.neighbors == 0)
+      r.notes.push_back("k = " + std::to_string(requested) + " neighbours (default for " +
+                        std::to_string(n) + " samples)");
+    // Lists long enough to raise k four times over without another pass over the rows.
+    int longest = std::min(n - 1, 4 * requested);
+    auto lists = nearest_rows(rows, longest, options.cancel);
+    if (cancel_requested(options.cancel)) return Error{kCancelledError};
+    int k = requested;
+    graph = graph_of_row_lists(rows, lists, k);
+    r.components_at_start = connected_components(graph);
+    if (r.components_at_start > 1) {
+      if (!options.raise_k_until_connected)
+        return Error{"ISOMAP: the " + std::to_string(k) + "-nearest-neighbour graph has " +
+                     std::to_string(r.components_at_start) +
+                     " connected components; use a larger k"};
+      // As exact ISOMAP: raise k until connected (k = n - 1 always is); longer lists only
+      // when the ones at hand are used up.
+      while (connected_components(graph) > 1) {
+        if (k == longest) {
+          longest = std::min(n - 1, 4 * longest);
+          lists = nearest_rows(rows, longest, options.cancel);
+          if (cancel_requested(options.cancel)) return Error{kCancelledError};
+        }
+        k = std::min(longest, k + std::max(1, k / 4));
+        graph = graph_of_row_lists(rows, lists, k);
+      }
+      r.notes.push_back("graph had " + std::to_string(r.components_at_start) + " components at k=" +
+                        std::to_string(requested) + "; raised k to " + std::to_string(k));
+    }
+    r.neighbors_used = k;
+  }
+  if (cancel_requested(options.cancel)) return Error{kCancelledError};
+  // Up to 5 dimensions for the residual variances when the landmarks have them (as exact
+  // ISOMAP reports d = 1..5); the first `dims` principal axes are the coordinates.
+  const int wanted = std::max(options.dims, std::min(5, n - 1));
+  auto lm = landmark_isomap(graph, landmarks, wanted);
+  if (!lm && wanted > options.dims) lm = landmark_isomap(graph, landmarks, options.dims);
+  if (!lm) return Error{"ISOMAP: " + lm.error()};
+  if (cancel_requested(options.cancel)) return Error{kCancelledError};
+  r.coords = lm->coords.leftCols(options.dims);
+  r.eigenvalues.assign(lm->eigenvalues.data(),
+                       lm->eigenvalues.data() + std::min<Eigen::Index>(lm->eigenvalues.size(), 5));
+  r.residual_variance =
+      landmark_residual_variances(lm->landmark_geodesic, lm->landmarks, lm->coords);
+  r.notes.push_back("landmark ISOMAP with " + std::to_string(lm->landmarks.size()) +
+                    " landmarks (exact ISOMAP of " + std::to_string(n) +
+                    " samples would hold two n x n matrices, " +
+                    std::to_string(static_cast<long long>(16.0 * n * n / (1 << 20))) + " MiB)");
+  r.timings.geodesic_s = lm->geodesic_s;
+  r.timings.mds_s = lm->mds_s;
+  return r;
+}
+
+}  // namespace manimo
