@@ -11,6 +11,7 @@
 #include "core/base/number_text.h"
 #include "core/embed/features.h"
 #include "core/embed/isomap.h"
+#include "core/embed/large_isomap.h"
 #include "core/space/projection_terms.h"
 #include "core/space/resample.h"
 #include "core/space/space_coverage.h"
@@ -70,6 +71,14 @@ std::optional<SampleDistances> sample_distances(const std::vector<Motion>& sampl
   if (cancel_requested(cancel)) return std::nullopt;
   d.pivots = choose_projection_pivots(features, d.distances, clip_count);
   return d;
+}
+
+// Landmark ISOMAP of the samples' feature rows, for dense sets too large for exact ISOMAP.
+Result<IsomapResult> reembed_large(const std::vector<Motion>& samples, const FeatureBasis& basis,
+                                   const IsomapOptions& options) {
+  const Eigen::MatrixXd features = sample_features(samples, basis, options.cancel);
+  if (cancel_requested(options.cancel)) return Error{kCancelledError};
+  return landmark_isomap_of_rows(features, options, kReembedLandmarks);
 }
 
 }  // namespace
@@ -246,15 +255,25 @@ Result<Space> build_space(const std::vector<SourceClip>& clips, const SpaceParam
       // 4. Re-embed the dense set.
       const auto t_re = Clock::now();
       if (progress) progress(lo + span * 0.4, "ISOMAP of the dense samples");
-      std::optional<SampleDistances> distances = sample_distances(s.samples, n0, basis, cancel);
-      if (!distances) return Error{kCancelledError};
-      auto dense = isomap(distances->distances, isomap_options(p, cancel));
+      // Exact ISOMAP up to kMaxExactReembedSamples; above, its n x n matrices (16 n^2 bytes)
+      // would dominate memory, so landmark ISOMAP of the feature rows bounds it
+      // (core/embed/large_isomap.h). Such a space has no all-pairs geodesics to make
+      // projection terms of.
+      const bool exact = s.sample_count() <= kMaxExactReembedSamples;
+      std::optional<SampleDistances> distances;
+      if (exact) {
+        distances = sample_distances(s.samples, n0, basis, cancel);
+        if (!distances) return Error{kCancelledError};
+      }
+      auto dense = exact ? isomap(distances->distances, isomap_options(p, cancel))
+                         : reembed_large(s.samples, basis, isomap_options(p, cancel));
       if (!dense) return Error{dense.error()};
       if (cancelled()) return Error{kCancelledError};
       for (const std::string& n : dense->notes) s.notes.push_back("dense set: " + n);
       current = align_to(dense->coords, s.clip_coords);
-      s.projection = make_projection_terms(*dense, distances->distances, current,
-                                           std::move(distances->pivots));
+      s.projection = exact ? make_projection_terms(*dense, distances->distances, current,
+                                                   std::move(distances->pivots))
+                           : ProjectionTerms{};
       s.residual_variance = dense->residual_variance;
       s.neighbors_used = dense->neighbors_used;
       stats.reembed_s += since(t_re);

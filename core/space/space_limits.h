@@ -16,6 +16,12 @@ constexpr int kMaxSpaceSamples = 20000;
 // (docs/RELIABILITY.md has the figures; 512 MiB took 2.1-2.3 s in `strip`).
 constexpr std::uint64_t kMaxSpaceMotionBytes = 256ull << 20;
 
+// Dense sets up to this many samples are re-embedded by exact ISOMAP (its distance and
+// geodesic matrices take 16 n^2 bytes: 244 MiB here); larger ones by landmark ISOMAP with
+// kReembedLandmarks landmarks (memory O(n (k + M)); core/embed/large_isomap.h).
+constexpr int kMaxExactReembedSamples = 4000;
+constexpr int kReembedLandmarks = 300;
+
 // Ok when `samples` motions of `frames` x `joints` fit the limits above, else why not, with
 // the numbers ("N samples x F frames x J joints of motion take X MiB; ...").
 Status validate_space_size(std::uint64_t samples, int frames, int joints);

@@ -18,6 +18,7 @@
 #include "core/prep/warp_fit.h"
 #include "core/space/sample_replay.h"
 #include "core/space/space_builder.h"
+#include "core/space/space_limits.h"
 
 namespace manimo {
 
@@ -92,11 +93,13 @@ Result<SpaceProjector> make_space_projector(const Space& s, ProjectorSource sour
   // The embedded samples: those placed after the ISOMAP to fill holes have no ISOMAP place.
   const int embedded = s.sample_count() - std::clamp(s.placed_samples, 0, s.sample_count());
   if (embedded > kMaxRebuiltProjectionSamples)
-    return Error{
-        "the space has no projection terms (an older space file) and re-running its "
-        "ISOMAP of " +
-        std::to_string(embedded) + " samples is refused (at most " +
-        std::to_string(kMaxRebuiltProjectionSamples) + "); rebuild it with this version of manimo"};
+    return Error{"the space has no projection terms (an older space file, or more than " +
+                 std::to_string(kMaxExactReembedSamples) +
+                 " samples embedded by landmark ISOMAP) and re-running its "
+                 "ISOMAP of " +
+                 std::to_string(embedded) + " samples is refused (at most " +
+                 std::to_string(kMaxRebuiltProjectionSamples) +
+                 "); rebuild it with this version of manimo"};
   std::vector<const Motion*> ptrs;
   for (int i = 0; i < embedded; ++i) {
     if (!s.sample_ready(i)) return Error{"the space's dense samples are not replayed"};
