@@ -37,9 +37,6 @@ drag() {  # x y dx: press, move in small steps like a hand, release
   for step in $(seq 1 10); do
     xdotool mousemove --window "$wid" $((x + dx * step / 10)) "$y"; sleep 0.03
   done
-  # Hold at the end, as a hand does: a slow frame (the sanitizer build) must still see the
-  # last position while the button is down, or the drag's tail is lost with the release.
-  sleep 0.3
   xdotool mouseup 1
 }
 # X: +10 cm (0.25 cm a pixel). The first press into a freshly opened window can go to
