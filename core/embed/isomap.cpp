@@ -9,6 +9,7 @@
 
 #include "core/base/number_text.h"
 #include "core/embed/geodesic.h"
+#include "core/embed/isomap_graph.h"
 #include "core/embed/mds.h"
 #include "core/embed/neighbor_graph.h"
 
@@ -142,55 +143,15 @@ Result<IsomapResult> isomap(const Eigen::MatrixXd& distances, const IsomapOption
 
   clock.lap(timings.check_s, timings.check_cpu_s);
   IsomapResult r;
-  NeighborGraph graph;
-  if (options.epsilon > 0) {
-    graph = epsilon_graph(distances, options.epsilon);
-    r.epsilon_used = options.epsilon;
-    r.components_at_start = connected_components(graph);
-    if (r.components_at_start > 1)
-      return Error{"ISOMAP: the epsilon graph (epsilon " + number_text(options.epsilon) + ") has " +
-                   std::to_string(r.components_at_start) +
-                   " connected components; use a larger epsilon or --neighbors"};
-  } else {
-    const int requested =
-        options.neighbors > 0 ? std::min(options.neighbors, n - 1) : default_neighbor_count(n);
-    if (options.neighbors == 0)
-      r.notes.push_back("k = " + std::to_string(requested) + " neighbours (default for " +
-                        std::to_string(n) + " samples)");
-    else if (options.neighbors > n - 1)
-      r.notes.push_back("k = " + std::to_string(options.neighbors) + " exceeds " +
-                        std::to_string(n) +
-                        " - 1 other samples; using k = " + std::to_string(requested));
-    int k = requested;
-    graph = knn_graph(distances, k);
-    r.components_at_start = connected_components(graph);
-    if (r.components_at_start > 1) {
-      if (!options.raise_k_until_connected)
-        return Error{"ISOMAP: the " + std::to_string(k) + "-nearest-neighbour graph has " +
-                     std::to_string(r.components_at_start) +
-                     " connected components; use a larger k"};
-      // Connectivity only grows with k: double until connected (k = n - 1 always is), then
-      // bisect for the smallest connecting k, so a badly split set costs O(log n) graphs.
-      int bad = k, good = k;
-      while (good < n - 1) {
-        good = std::min(n - 1, 2 * good);
-        if (connected_components(knn_graph(distances, good)) == 1) break;
-        bad = good;
-      }
-      while (good - bad > 1) {
-        const int mid = (bad + good) / 2;
-        if (connected_components(knn_graph(distances, mid)) == 1)
-          good = mid;
-        else
-          bad = mid;
-      }
-      k = good;
-      graph = knn_graph(distances, k);
-      r.notes.push_back("graph had " + std::to_string(r.components_at_start) + " components at k=" +
-                        std::to_string(requested) + "; raised k to " + std::to_string(k));
-    }
-    r.neighbors_used = k;
-  }
+  auto chosen = isomap_graph(
+      n, options, [&](int k) { return knn_graph(distances, k); },
+      [&] { return epsilon_graph(distances, options.epsilon); });
+  if (!chosen) return Error{chosen.error()};
+  const NeighborGraph& graph = chosen->graph;
+  r.neighbors_used = chosen->neighbors_used;
+  r.epsilon_used = chosen->epsilon_used;
+  r.components_at_start = chosen->components_at_start;
+  r.notes = chosen->notes;
 
   clock.lap(timings.graph_s, timings.graph_cpu_s);
   if (cancel_requested(options.cancel)) return Error{kCancelledError};

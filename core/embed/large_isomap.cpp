@@ -5,8 +5,8 @@
 #include <string>
 #include <utility>
 
-#include "core/base/number_text.h"
 #include "core/base/parallel_for.h"
+#include "core/embed/isomap_graph.h"
 #include "core/embed/landmark_isomap.h"
 
 namespace manimo {
@@ -128,51 +128,22 @@ Result<IsomapResult> landmark_isomap_of_rows(const Eigen::MatrixXd& rows,
                  std::to_string(min_n) + " samples, got " + std::to_string(n)};
   if (!rows.allFinite()) return Error{"ISOMAP: the features are not finite"};
   IsomapResult r;
-  NeighborGraph graph;
-  if (options.epsilon > 0) {
-    const auto lists = rows_within(rows, options.epsilon, options.cancel);
-    if (cancel_requested(options.cancel)) return Error{kCancelledError};
-    graph = graph_of_row_lists(rows, lists, n);
-    r.epsilon_used = options.epsilon;
-    r.components_at_start = connected_components(graph);
-    if (r.components_at_start > 1)
-      return Error{"ISOMAP: the epsilon graph (epsilon " + number_text(options.epsilon) + ") has " +
-                   std::to_string(r.components_at_start) +
-                   " connected components; use a larger epsilon or --neighbors"};
-  } else {
-    const int requested =
-        options.neighbors > 0 ? std::min(options.neighbors, n - 1) : default_neighbor_count(n);
-    if (options.neighbors == 0)
-      r.notes.push_back("k = " + std::to_string(requested) + " neighbours (default for " +
-                        std::to_string(n) + " samples)");
-    // Lists long enough to raise k four times over without another pass over the rows.
-    int longest = std::min(n - 1, 4 * requested);
-    auto lists = nearest_rows(rows, longest, options.cancel);
-    if (cancel_requested(options.cancel)) return Error{kCancelledError};
-    int k = requested;
-    graph = graph_of_row_lists(rows, lists, k);
-    r.components_at_start = connected_components(graph);
-    if (r.components_at_start > 1) {
-      if (!options.raise_k_until_connected)
-        return Error{"ISOMAP: the " + std::to_string(k) + "-nearest-neighbour graph has " +
-                     std::to_string(r.components_at_start) +
-                     " connected components; use a larger k"};
-      // As exact ISOMAP: raise k until connected (k = n - 1 always is); longer lists only
-      // when the ones at hand are used up.
-      while (connected_components(graph) > 1) {
-        if (k == longest) {
-          longest = std::min(n - 1, 4 * longest);
-          lists = nearest_rows(rows, longest, options.cancel);
-          if (cancel_requested(options.cancel)) return Error{kCancelledError};
-        }
-        k = std::min(longest, k + std::max(1, k / 4));
-        graph = graph_of_row_lists(rows, lists, k);
-      }
-      r.notes.push_back("graph had " + std::to_string(r.components_at_start) + " components at k=" +
-                        std::to_string(requested) + "; raised k to " + std::to_string(k));
-    }
-    r.neighbors_used = k;
-  }
+  // Lists long enough for k four times over: raising k rarely needs another pass over the rows.
+  std::vector<std::vector<int>> lists;
+  auto knn = [&](int k) {
+    if (lists.empty() || static_cast<int>(lists[0].size()) < k)
+      lists = nearest_rows(rows, std::min(n - 1, 4 * k), options.cancel);
+    return lists.empty() ? NeighborGraph{} : graph_of_row_lists(rows, lists, k);
+  };
+  auto chosen = isomap_graph(n, options, knn, [&] {
+    return graph_of_row_lists(rows, rows_within(rows, options.epsilon, options.cancel), n);
+  });
+  if (!chosen) return Error{chosen.error()};
+  const NeighborGraph& graph = chosen->graph;
+  r.neighbors_used = chosen->neighbors_used;
+  r.epsilon_used = chosen->epsilon_used;
+  r.components_at_start = chosen->components_at_start;
+  r.notes = chosen->notes;
   if (cancel_requested(options.cancel)) return Error{kCancelledError};
   // Up to 5 dimensions for the residual variances when the landmarks have them (as exact
   // ISOMAP reports d = 1..5); the first `dims` principal axes are the coordinates.

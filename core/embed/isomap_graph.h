@@ -1,0 +1,30 @@
+// The neighbour graph both ISOMAP forms build on (exact: core/embed/isomap.h, from a distance
+// matrix; landmark: core/embed/large_isomap.h, from feature rows): the epsilon ball, or the
+// k-NN graph with k raised until connected, and the notes and errors that go with it.
+#pragma once
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "core/base/result.h"
+#include "core/embed/isomap.h"
+#include "core/embed/neighbor_graph.h"
+
+namespace manimo {
+
+struct IsomapGraph {
+  NeighborGraph graph;
+  int neighbors_used = 0;       // 0 for an epsilon graph
+  double epsilon_used = 0.0;    // 0 for a k-NN graph
+  int components_at_start = 1;  // with the requested k
+  std::vector<std::string> notes;
+};
+
+// `knn(k)` gives the k-NN graph of the n samples, `epsilon_ball()` the options' epsilon graph.
+// Errors: a disconnected epsilon graph; a disconnected k-NN graph when
+// options.raise_k_until_connected is false; cancellation (kCancelledError).
+Result<IsomapGraph> isomap_graph(int n, const IsomapOptions& options,
+                                 const std::function<NeighborGraph(int k)>& knn,
+                                 const std::function<NeighborGraph()>& epsilon_ball);
+
+}  // namespace manimo
