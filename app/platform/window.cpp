@@ -10,6 +10,7 @@
 #include <cstdio>
 
 #include "app/platform/key_latch.h"
+#include "app/platform/mouse_latch.h"
 
 namespace manimo::app {
 
@@ -67,6 +68,7 @@ Status window_create(Window& w, const WindowOptions& options) {
   glfwSetWindowUserPointer(w.handle, &w);
   glfwSetDropCallback(w.handle, on_drop);
   w.keys = std::make_shared<KeyLatch>();
+  w.mouse = std::make_shared<MouseLatch>();
   glfwSetKeyCallback(w.handle, on_key);
 
   IMGUI_CHECKVERSION();
@@ -102,6 +104,7 @@ void window_begin_frame(Window& w) {
   ImGui_ImplOpenGL3_NewFrame();
   ImGui_ImplGlfw_NewFrame();
   key_latch_end_poll(*w.keys, io.KeysDown);  // a key tapped since the last frame is seen
+  mouse_latch_apply(*w.mouse, io.MouseDown, io.MousePos.x, io.MousePos.y);  // a drag's tail too
   update_modifiers(io);
   ImGui::NewFrame();
 }

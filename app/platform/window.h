@@ -13,6 +13,7 @@ struct GLFWwindow;
 namespace manimo::app {
 
 struct KeyLatch;
+struct MouseLatch;
 
 struct WindowOptions {
   int width_px = 1280, height_px = 720;
@@ -27,6 +28,7 @@ struct Window {
   std::vector<std::string> dropped_paths;  // filled by the drop callback, drained by the app
   std::string imgui_ini_path;              // kept alive: ImGui holds a pointer to it
   std::shared_ptr<KeyLatch> keys;          // taps shorter than a frame (app/platform/key_latch.h)
+  std::shared_ptr<MouseLatch> mouse;       // a drag's tail on a slow frame (mouse_latch.h)
 };
 
 Status window_create(Window& w, const WindowOptions& options);
