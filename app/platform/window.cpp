@@ -33,6 +33,17 @@ void on_key(GLFWwindow* handle, int key, int, int action, int) {
   if (w && action != GLFW_REPEAT) key_latch_event(*w->keys, key, action == GLFW_PRESS);
 }
 
+// Installed before ImGui's backend too: the latch sees each cursor and button event in order.
+void on_mouse_button(GLFWwindow* handle, int button, int action, int) {
+  auto* w = static_cast<Window*>(glfwGetWindowUserPointer(handle));
+  if (w) mouse_latch_button(*w->mouse, button, action == GLFW_PRESS);
+}
+
+void on_cursor(GLFWwindow* handle, double x, double y) {
+  auto* w = static_cast<Window*>(glfwGetWindowUserPointer(handle));
+  if (w) mouse_latch_move(*w->mouse, static_cast<float>(x), static_cast<float>(y));
+}
+
 // ImGui 1.86's GLFW backend derives the modifiers from io.KeysDown in its key callback.
 void update_modifiers(ImGuiIO& io) {
   const bool* k = io.KeysDown;
@@ -69,6 +80,8 @@ Status window_create(Window& w, const WindowOptions& options) {
   glfwSetDropCallback(w.handle, on_drop);
   w.keys = std::make_shared<KeyLatch>();
   w.mouse = std::make_shared<MouseLatch>();
+  glfwSetMouseButtonCallback(w.handle, on_mouse_button);
+  glfwSetCursorPosCallback(w.handle, on_cursor);
   glfwSetKeyCallback(w.handle, on_key);
 
   IMGUI_CHECKVERSION();
@@ -104,7 +117,8 @@ void window_begin_frame(Window& w) {
   ImGui_ImplOpenGL3_NewFrame();
   ImGui_ImplGlfw_NewFrame();
   key_latch_end_poll(*w.keys, io.KeysDown);  // a key tapped since the last frame is seen
-  mouse_latch_apply(*w.mouse, io.MouseDown, io.MousePos.x, io.MousePos.y);  // a drag's tail too
+  // The mouse one change a frame, and a drag's tail before its release.
+  mouse_latch_apply(*w.mouse, io.MouseDown, &io.MousePos.x, &io.MousePos.y);
   update_modifiers(io);
   ImGui::NewFrame();
 }
