@@ -41,13 +41,29 @@ drag() {  # x y dx: press, move in small steps like a hand, release
 }
 # X: +10 cm (0.25 cm a pixel). The first press into a freshly opened window can go to
 # focusing it, so a drag that changed nothing is repeated (at most 3 times).
+# A frame may be slow (a sanitizer build re-solves in about a second), so after a drag the
+# test waits for its solve lines to settle (a new one, then none for 1 s; at most 10 s)
+# rather than a fixed time.
+solves() { grep -c '^solve ' "$log" || true; }
+settle() {  # solves before the drag
+  local n last=-1 same=0 _
+  for _ in $(seq 1 100); do
+    n=$(solves)
+    if [ "$n" -gt "$1" ] && [ "$n" = "$last" ]; then
+      same=$((same + 1)); [ "$same" -ge 10 ] && return 0
+    else
+      same=0
+    fi
+    last=$n; sleep 0.1
+  done
+  return 1
+}
 for _ in 1 2 3; do
-  drag $tx 40
-  sleep 0.5
-  grep '^solve ' "$log" | grep -vq '^solve target=wrist_end=-20,' && break
+  before=$(solves); drag $tx 40
+  settle "$before" && break
 done
-drag $ty -40  # Y: -10 cm
-sleep 0.5
+before=$(solves); drag $ty -40  # Y: -10 cm
+settle "$before" || true
 mapfile -t lines < <(grep '^solve ' "$log")
 echo "solves:  ${#lines[@]}"
 [ "${#lines[@]}" -ge 3 ] || { echo "dragging the target did not re-solve; log was:"; cat "$log"; exit 1; }
