@@ -23,8 +23,8 @@ bool mouse_latch_apply(MouseLatch& latch, bool* mouse_down, float* mouse_x, floa
       consumed_move = true;
     } else if (e.down != latch.down[e.button]) {
       const unsigned bit = 1u << e.button;
-      if (changed & bit) break;                      // a second change of it: next frame
-      if (!e.down && moved) break;                   // a drag's tail: shown down, released next
+      if (changed & bit) break;     // a second change of it: next frame
+      if (!e.down && moved) break;  // a drag's tail: shown down, released next
       changed |= bit;
       latch.down[e.button] = e.down;
     }

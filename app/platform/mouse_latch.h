@@ -16,9 +16,9 @@ namespace manimo::app {
 
 struct MouseEvent {
   enum Kind { kMove, kButton } kind = kMove;
-  float x = 0, y = 0;      // kMove: the cursor, in window coordinates
-  int button = 0;          // kButton
-  bool down = false;       // kButton
+  float x = 0, y = 0;  // kMove: the cursor, in window coordinates
+  int button = 0;      // kButton
+  bool down = false;   // kButton
 };
 
 struct MouseLatch {

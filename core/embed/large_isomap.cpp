@@ -8,6 +8,7 @@
 #include "core/base/parallel_for.h"
 #include "core/embed/isomap_graph.h"
 #include "core/embed/landmark_isomap.h"
+#include "core/embed/projected_neighbors.h"
 
 namespace manimo {
 
@@ -80,6 +81,8 @@ std::vector<std::vector<int>> nearest_rows(const Eigen::MatrixXd& rows, int k, C
   std::vector<std::vector<int>> lists(n);
   if (n < 2) return lists;
   k = std::clamp(k, 1, n - 1);
+  if (const RowProjection p = projected_neighbors_plan(rows); p.basis.cols() > 0)
+    return nearest_rows_projected(rows, p, k, cancel);
   for_each_row_distances(rows, cancel, [&](int i, const Eigen::VectorXd& d2) {
     std::vector<std::pair<double, int>> c;
     c.reserve(n - 1);
@@ -98,6 +101,8 @@ std::vector<std::vector<int>> rows_within(const Eigen::MatrixXd& rows, double ep
                                           CancelFlag cancel) {
   const int n = static_cast<int>(rows.rows());
   std::vector<std::vector<int>> lists(n);
+  if (const RowProjection p = projected_neighbors_plan(rows); p.basis.cols() > 0)
+    return rows_within_projected(rows, p, epsilon, cancel);
   const double e2 = epsilon * epsilon;
   for_each_row_distances(rows, cancel, [&](int i, const Eigen::VectorXd& d2) {
     for (int j = 0; j < n; ++j)
@@ -107,14 +112,20 @@ std::vector<std::vector<int>> rows_within(const Eigen::MatrixXd& rows, double ep
   return lists;
 }
 
-NeighborGraph graph_of_row_lists(const Eigen::MatrixXd& rows,
-                                 const std::vector<std::vector<int>>& lists, int k) {
+NeighborGraph graph_of_column_lists(const Eigen::MatrixXd& by_column,
+                                    const std::vector<std::vector<int>>& lists, int k) {
   std::vector<std::vector<int>> firsts(lists.size());
   for (size_t i = 0; i < lists.size(); ++i)
     firsts[i].assign(lists[i].begin(),
                      lists[i].begin() + std::min<size_t>(lists[i].size(), static_cast<size_t>(k)));
-  return graph_from_lists(firsts,
-                          [&](int lo, int hi) { return (rows.row(lo) - rows.row(hi)).norm(); });
+  return graph_from_lists(
+      firsts, [&](int lo, int hi) { return (by_column.col(lo) - by_column.col(hi)).norm(); });
+}
+
+NeighborGraph graph_of_row_lists(const Eigen::MatrixXd& rows,
+                                 const std::vector<std::vector<int>>& lists, int k) {
+  // Rows as columns: a column-major n x D matrix strides a row by n, a cache miss per element.
+  return graph_of_column_lists(rows.transpose(), lists, k);
 }
 
 Result<IsomapResult> landmark_isomap_of_rows(const Eigen::MatrixXd& rows,
@@ -128,15 +139,27 @@ Result<IsomapResult> landmark_isomap_of_rows(const Eigen::MatrixXd& rows,
                  std::to_string(min_n) + " samples, got " + std::to_string(n)};
   if (!rows.allFinite()) return Error{"ISOMAP: the features are not finite"};
   IsomapResult r;
-  // Lists long enough for k four times over: raising k rarely needs another pass over the rows.
+  // Rows near a low-dimensional subspace (dense samples: blends of a few clips) get their
+  // lists through a projection (projected_neighbors.h), cheap enough to redo when k is raised;
+  // otherwise from all-pairs tiles, long enough for k four times over so that raising k rarely
+  // needs another pass over the rows.
+  const RowProjection plan = projected_neighbors_plan(rows);
+  const bool projected = plan.basis.cols() > 0;
   std::vector<std::vector<int>> lists;
+  auto graph_of = [&](const std::vector<std::vector<int>>& l, int k) {
+    return projected ? graph_of_column_lists(plan.by_column, l, k) : graph_of_row_lists(rows, l, k);
+  };
   auto knn = [&](int k) {
-    if (lists.empty() || static_cast<int>(lists[0].size()) < k)
+    if (projected)
+      lists = nearest_rows_projected(rows, plan, std::min(n - 1, k), options.cancel);
+    else if (lists.empty() || static_cast<int>(lists[0].size()) < k)
       lists = nearest_rows(rows, std::min(n - 1, 4 * k), options.cancel);
-    return lists.empty() ? NeighborGraph{} : graph_of_row_lists(rows, lists, k);
+    return lists.empty() ? NeighborGraph{} : graph_of(lists, k);
   };
   auto chosen = isomap_graph(n, options, knn, [&] {
-    return graph_of_row_lists(rows, rows_within(rows, options.epsilon, options.cancel), n);
+    return graph_of(projected ? rows_within_projected(rows, plan, options.epsilon, options.cancel)
+                              : rows_within(rows, options.epsilon, options.cancel),
+                    n);
   });
   if (!chosen) return Error{chosen.error()};
   const NeighborGraph& graph = chosen->graph;

@@ -174,8 +174,8 @@ Drag slow_drags(bool with_latch) {
 TEST_CASE("two drags on slow frames: each field gets its whole drag") {
   const Drag without = slow_drags(false), with = slow_drags(true);
   MESSAGE("drags of +10 and -10 on slow frames: x " << without.x << ", y " << without.y
-                                                    << " without the latch; x " << with.x
-                                                    << ", y " << with.y << " with it");
+                                                    << " without the latch; x " << with.x << ", y "
+                                                    << with.y << " with it");
   CHECK(with.x == doctest::Approx(10).epsilon(0.05));
   CHECK(with.y == doctest::Approx(-10).epsilon(0.05));
   CHECK_FALSE((without.x == doctest::Approx(10).epsilon(0.05) &&

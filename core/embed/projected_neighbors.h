@@ -1,0 +1,46 @@
+// Exact neighbour lists of many long rows without all n^2 distances. An orthonormal
+// projection never lengthens a distance, so with the rows projected on a few principal
+// directions (a KD-tree over them) a row's true k nearest rows are all within tau in the
+// projection, tau the k-th smallest true distance among its k nearest in the projection;
+// only those candidates get a full distance. The dense samples of a space are blends of a few
+// clips and lie close to a low-dimensional subspace, so the candidates are few more than k:
+// the 10,000-sample k-NN lists took 10 s of Gram products and now take a fraction of that.
+// The answer is the same as the all-pairs one (ties: the lower index), only faster; when the
+// rows are not close to a subspace, `projected_neighbors_plan` says so and callers keep the
+// all-pairs form.
+#pragma once
+#include <Eigen/Core>
+#include <vector>
+
+#include "core/base/progress.h"
+
+namespace manimo {
+
+// The principal directions of the rows (columns, orthonormal) and the projected rows.
+struct RowProjection {
+  Eigen::MatrixXd basis;      // D x r
+  Eigen::MatrixXd projected;  // n x r: (row - mean) * basis
+  // The rows as columns (D x n), for direct distances: a column-major n x D matrix strides a
+  // row by n, a cache miss per element.
+  Eigen::MatrixXd by_column;
+  double kept_variance = 0;  // share of the sampled rows' variance the basis keeps
+};
+
+// A projection worth using, or one with no columns when it would not pay (few rows, short
+// rows, or rows far from any low-dimensional subspace). The directions come from an even
+// subsample of the rows; their quality only changes the speed, never the lists.
+RowProjection projected_neighbors_plan(const Eigen::MatrixXd& rows);
+
+// Each row's k nearest other rows by Euclidean distance, nearest first, ties to the lower
+// index (k clamped to [1, n - 1]), through `projection` (from projected_neighbors_plan, with
+// columns). Empty lists once cancelled.
+std::vector<std::vector<int>> nearest_rows_projected(const Eigen::MatrixXd& rows,
+                                                     const RowProjection& projection, int k,
+                                                     CancelFlag cancel = nullptr);
+
+// For every row, the other rows within epsilon, by index, through `projection`.
+std::vector<std::vector<int>> rows_within_projected(const Eigen::MatrixXd& rows,
+                                                    const RowProjection& projection, double epsilon,
+                                                    CancelFlag cancel = nullptr);
+
+}  // namespace manimo
