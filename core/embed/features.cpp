@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/base/huge_pages.h"
 #include "core/base/parallel_for.h"
 #include "core/motion/rotation.h"
 
@@ -82,14 +83,26 @@ Eigen::MatrixXd feature_matrix(const std::vector<const Motion*>& motions, const 
                                CancelFlag cancel) {
   if (motions.empty()) return Eigen::MatrixXd(0, 0);
   const int size = basis.feature_size(motions.front()->frame_count);
-  Eigen::MatrixXd rows(static_cast<Eigen::Index>(motions.size()), size);
-  rows.setZero();
-  for (size_t i = 0; i < motions.size(); ++i) {
-    if (cancel_requested(cancel)) return rows;
-    const Eigen::VectorXd f = motion_feature(*motions[i], basis);
-    const Eigen::Index m = std::min<Eigen::Index>(f.size(), size);
-    rows.row(static_cast<Eigen::Index>(i)).head(m) = f.head(m).transpose();
-  }
+  const Eigen::Index n = static_cast<Eigen::Index>(motions.size());
+  // Filled a motion a column (contiguous, in parallel), then turned: writing rows of a
+  // column-major matrix touches a cache line per element. Huge pages: 10,000 samples make
+  // 100 MB and more, whose 4 KB page faults cost more than the copy.
+  Eigen::MatrixXd by_column(size, n);
+  advise_huge_pages(by_column.data(), sizeof(double) * by_column.size());
+  parallel_for(
+      static_cast<int>(n),
+      [&](int i) {
+        if (cancel_requested(cancel)) return;
+        const Eigen::VectorXd f = motion_feature(*motions[i], basis);
+        const Eigen::Index m = std::min<Eigen::Index>(f.size(), size);
+        by_column.col(i).head(m) = f.head(m);
+        by_column.col(i).tail(size - m).setZero();
+      },
+      n >= 256 ? default_thread_count() : 1);  // threads pay only for many motions
+  Eigen::MatrixXd rows(n, size);
+  advise_huge_pages(rows.data(), sizeof(double) * rows.size());
+  if (cancel_requested(cancel)) return rows.setZero(), rows;
+  rows = by_column.transpose();
   return rows;
 }
 

@@ -5,6 +5,7 @@
 #include <nanoflann.hpp>
 #include <utility>
 
+#include "core/base/huge_pages.h"
 #include "core/base/parallel_for.h"
 
 namespace manimo {
@@ -56,7 +57,11 @@ RowProjection projected_neighbors_plan(const Eigen::MatrixXd& rows) {
     basis.col(c) = sample.transpose() * eig.eigenvectors().col(m - 1 - c) / std::sqrt(values[c]);
   const Eigen::HouseholderQR<Eigen::MatrixXd> qr(basis);
   p.basis = qr.householderQ() * Eigen::MatrixXd::Identity(d, used);
-  p.projected = (rows.rowwise() - mean) * p.basis;
+  // (row - mean) * basis without an n x D temporary of the centred rows.
+  p.projected = rows * p.basis;
+  p.projected.rowwise() -= mean * p.basis;
+  p.by_column.resize(d, n);
+  advise_huge_pages(p.by_column.data(), sizeof(double) * p.by_column.size());
   p.by_column = rows.transpose();
   return p;
 }

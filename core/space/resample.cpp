@@ -11,6 +11,7 @@
 #include <string>
 
 #include "core/base/number_text.h"
+#include "core/base/parallel_for.h"
 #include "core/embed/nearest_neighbors.h"
 #include "core/motion/motion_blend.h"
 
@@ -192,7 +193,6 @@ Result<ResampleStats> dense_resample(Eigen::MatrixXd& coords, std::vector<Motion
   const int m = d + 1;
   std::vector<int> nn(m);
   std::vector<double> nd(m), w(m), p(d), y(d);
-  std::vector<const Motion*> sources(m);
   std::vector<Eigen::Index> nn_index(m);
   const Eigen::MatrixXd start = coords;
   const StartTree start_tree(static_cast<size_t>(d), std::cref(start), 10);
@@ -256,16 +256,25 @@ Result<ResampleStats> dense_resample(Eigen::MatrixXd& coords, std::vector<Motion
     SampleRecipe r;
     r.sources.assign(nn.begin(), nn.end());
     r.weights.assign(w.begin(), w.end());
-    if (with_motions) {
-      for (int k = 0; k < m; ++k) sources[k] = &samples[nn[k]];
-      samples.emplace_back();
-      blend_motions(sources, r.weights, body_root, samples.back());
-    }
     recipes.push_back(std::move(r));
     ++n;
     ++stats.accepted;
     if (progress && (stats.accepted % 64 == 0 || n == target))
       progress(static_cast<double>(n - n0) / (target - n0), "dense resampling");
+  }
+  // The motions, blended after the draw and in parallel: a recipe's sources are all samples
+  // the pass started from, so no new sample depends on another.
+  if (with_motions && n > n0) {
+    const size_t first_recipe = recipes.size() - static_cast<size_t>(n - n0);
+    samples.resize(static_cast<size_t>(n));
+    parallel_for(n - n0, [&](int i) {
+      if (cancel && cancel->load()) return;
+      const SampleRecipe& r = recipes[first_recipe + static_cast<size_t>(i)];
+      std::vector<const Motion*> from(r.sources.size());
+      for (size_t k = 0; k < from.size(); ++k) from[k] = &samples[r.sources[k]];
+      blend_motions(from, r.weights, body_root, samples[static_cast<size_t>(n0 + i)]);
+    });
+    if (cancel && cancel->load()) stats.cancelled = true;
   }
   stats.reached_target = n == target;
   stats.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
