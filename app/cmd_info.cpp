@@ -32,7 +32,7 @@ int print_space_info(const std::string& path) {
                      {"label", s.clips[i].label},
                      {"coordinates", coords_json(s.coords, i)}});
   json out = {{"space", path},
-              {"version", kSpaceFileVersion},
+              {"version", s.file_version},  // the file's, not this build's
               {"clip_count", s.clip_count()},
               {"sample_count", s.sample_count()},
               {"dense_sample_count", static_cast<int>(s.recipes.size())},

@@ -65,6 +65,7 @@ struct Space {
   std::vector<SpaceClip> clips;
   std::vector<SampleRecipe> recipes;
   std::vector<Motion> samples;  // clips first, then dense samples (recomputed from recipes)
+  int file_version = 0;         // the version of the file it was decoded from; 0: built, not read
 
   Eigen::MatrixXd coords;                 // final space: one row per sample
   Eigen::MatrixXd clip_coords;            // the ISOMAP of the clips alone (where resampling began)

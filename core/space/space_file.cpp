@@ -381,6 +381,7 @@ Result<Space> decode_space(const std::string& bytes, const std::string& name, De
 
   Reader r{payload, static_cast<size_t>(size), {}};
   Space s;
+  s.file_version = static_cast<int>(version);
   SpaceParameters& p = s.parameters;
   p.dims = r.i32();
   p.neighbors = r.i32();

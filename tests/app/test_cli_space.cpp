@@ -8,6 +8,7 @@
 
 #include "core/base/atomic_file.h"
 #include "core/bvh/bvh.h"
+#include "core/space/space_file.h"
 #include "test_support.h"
 
 using namespace manimo;
@@ -83,6 +84,7 @@ TEST_CASE("info reports counts, parameters, residual variances and the clips") {
   const RunResult r = run_manimo("info '" + grab_space() + "'");
   REQUIRE_MESSAGE(r.exit_code == 0, r.err);
   const json j = json::parse(r.out);
+  CHECK(j["version"] == kSpaceFileVersion);
   CHECK(j["clip_count"] == 9);
   CHECK(j["sample_count"] == 300);
   CHECK(j["dense_sample_count"] == 291);
@@ -288,4 +290,21 @@ TEST_CASE("project held-out Bandai walks: each lands next to its own style") {
   CHECK(same_style_nearest >= 6);
   CHECK(same_style_in_space >= 6);
   fs::remove_all(dir);
+}
+
+TEST_CASE("info reports the version of the file, not of this build") {
+  // The same space as a version-3 file: no projection terms (version 4's payload without its
+  // trailing "no terms" count).
+  auto space = load_space(grab_space());
+  REQUIRE_MESSAGE(space.ok(), space.error());
+  space->projection = ProjectionTerms{};
+  const std::string v4 = encode_space(*space);
+  const std::string v3 = space_file_with_payload(
+      std::string_view(v4).substr(kSpaceFileHeaderBytes, v4.size() - kSpaceFileHeaderBytes - 4),
+      kSpaceFileVersionClipFrameTimes);
+  const std::string path = temp_dir("cli-info-v3") + "/old.space";
+  REQUIRE(write_file_atomically(path, v3).ok());
+  const RunResult r = run_manimo("info '" + path + "'");
+  REQUIRE_MESSAGE(r.exit_code == 0, r.err);
+  CHECK(json::parse(r.out)["version"] == 3);
 }

@@ -121,6 +121,9 @@ TEST_CASE("a version-3 space file is still read, and projected by re-running its
   REQUIRE(version == 3);
   auto loaded = decode_space(old, "old.space");
   REQUIRE_MESSAGE(loaded.ok(), loaded.error());
+  CHECK(loaded->file_version == 3);  // what `info` reports: the file's version
+  CHECK(decode_space(encode_space(s), "new.space")->file_version == kSpaceFileVersion);
+  CHECK(s.file_version == 0);  // built, not read
   CHECK_FALSE(loaded->projection.stored());
   CHECK(loaded->coords == s.coords);
   for (int i = 0; i < s.sample_count(); ++i)
