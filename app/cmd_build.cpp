@@ -43,7 +43,8 @@ int run_build(BuildArgs a) {
   if (a.p.samples > kSamplesWorthAWarning) {
     const double n = std::min(a.p.samples, kMaxExactReembedSamples);
     std::fprintf(stderr,
-                 "build: warning: --samples %d: a large build takes tens of seconds; exact ISOMAP "
+                 "build: warning: --samples %d: a large build takes seconds and hundreds of MB; "
+                 "exact ISOMAP "
                  "re-embeds up to %d samples (n x n matrices, %.2f GB there), landmark ISOMAP "
                  "with %d landmarks beyond\n",
                  a.p.samples, kMaxExactReembedSamples, 2.0 * n * n * 8 / 1e9, kReembedLandmarks);

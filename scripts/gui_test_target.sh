@@ -41,29 +41,29 @@ drag() {  # x y dx: press, move in small steps like a hand, release
 }
 # X: +10 cm (0.25 cm a pixel). The first press into a freshly opened window can go to
 # focusing it, so a drag that changed nothing is repeated (at most 3 times).
-# A frame may be slow (a sanitizer build re-solves in about a second), so after a drag the
-# test waits for its solve lines to settle (a new one, then none for 1 s; at most 10 s)
-# rather than a fixed time.
-solves() { grep -c '^solve ' "$log" || true; }
-settle() {  # solves before the drag
-  local n last=-1 same=0 _
-  for _ in $(seq 1 100); do
-    n=$(solves)
-    if [ "$n" -gt "$1" ] && [ "$n" = "$last" ]; then
-      same=$((same + 1)); [ "$same" -ge 10 ] && return 0
-    else
-      same=0
-    fi
-    last=$n; sleep 0.1
-  done
+# A frame may be slow (a sanitizer build on a loaded machine re-solves in a second or more),
+# so after a drag the test waits, up to 15 s, until the last solve line has moved the target
+# coordinate by more than 1 cm (the drag asks for 10), rather than a fixed time.
+last_coord() {  # index 0 (x) or 1 (y) of the last solve line's target
+  grep '^solve ' "$log" | tail -1 | sed -E 's/^solve target=wrist_end=([^ ]+) .*/\1/' |
+    cut -d, -f$(($1 + 1))
+}
+moved() {  # axis, start value, sign: true once the target moved past 1 cm that way
+  local v; v=$(last_coord "$1")
+  python3 -c "import sys; sys.exit(0 if $3 * (float('$v') - $2) > 1 else 1)"
+}
+wait_moved() {
+  local _
+  for _ in $(seq 1 150); do moved "$@" && return 0; sleep 0.1; done
   return 1
 }
 for _ in 1 2 3; do
-  before=$(solves); drag $tx 40
-  settle "$before" && break
+  drag $tx 40
+  wait_moved 0 -20 1 && break
 done
-before=$(solves); drag $ty -40  # Y: -10 cm
-settle "$before" || true
+drag $ty -40  # Y: -10 cm
+wait_moved 1 120 -1 || true
+sleep 0.5
 mapfile -t lines < <(grep '^solve ' "$log")
 echo "solves:  ${#lines[@]}"
 [ "${#lines[@]}" -ge 3 ] || { echo "dragging the target did not re-solve; log was:"; cat "$log"; exit 1; }

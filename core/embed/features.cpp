@@ -79,14 +79,13 @@ Eigen::VectorXd motion_feature(const Motion& motion, const FeatureBasis& basis) 
   return out;
 }
 
-Eigen::MatrixXd feature_matrix(const std::vector<const Motion*>& motions, const FeatureBasis& basis,
-                               CancelFlag cancel) {
+Eigen::MatrixXd feature_columns(const std::vector<const Motion*>& motions,
+                                const FeatureBasis& basis, CancelFlag cancel) {
   if (motions.empty()) return Eigen::MatrixXd(0, 0);
   const int size = basis.feature_size(motions.front()->frame_count);
   const Eigen::Index n = static_cast<Eigen::Index>(motions.size());
-  // Filled a motion a column (contiguous, in parallel), then turned: writing rows of a
-  // column-major matrix touches a cache line per element. Huge pages: 10,000 samples make
-  // 100 MB and more, whose 4 KB page faults cost more than the copy.
+  // Huge pages: 10,000 samples make 100 MB and more, whose 4 KB page faults cost more than
+  // the features.
   Eigen::MatrixXd by_column(size, n);
   advise_huge_pages(by_column.data(), sizeof(double) * by_column.size());
   parallel_for(
@@ -99,9 +98,18 @@ Eigen::MatrixXd feature_matrix(const std::vector<const Motion*>& motions, const 
         by_column.col(i).tail(size - m).setZero();
       },
       n >= 256 ? default_thread_count() : 1);  // threads pay only for many motions
-  Eigen::MatrixXd rows(n, size);
+  if (cancel_requested(cancel)) by_column.setZero();
+  return by_column;
+}
+
+Eigen::MatrixXd feature_matrix(const std::vector<const Motion*>& motions, const FeatureBasis& basis,
+                               CancelFlag cancel) {
+  if (motions.empty()) return Eigen::MatrixXd(0, 0);
+  // Filled a motion a column, then turned: writing rows of a column-major matrix touches a
+  // cache line per element.
+  const Eigen::MatrixXd by_column = feature_columns(motions, basis, cancel);
+  Eigen::MatrixXd rows(by_column.cols(), by_column.rows());
   advise_huge_pages(rows.data(), sizeof(double) * rows.size());
-  if (cancel_requested(cancel)) return rows.setZero(), rows;
   rows = by_column.transpose();
   return rows;
 }

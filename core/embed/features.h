@@ -65,6 +65,10 @@ Eigen::MatrixXd feature_matrix(const PreparedSet& set);
 // All motions must have the same frame count.
 Eigen::MatrixXd feature_matrix(const std::vector<const Motion*>& motions, const FeatureBasis& basis,
                                CancelFlag cancel = nullptr);
+// The same turned: one column per motion (D x n, each motion's feature contiguous), for
+// callers that only need direct distances between motions (core/embed/projected_neighbors.h).
+Eigen::MatrixXd feature_columns(const std::vector<const Motion*>& motions,
+                                const FeatureBasis& basis, CancelFlag cancel = nullptr);
 // Pointers to every motion of a vector (for the two functions above; no by-value overloads,
 // because a braced list of two pointers would silently convert to a vector<Motion> range).
 std::vector<const Motion*> motion_pointers(const std::vector<Motion>& motions);

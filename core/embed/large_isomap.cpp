@@ -76,13 +76,15 @@ std::vector<double> landmark_residual_variances(const Eigen::MatrixXd& landmark_
 
 }  // namespace
 
-std::vector<std::vector<int>> nearest_rows(const Eigen::MatrixXd& rows, int k, CancelFlag cancel) {
+namespace {
+
+// The all-pairs forms, from Gram tiles.
+std::vector<std::vector<int>> nearest_rows_by_tiles(const Eigen::MatrixXd& rows, int k,
+                                                    CancelFlag cancel) {
   const int n = static_cast<int>(rows.rows());
   std::vector<std::vector<int>> lists(n);
   if (n < 2) return lists;
   k = std::clamp(k, 1, n - 1);
-  if (const RowProjection p = projected_neighbors_plan(rows); p.basis.cols() > 0)
-    return nearest_rows_projected(rows, p, k, cancel);
   for_each_row_distances(rows, cancel, [&](int i, const Eigen::VectorXd& d2) {
     std::vector<std::pair<double, int>> c;
     c.reserve(n - 1);
@@ -97,12 +99,10 @@ std::vector<std::vector<int>> nearest_rows(const Eigen::MatrixXd& rows, int k, C
   return lists;
 }
 
-std::vector<std::vector<int>> rows_within(const Eigen::MatrixXd& rows, double epsilon,
-                                          CancelFlag cancel) {
+std::vector<std::vector<int>> rows_within_by_tiles(const Eigen::MatrixXd& rows, double epsilon,
+                                                   CancelFlag cancel) {
   const int n = static_cast<int>(rows.rows());
   std::vector<std::vector<int>> lists(n);
-  if (const RowProjection p = projected_neighbors_plan(rows); p.basis.cols() > 0)
-    return rows_within_projected(rows, p, epsilon, cancel);
   const double e2 = epsilon * epsilon;
   for_each_row_distances(rows, cancel, [&](int i, const Eigen::VectorXd& d2) {
     for (int j = 0; j < n; ++j)
@@ -110,6 +110,24 @@ std::vector<std::vector<int>> rows_within(const Eigen::MatrixXd& rows, double ep
   });
   if (cancel_requested(cancel)) return {};
   return lists;
+}
+
+}  // namespace
+
+std::vector<std::vector<int>> nearest_rows(const Eigen::MatrixXd& rows, int k, CancelFlag cancel) {
+  const int n = static_cast<int>(rows.rows());
+  if (n >= 2 && projection_may_pay(rows.rows(), rows.cols()))
+    if (const RowProjection p = projected_neighbors_plan(rows.transpose()); p.basis.cols() > 0)
+      return nearest_rows_projected(p, std::clamp(k, 1, n - 1), cancel);
+  return nearest_rows_by_tiles(rows, k, cancel);
+}
+
+std::vector<std::vector<int>> rows_within(const Eigen::MatrixXd& rows, double epsilon,
+                                          CancelFlag cancel) {
+  if (projection_may_pay(rows.rows(), rows.cols()))
+    if (const RowProjection p = projected_neighbors_plan(rows.transpose()); p.basis.cols() > 0)
+      return rows_within_projected(p, epsilon, cancel);
+  return rows_within_by_tiles(rows, epsilon, cancel);
 }
 
 NeighborGraph graph_of_column_lists(const Eigen::MatrixXd& by_column,
@@ -130,35 +148,43 @@ NeighborGraph graph_of_row_lists(const Eigen::MatrixXd& rows,
 
 Result<IsomapResult> landmark_isomap_of_rows(const Eigen::MatrixXd& rows,
                                              const IsomapOptions& options, int landmarks) {
-  const int n = static_cast<int>(rows.rows());
+  return landmark_isomap_of_columns(rows.transpose(), options, landmarks);
+}
+
+Result<IsomapResult> landmark_isomap_of_columns(Eigen::MatrixXd by_column,
+                                                const IsomapOptions& options, int landmarks) {
+  const int n = static_cast<int>(by_column.cols());
   if (options.dims < 1)
     return Error{"ISOMAP needs at least 1 dimension, got " + std::to_string(options.dims)};
   const int min_n = std::max(3, options.dims + 1);
   if (n < min_n)
     return Error{"ISOMAP in " + std::to_string(options.dims) + " dimensions needs at least " +
                  std::to_string(min_n) + " samples, got " + std::to_string(n)};
-  if (!rows.allFinite()) return Error{"ISOMAP: the features are not finite"};
+  if (!by_column.allFinite()) return Error{"ISOMAP: the features are not finite"};
   IsomapResult r;
   // Rows near a low-dimensional subspace (dense samples: blends of a few clips) get their
   // lists through a projection (projected_neighbors.h), cheap enough to redo when k is raised;
   // otherwise from all-pairs tiles, long enough for k four times over so that raising k rarely
   // needs another pass over the rows.
-  const RowProjection plan = projected_neighbors_plan(rows);
+  const RowProjection plan = projected_neighbors_plan(std::move(by_column));
   const bool projected = plan.basis.cols() > 0;
+  // The all-pairs tiles read rows: turned back only when no projection pays.
+  const Eigen::MatrixXd rows =
+      projected ? Eigen::MatrixXd() : Eigen::MatrixXd(plan.by_column.transpose());
   std::vector<std::vector<int>> lists;
   auto graph_of = [&](const std::vector<std::vector<int>>& l, int k) {
-    return projected ? graph_of_column_lists(plan.by_column, l, k) : graph_of_row_lists(rows, l, k);
+    return graph_of_column_lists(plan.by_column, l, k);  // exact distances, contiguous rows
   };
   auto knn = [&](int k) {
     if (projected)
-      lists = nearest_rows_projected(rows, plan, std::min(n - 1, k), options.cancel);
+      lists = nearest_rows_projected(plan, std::min(n - 1, k), options.cancel);
     else if (lists.empty() || static_cast<int>(lists[0].size()) < k)
-      lists = nearest_rows(rows, std::min(n - 1, 4 * k), options.cancel);
+      lists = nearest_rows_by_tiles(rows, std::min(n - 1, 4 * k), options.cancel);
     return lists.empty() ? NeighborGraph{} : graph_of(lists, k);
   };
   auto chosen = isomap_graph(n, options, knn, [&] {
-    return graph_of(projected ? rows_within_projected(rows, plan, options.epsilon, options.cancel)
-                              : rows_within(rows, options.epsilon, options.cancel),
+    return graph_of(projected ? rows_within_projected(plan, options.epsilon, options.cancel)
+                              : rows_within_by_tiles(rows, options.epsilon, options.cancel),
                     n);
   });
   if (!chosen) return Error{chosen.error()};

@@ -38,5 +38,9 @@ NeighborGraph graph_of_column_lists(const Eigen::MatrixXd& by_column,
 // residual variances are over the pairs (landmark, point).
 Result<IsomapResult> landmark_isomap_of_rows(const Eigen::MatrixXd& rows,
                                              const IsomapOptions& options, int landmarks);
+// The same with the rows given as columns (D x n, as feature_columns makes them): no copy
+// of the rows is made when they lie near a low-dimensional subspace.
+Result<IsomapResult> landmark_isomap_of_columns(Eigen::MatrixXd by_column,
+                                                const IsomapOptions& options, int landmarks);
 
 }  // namespace manimo

@@ -30,15 +30,21 @@ double squared_distance(const Eigen::MatrixXd& by_column, int a, int b) {
 
 }  // namespace
 
-RowProjection projected_neighbors_plan(const Eigen::MatrixXd& rows) {
+bool projection_may_pay(Eigen::Index n, Eigen::Index d) {
+  return n >= kMinRows && d > 2 * kMaxDirections;
+}
+
+RowProjection projected_neighbors_plan(Eigen::MatrixXd by_column) {
   RowProjection p;
-  const Eigen::Index n = rows.rows(), d = rows.cols();
-  if (n < kMinRows || d <= 2 * kMaxDirections) return p;
-  const Eigen::RowVectorXd mean = rows.colwise().mean();
+  p.by_column = std::move(by_column);
+  const Eigen::MatrixXd& cols = p.by_column;
+  const Eigen::Index d = cols.rows(), n = cols.cols();
+  if (!projection_may_pay(n, d)) return p;
+  const Eigen::VectorXd mean = cols.rowwise().mean();
   const Eigen::Index m = std::min<Eigen::Index>(n, kSubsample);
-  Eigen::MatrixXd sample(m, d);
-  for (Eigen::Index s = 0; s < m; ++s) sample.row(s) = rows.row(s * n / m) - mean;
-  const Eigen::MatrixXd gram = sample * sample.transpose();
+  Eigen::MatrixXd sample(d, m);  // centred rows of an even subsample, as columns
+  for (Eigen::Index s = 0; s < m; ++s) sample.col(s) = cols.col(s * n / m) - mean;
+  const Eigen::MatrixXd gram = sample.transpose() * sample;
   const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig(gram);
   if (eig.info() != Eigen::Success) return p;
   const Eigen::VectorXd values = eig.eigenvalues().reverse().cwiseMax(0.0);
@@ -50,26 +56,22 @@ RowProjection projected_neighbors_plan(const Eigen::MatrixXd& rows) {
   while (used < r && values[used] > 1e-12 * values[0]) kept += values[used++];
   p.kept_variance = kept / total;
   if (used == 0 || p.kept_variance < kMinKeptVariance) return p;
-  // Directions in feature space: sample^T u / sqrt(lambda), made orthonormal once more (the
+  // Directions in feature space: sample u / sqrt(lambda), made orthonormal once more (the
   // bound needs an orthonormal basis; rounding in the eigenvectors would break it slightly).
   Eigen::MatrixXd basis(d, used);
   for (int c = 0; c < used; ++c)
-    basis.col(c) = sample.transpose() * eig.eigenvectors().col(m - 1 - c) / std::sqrt(values[c]);
+    basis.col(c) = sample * eig.eigenvectors().col(m - 1 - c) / std::sqrt(values[c]);
   const Eigen::HouseholderQR<Eigen::MatrixXd> qr(basis);
   p.basis = qr.householderQ() * Eigen::MatrixXd::Identity(d, used);
   // (row - mean) * basis without an n x D temporary of the centred rows.
-  p.projected = rows * p.basis;
-  p.projected.rowwise() -= mean * p.basis;
-  p.by_column.resize(d, n);
-  advise_huge_pages(p.by_column.data(), sizeof(double) * p.by_column.size());
-  p.by_column = rows.transpose();
+  p.projected = cols.transpose() * p.basis;
+  p.projected.rowwise() -= mean.transpose() * p.basis;
   return p;
 }
 
-std::vector<std::vector<int>> nearest_rows_projected(const Eigen::MatrixXd& rows,
-                                                     const RowProjection& projection, int k,
+std::vector<std::vector<int>> nearest_rows_projected(const RowProjection& projection, int k,
                                                      CancelFlag cancel) {
-  const int n = static_cast<int>(rows.rows());
+  const int n = static_cast<int>(projection.by_column.cols());
   std::vector<std::vector<int>> lists(n);
   if (n < 2) return lists;
   k = std::clamp(k, 1, n - 1);
@@ -115,10 +117,9 @@ std::vector<std::vector<int>> nearest_rows_projected(const Eigen::MatrixXd& rows
   return lists;
 }
 
-std::vector<std::vector<int>> rows_within_projected(const Eigen::MatrixXd& rows,
-                                                    const RowProjection& projection, double epsilon,
+std::vector<std::vector<int>> rows_within_projected(const RowProjection& projection, double epsilon,
                                                     CancelFlag cancel) {
-  const int n = static_cast<int>(rows.rows());
+  const int n = static_cast<int>(projection.by_column.cols());
   std::vector<std::vector<int>> lists(n);
   const Eigen::MatrixXd& points = projection.projected;
   const Tree tree(static_cast<size_t>(points.cols()), std::cref(points), 10);

@@ -18,29 +18,32 @@ namespace manimo {
 
 // The principal directions of the rows (columns, orthonormal) and the projected rows.
 struct RowProjection {
-  Eigen::MatrixXd basis;      // D x r
-  Eigen::MatrixXd projected;  // n x r: (row - mean) * basis
   // The rows as columns (D x n), for direct distances: a column-major n x D matrix strides a
-  // row by n, a cache miss per element.
+  // row by n, a cache miss per element. Kept even when no projection pays.
   Eigen::MatrixXd by_column;
-  double kept_variance = 0;  // share of the sampled rows' variance the basis keeps
+  Eigen::MatrixXd basis;      // D x r; no columns when a projection would not pay
+  Eigen::MatrixXd projected;  // n x r: (row - mean) * basis
+  double kept_variance = 0;   // share of the sampled rows' variance the basis keeps
 };
 
-// A projection worth using, or one with no columns when it would not pay (few rows, short
-// rows, or rows far from any low-dimensional subspace). The directions come from an even
-// subsample of the rows; their quality only changes the speed, never the lists.
-RowProjection projected_neighbors_plan(const Eigen::MatrixXd& rows);
+// False when a projection cannot pay for n rows of length d (few rows or short rows), so a
+// caller need not turn its rows into columns to ask.
+bool projection_may_pay(Eigen::Index n, Eigen::Index d);
+
+// The projection of the rows given as columns (D x n, kept in the result): `basis` has no
+// columns when it would not pay (projection_may_pay false, or rows far from any
+// low-dimensional subspace). The directions come from an even subsample of the rows; their
+// quality only changes the speed, never the lists.
+RowProjection projected_neighbors_plan(Eigen::MatrixXd by_column);
 
 // Each row's k nearest other rows by Euclidean distance, nearest first, ties to the lower
-// index (k clamped to [1, n - 1]), through `projection` (from projected_neighbors_plan, with
-// columns). Empty lists once cancelled.
-std::vector<std::vector<int>> nearest_rows_projected(const Eigen::MatrixXd& rows,
-                                                     const RowProjection& projection, int k,
+// index (k clamped to [1, n - 1]), through `projection` (with basis columns). Empty lists
+// once cancelled.
+std::vector<std::vector<int>> nearest_rows_projected(const RowProjection& projection, int k,
                                                      CancelFlag cancel = nullptr);
 
 // For every row, the other rows within epsilon, by index, through `projection`.
-std::vector<std::vector<int>> rows_within_projected(const Eigen::MatrixXd& rows,
-                                                    const RowProjection& projection, double epsilon,
+std::vector<std::vector<int>> rows_within_projected(const RowProjection& projection, double epsilon,
                                                     CancelFlag cancel = nullptr);
 
 }  // namespace manimo

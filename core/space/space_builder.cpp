@@ -76,9 +76,9 @@ std::optional<SampleDistances> sample_distances(const std::vector<Motion>& sampl
 // Landmark ISOMAP of the samples' feature rows, for dense sets too large for exact ISOMAP.
 Result<IsomapResult> reembed_large(const std::vector<Motion>& samples, const FeatureBasis& basis,
                                    const IsomapOptions& options) {
-  const Eigen::MatrixXd features = sample_features(samples, basis, options.cancel);
+  Eigen::MatrixXd by_column = feature_columns(motion_pointers(samples), basis, options.cancel);
   if (cancel_requested(options.cancel)) return Error{kCancelledError};
-  return landmark_isomap_of_rows(features, options, kReembedLandmarks);
+  return landmark_isomap_of_columns(std::move(by_column), options, kReembedLandmarks);
 }
 
 }  // namespace

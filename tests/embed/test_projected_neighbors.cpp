@@ -62,7 +62,7 @@ TEST_CASE("rows near a subspace: the projected k-NN lists are the all-pairs ones
   rows.row(10) = rows.row(5);
   rows.row(11) = rows.row(5);
   rows.row(12) = rows.row(6);
-  const RowProjection plan = projected_neighbors_plan(rows);
+  const RowProjection plan = projected_neighbors_plan(rows.transpose());
   REQUIRE(plan.basis.cols() > 0);
   CHECK(plan.kept_variance > 0.999);
   // The basis is orthonormal, which the distance bound rests on.
@@ -82,7 +82,7 @@ TEST_CASE("rows near a subspace: the projected k-NN lists are the all-pairs ones
     for (auto& l : slow) l.resize(k);
     CAPTURE(k);
     CHECK(differing_lists(fast, slow) == 0);
-    CHECK(fast == nearest_rows_projected(rows, plan, k));
+    CHECK(fast == nearest_rows_projected(plan, k));
   }
   // The duplicates find each other first, the lower index first.
   const auto lists = nearest_rows(rows, 2);
@@ -93,7 +93,7 @@ TEST_CASE("rows near a subspace: the projected k-NN lists are the all-pairs ones
 
 TEST_CASE("rows near a subspace: the projected epsilon lists are the all-pairs ones") {
   const Eigen::MatrixXd rows = near_subspace(1200, 200, 3, 1e-3, 2);
-  const RowProjection plan = projected_neighbors_plan(rows);
+  const RowProjection plan = projected_neighbors_plan(rows.transpose());
   REQUIRE(plan.basis.cols() > 0);
   // An epsilon that gives some tens of neighbours a row.
   const double eps = 0.25 * (rows.row(0) - rows.row(1)).norm();
@@ -114,7 +114,10 @@ TEST_CASE("rows near a subspace: the projected epsilon lists are the all-pairs o
 }
 
 TEST_CASE("rows far from any subspace, few rows or short rows: no projection") {
-  CHECK(projected_neighbors_plan(near_subspace(1500, 300, 300, 0.0, 3)).basis.cols() == 0);
-  CHECK(projected_neighbors_plan(near_subspace(500, 300, 4, 1e-3, 4)).basis.cols() == 0);
-  CHECK(projected_neighbors_plan(near_subspace(1500, 40, 4, 1e-3, 5)).basis.cols() == 0);
+  CHECK(projected_neighbors_plan(near_subspace(1500, 300, 300, 0.0, 3).transpose()).basis.cols() ==
+        0);
+  CHECK(projected_neighbors_plan(near_subspace(500, 300, 4, 1e-3, 4).transpose()).basis.cols() ==
+        0);
+  CHECK(projected_neighbors_plan(near_subspace(1500, 40, 4, 1e-3, 5).transpose()).basis.cols() ==
+        0);
 }
