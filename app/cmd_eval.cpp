@@ -106,6 +106,12 @@ void add_eval_command(CLI::App& cli, Action& action) {
       ->capture_default_str();
   c->add_option("--seed", args->options.parameters.seed, "Random seed of the resampling")
       ->capture_default_str();
+  c->add_option("--lambda", args->options.parameters.lambda,
+                "Resampling threshold scale of eq. (3), as build's")
+      ->capture_default_str();
+  c->add_option("--passes", args->options.parameters.passes,
+                "Resampling passes, the set re-embedded between them, as build's")
+      ->capture_default_str();
   c->add_option("--cycle", args->cycle, "Cut one cycle per clip (auto) or keep clips whole (none)")
       ->capture_default_str();
   c->add_option("--report", args->report, "The JSON report to write")->capture_default_str();

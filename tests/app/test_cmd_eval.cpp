@@ -26,6 +26,13 @@ TEST_CASE("manimo eval needs something to hold out and names a missing file") {
   r = test::run_manimo("eval " + a + " --leave-one-out --synth-neighbors 0");
   CHECK(r.exit_code == 1);
   CHECK(r.err.find("--synth-neighbors") != std::string::npos);
+  // The resampling options reach the builds it makes, with build's checks.
+  r = test::run_manimo("eval " + a + " --leave-one-out --lambda 0");
+  CHECK(r.exit_code == 1);
+  CHECK(r.err.find("lambda must be between 0.5 and 3 (got 0)") != std::string::npos);
+  r = test::run_manimo("eval " + a + " --leave-one-out --passes 0");
+  CHECK(r.exit_code == 1);
+  CHECK(r.err.find("passes must be between 1 and 100") != std::string::npos);
 }
 
 TEST_CASE("manimo eval on synthetic walks writes a report and a chart") {
