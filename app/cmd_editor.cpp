@@ -80,6 +80,10 @@ void print_bench(const std::vector<double>& frame_ms, double cpu_ms_total) {
   std::fflush(stdout);
 }
 
+// ui::EditorState::opaque_image_begin: the 3D view's image is opaque, so it is drawn without
+// blending; the ImDrawCallback_ResetRenderState the editor adds after it turns blending back on.
+void opaque_image_begin(const ImDrawList*, const ImDrawCmd*) { glDisable(GL_BLEND); }
+
 std::string demo_dir() { return assets_dir() + "/demo"; }
 
 // --bench-build's workload: the demo grabs built in the background (the editor's demo
@@ -130,6 +134,7 @@ int run(const EditorOptions& o) {
   compositor.direct = !o.full_redraw && back_buffer_is_preserved([&] { window_swap(window); });
   ui::EditorState state;
   ui::editor_init(state, settings, o.log);
+  state.opaque_image_begin = opaque_image_begin;
   if (!o.target.empty()) {
     Result<QuantityTarget> t = parse_quantity_target(o.target);
     if (!t || (t->id != QuantityId::wrist_peak && t->id != QuantityId::wrist_end) ||

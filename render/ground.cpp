@@ -3,12 +3,16 @@
 #include <algorithm>
 #include <cmath>
 #include <glm/gtc/type_ptr.hpp>
+#include <vector>
 
 #include "render/gl_program.h"
 
 namespace manimo::render {
 
 namespace {
+constexpr double kPi = 3.14159265358979323846;
+constexpr int kDiscSides = 32;
+
 const char* const kGridVertex = R"(#version 330 core
 layout(location = 0) in vec2 a_xz;
 uniform mat4 u_view_proj;
@@ -147,15 +151,34 @@ Status ground_renderer_create(GroundRenderer& g) {
   glVertexAttribPointer(1, 4, GL_FLOAT, GL_FALSE, sizeof(BlobInstance), nullptr);
   glVertexAttribDivisor(1, 1);
 
+  // A polygon whose inscribed circle has radius 1: it covers every point the fade leaves
+  // short of the background (the squared-distance fade reaches 1 at radius 1).
+  std::vector<float> disc{0.0f, 0.0f};
+  const double outer = 1.0 / std::cos(kPi / kDiscSides);
+  for (int i = 0; i <= kDiscSides; ++i) {
+    const double a = 2.0 * kPi * i / kDiscSides;
+    disc.push_back(float(outer * std::cos(a)));
+    disc.push_back(float(outer * std::sin(a)));
+  }
+  g.disc_vertex_count = GLsizei(disc.size() / 2);
+  glGenBuffers(1, &g.disc_vbo);
+  glBindBuffer(GL_ARRAY_BUFFER, g.disc_vbo);
+  glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(disc.size() * sizeof(float)), disc.data(),
+               GL_STATIC_DRAW);
+  glGenVertexArrays(1, &g.disc_vao);
+  glBindVertexArray(g.disc_vao);
+  glEnableVertexAttribArray(0);
+  glVertexAttribPointer(0, 2, GL_FLOAT, GL_FALSE, 2 * sizeof(float), nullptr);
+
   glBindVertexArray(0);
   return ok_status();
 }
 
 void ground_renderer_destroy(GroundRenderer& g) {
-  const GLuint vaos[] = {g.quad_vao, g.blob_vao};
-  const GLuint buffers[] = {g.quad_vbo, g.blob_vbo};
-  glDeleteVertexArrays(2, vaos);
-  glDeleteBuffers(2, buffers);
+  const GLuint vaos[] = {g.quad_vao, g.blob_vao, g.disc_vao};
+  const GLuint buffers[] = {g.quad_vbo, g.blob_vbo, g.disc_vbo};
+  glDeleteVertexArrays(3, vaos);
+  glDeleteBuffers(3, buffers);
   for (GLuint p : {g.grid_program, g.blob_program, g.darken_program})
     if (p) glDeleteProgram(p);
   g = GroundRenderer{};
@@ -173,9 +196,11 @@ void ground_draw_grid(GroundRenderer& g, const glm::mat4& view_proj, glm::vec2 c
   glUniform3fv(g.grid_minor, 1, glm::value_ptr(style.minor_line));
   glUniform3fv(g.grid_major, 1, glm::value_ptr(style.major_line));
   glUniform3fv(g.grid_background, 1, glm::value_ptr(style.background));
-  glBindVertexArray(g.quad_vao);
-  glDrawArrays(GL_TRIANGLES, 0, 6);
+  glDisable(GL_DEPTH_TEST);  // drawn first, writing no depth: a test would only read memory
+  glBindVertexArray(g.disc_vao);
+  glDrawArrays(GL_TRIANGLE_FAN, 0, g.disc_vertex_count);
   glBindVertexArray(0);
+  glEnable(GL_DEPTH_TEST);
 }
 
 void ground_draw_shadows(GroundRenderer& g, const glm::mat4& view_proj, float ground_y,

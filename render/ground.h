@@ -30,13 +30,17 @@ struct GroundRenderer {
   GLint darken_view_proj = -1, darken_rect = -1, darken_y = -1;
   GLuint quad_vao = 0, quad_vbo = 0;  // unit square in xz, also the blob corners
   GLuint blob_vao = 0, blob_vbo = 0;
+  GLuint disc_vao = 0, disc_vbo = 0;  // the grid's polygon around the unit circle in xz
+  GLsizei disc_vertex_count = 0;
 };
 
 Status ground_renderer_create(GroundRenderer& g);
 void ground_renderer_destroy(GroundRenderer& g);
 
 // Draws the grid plane y = ground_y around `center` (xz) out to `extent` (opaque, no
-// depth writes: the skeletons are above it).
+// depth test or writes: it is drawn first and the skeletons are above it). Beyond `extent`
+// the grid has faded into the background, which is what the cleared view already holds, so
+// only a polygon around that circle is shaded.
 void ground_draw_grid(GroundRenderer& g, const glm::mat4& view_proj, glm::vec2 center, float extent,
                       float ground_y, float cell, const GroundStyle& style);
 // Zeroes alpha under the blobs' rectangle, accumulates the blobs into it, then darkens the

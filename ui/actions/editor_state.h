@@ -26,6 +26,9 @@
 #include "ui/model/shortcuts.h"
 #include "ui/model/target_state.h"
 
+struct ImDrawList;
+struct ImDrawCmd;
+
 namespace manimo::ui {
 
 enum class ColorMode { Kind, Label, Quantity };
@@ -235,6 +238,10 @@ struct EditorState {
   // The status bar's progress bar as last drawn, and the text in it (tests check it fits).
   ScreenRect progress_rect;
   std::string progress_text;
+  // Set by the app, which owns the GL backend: an ImGui draw callback (ImDrawCallback) that
+  // turns blending off for the 3D view's image, which is opaque (render/ keeps alpha 1), so a
+  // software rasteriser does not blend all of its pixels every frame. Null: drawn blended.
+  void (*opaque_image_begin)(const ImDrawList*, const ImDrawCmd*) = nullptr;
 };
 
 LoadedSpace* active_space(EditorState& state);

@@ -212,8 +212,12 @@ void menu_bar(EditorState& state, const Engine& engine) {
 void viewport_window(EditorState& state, const render::ViewportImage& viewport,
                      render::ViewRequest& req) {
   ImGui::PushStyleVar(ImGuiStyleVar_WindowPadding, ImVec2(0, 0));
+  // No background fill: the image (or the placeholder) covers the content, and the strips
+  // it leaves on the frame a resize takes effect get the background below. On a software
+  // rasteriser the fill under the image was a blended pass over every pixel of the view.
   const bool open = ImGui::Begin("Skeleton", nullptr,
-                                 ImGuiWindowFlags_NoScrollbar | ImGuiWindowFlags_NoScrollWithMouse);
+                                 ImGuiWindowFlags_NoScrollbar | ImGuiWindowFlags_NoScrollWithMouse |
+                                     ImGuiWindowFlags_NoBackground);
   ImGui::PopStyleVar();
   if (open) {
     const ImVec2 avail = ImGui::GetContentRegionAvail();
@@ -243,9 +247,16 @@ void viewport_window(EditorState& state, const render::ViewportImage& viewport,
       // Shown at the size render/ reports (the requested one from the frame it was resized).
       const ImVec2 p1(p0.x + static_cast<float>(viewport.width_px),
                       p0.y + static_cast<float>(viewport.height_px));
+      const ImVec2 end(p0.x + size.x, p0.y + size.y);
+      const ImU32 background = ImGui::GetColorU32(ImGuiCol_WindowBg);
+      if (p1.x < end.x) dl->AddRectFilled(ImVec2(p1.x, p0.y), end, background);
+      if (p1.y < end.y) dl->AddRectFilled(ImVec2(p0.x, p1.y), ImVec2(std::min(p1.x, end.x), end.y),
+                                          background);
+      if (state.opaque_image_begin) dl->AddCallback(state.opaque_image_begin, nullptr);
       dl->AddImage(reinterpret_cast<ImTextureID>(viewport.texture_id), p0, p1,
                    ImVec2(viewport.uv0[0], viewport.uv0[1]),
                    ImVec2(viewport.uv1[0], viewport.uv1[1]));
+      if (state.opaque_image_begin) dl->AddCallback(ImDrawCallback_ResetRenderState, nullptr);
     } else {
       dl->AddRectFilled(p0, ImVec2(p0.x + size.x, p0.y + size.y), IM_COL32(40, 42, 48, 255));
     }
