@@ -250,8 +250,8 @@ void viewport_window(EditorState& state, const render::ViewportImage& viewport,
       const ImVec2 end(p0.x + size.x, p0.y + size.y);
       const ImU32 background = ImGui::GetColorU32(ImGuiCol_WindowBg);
       if (p1.x < end.x) dl->AddRectFilled(ImVec2(p1.x, p0.y), end, background);
-      if (p1.y < end.y) dl->AddRectFilled(ImVec2(p0.x, p1.y), ImVec2(std::min(p1.x, end.x), end.y),
-                                          background);
+      if (p1.y < end.y)
+        dl->AddRectFilled(ImVec2(p0.x, p1.y), ImVec2(std::min(p1.x, end.x), end.y), background);
       if (state.opaque_image_begin) dl->AddCallback(state.opaque_image_begin, nullptr);
       dl->AddImage(reinterpret_cast<ImTextureID>(viewport.texture_id), p0, p1,
                    ImVec2(viewport.uv0[0], viewport.uv0[1]),
