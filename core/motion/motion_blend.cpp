@@ -6,21 +6,35 @@
 #include "core/motion/root_motion.h"
 
 namespace manimo {
-Eigen::Quaterniond average_quaternions(const Eigen::Quaterniond* q, const double* w, int n) {
+namespace {
+int largest_weight(const double* w, int n) {
   int ref = 0;
   for (int i = 1; i < n; ++i)
     if (w[i] > w[ref]) ref = i;
+  return ref;
+}
+
+// average_quaternions with the reference (largest weight) chosen by the caller: q(i) is the
+// i-th quaternion. The same operations in the same order, so the same result.
+template <class QuatAt>
+Eigen::Quaterniond average_aligned_to(const QuatAt& q, const double* w, int n, int ref) {
   Eigen::Vector4d sum = Eigen::Vector4d::Zero();
-  const Eigen::Vector4d r = q[ref].coeffs();
+  const Eigen::Vector4d r = q(ref).coeffs();
   for (int i = 0; i < n; ++i) {
     if (w[i] == 0.0) continue;
-    const Eigen::Vector4d c = q[i].coeffs();
+    const Eigen::Vector4d c = q(i).coeffs();
     sum += (c.dot(r) < 0.0 ? -w[i] : w[i]) * c;
   }
   const double norm = sum.norm();
-  if (!(norm > 1e-12)) return q[ref];
+  if (!(norm > 1e-12)) return q(ref);
   sum /= norm;
   return Eigen::Quaterniond(sum.w(), sum.x(), sum.y(), sum.z());
+}
+}  // namespace
+
+Eigen::Quaterniond average_quaternions(const Eigen::Quaterniond* q, const double* w, int n) {
+  return average_aligned_to([q](int i) -> const Eigen::Quaterniond& { return q[i]; }, w, n,
+                            largest_weight(w, n));
 }
 
 void blend_motions(const std::vector<const Motion*>& motions, const std::vector<double>& weights,
@@ -56,17 +70,22 @@ void blend_motions(const std::vector<const Motion*>& motions, const std::vector<
   out.rotations.resize(static_cast<size_t>(frames) * joints);
   out.translations.resize(static_cast<size_t>(frames) * joints);
 
-  std::vector<Eigen::Quaterniond> q(k);
-  for (int f = 0; f < frames; ++f) {
-    for (int j = 0; j < joints; ++j) {
-      Eigen::Vector3d t = Eigen::Vector3d::Zero();
-      for (int i = 0; i < k; ++i) {
-        q[i] = motions[i]->rotation(f, j);
-        t += w[i] * motions[i]->translation(f, j);
-      }
-      out.rotation(f, j) = average_quaternions(q.data(), w.data(), k);
-      out.translation(f, j) = t;
-    }
+  // Every (frame, joint) element in storage order, straight from the sources' arrays: the
+  // weights and so the reference quaternion are the same for all of them.
+  const int ref = largest_weight(w.data(), k);
+  std::vector<const Eigen::Quaterniond*> rotations(k);
+  std::vector<const Eigen::Vector3d*> translations(k);
+  for (int i = 0; i < k; ++i) {
+    rotations[i] = motions[i]->rotations.data();
+    translations[i] = motions[i]->translations.data();
+  }
+  const size_t elements = static_cast<size_t>(frames) * joints;
+  for (size_t e = 0; e < elements; ++e) {
+    Eigen::Vector3d t = Eigen::Vector3d::Zero();
+    for (int i = 0; i < k; ++i) t += w[i] * translations[i][e];
+    out.rotations[e] = average_aligned_to(
+        [&](int i) -> const Eigen::Quaterniond& { return rotations[i][e]; }, w.data(), k, ref);
+    out.translations[e] = t;
   }
 
   // The body root: blend its track in the body frame, then integrate.
@@ -98,9 +117,9 @@ void blend_motions(const std::vector<const Motion*>& motions, const std::vector<
       blended.step_xz[f] += w[i] * tracks(i).step_xz[f];
       blended.turn_rad[f] += w[i] * tracks(i).turn_rad[f];
       blended.height[f] += w[i] * tracks(i).height[f];
-      q[i] = tracks(i).tilt[f];
     }
-    blended.tilt[f] = average_quaternions(q.data(), w.data(), k);
+    blended.tilt[f] = average_aligned_to(
+        [&](int i) -> const Eigen::Quaterniond& { return tracks(i).tilt[f]; }, w.data(), k, ref);
   }
   integrate_root_motion(blended, body.joint, out);
 }
