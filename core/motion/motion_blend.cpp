@@ -23,7 +23,9 @@ Eigen::Quaterniond average_aligned_to(const QuatAt& q, const double* w, int n, i
   for (int i = 0; i < n; ++i) {
     if (w[i] == 0.0) continue;
     const Eigen::Vector4d c = q(i).coeffs();
-    sum += (c.dot(r) < 0.0 ? -w[i] : w[i]) * c;
+    // w or -w by a multiplication with exactly 1 or -1, not a branch: which sign a source
+    // gets varies from joint to joint, and mispredicted branches were much of the blend.
+    sum += (w[i] * (1.0 - 2.0 * static_cast<double>(c.dot(r) < 0.0))) * c;
   }
   const double norm = sum.norm();
   if (!(norm > 1e-12)) return q(ref);

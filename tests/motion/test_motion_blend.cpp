@@ -63,7 +63,8 @@ Motion reference_blend(const std::vector<const Motion*>& motions, std::vector<do
       out.translation(f, j) = t;
     }
   std::vector<RootMotion> tracks;
-  for (const Motion* m : motions) tracks.push_back(root_motion_of(*m, body.joint, body.forward_local));
+  for (const Motion* m : motions)
+    tracks.push_back(root_motion_of(*m, body.joint, body.forward_local));
   RootMotion b;
   const int n = first.frame_count;
   b.step_xz.assign(n, Eigen::Vector2d::Zero());
@@ -138,7 +139,8 @@ Space demo_space(const std::string& group) {
 TEST_CASE("blend_motions matches the plain reference blend on synthetic clips") {
   const Motion a = chain_motion(25, 0.0, 2.0, 0.3, 0.0);
   Motion b = chain_motion(25, 2.5, 1.5, 0.6, 0.4);
-  for (size_t e = 0; e < b.rotations.size(); e += 3) b.rotations[e].coeffs() *= -1.0;  // same rotations
+  for (size_t e = 0; e < b.rotations.size(); e += 3)
+    b.rotations[e].coeffs() *= -1.0;  // same rotations
   const Motion c = chain_motion(25, -1.0, 1.0, 0.1, 0.8);
   const std::vector<std::vector<double>> weights = {
       {0.5, 0.5, 0.0}, {0.2, 0.3, 0.5}, {0.0, 1.0, 2.0}, {3.0, 1e-9, 1.0}};
@@ -172,7 +174,8 @@ TEST_CASE("synthesis in the demo grab space matches the reference blend of its n
     std::vector<const Motion*> used;
     std::vector<double> w;
     for (size_t i = 0; i < r->neighbors.size(); ++i)
-      if (r->weights[i] > 0.0) used.push_back(&space.samples[r->neighbors[i]]), w.push_back(r->weights[i]);
+      if (r->weights[i] > 0.0)
+        used.push_back(&space.samples[r->neighbors[i]]), w.push_back(r->weights[i]);
     worst = std::max(worst, max_difference(r->motion, reference_blend(used, w, space.body())));
   }
   MESSAGE("largest difference from the reference: " << worst);
