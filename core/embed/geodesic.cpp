@@ -232,14 +232,20 @@ Eigen::MatrixXd geodesic_distances(const NeighborGraph& graph, CancelFlag cancel
   Eigen::MatrixXd d(n, n);
   advise_huge_pages(d.data(), sizeof(double) * d.size());
   constexpr int kHalf = 32;  // sources per half-block; fixed, so results never depend on threads
+  constexpr int kThreadedGeodesicsFrom = 256;  // points
   for (int block = 0; block < n; block += 2 * kHalf) {
     if (cancel_requested(cancel)) return d;
-    parallel_for(2, [&](int half) {
-      Scratch sc;
-      const int begin = std::min(n, block + half * kHalf), end = std::min(n, begin + kHalf);
-      for (int p = begin; p < end && !cancel_requested(cancel); ++p)
-        distances_after(g, p, block, begin, d, sc);
-    });
+    // Two threads only when a block is worth a thread start (about 50 us); the halves are
+    // fixed, so one thread gives the same result.
+    parallel_for(
+        2,
+        [&](int half) {
+          Scratch sc;
+          const int begin = std::min(n, block + half * kHalf), end = std::min(n, begin + kHalf);
+          for (int p = begin; p < end && !cancel_requested(cancel); ++p)
+            distances_after(g, p, block, begin, d, sc);
+        },
+        n >= kThreadedGeodesicsFrom ? default_thread_count() : 1);
   }
   if (cancel_requested(cancel)) return d;
   constexpr int kTile = 64;  // mirror the lower triangle, tile by tile for the cache

@@ -13,6 +13,10 @@
 
 namespace manimo {
 
+namespace {
+constexpr int kThreadedProductFrom = 512;  // points; below, one thread does both halves
+}  // namespace
+
 Eigen::MatrixXd double_centred_gram(const Eigen::MatrixXd& distances) {
   Eigen::MatrixXd b(distances.rows(), distances.cols());
   advise_huge_pages(b.data(), sizeof(double) * b.size());
@@ -52,14 +56,20 @@ struct CentredGramProduct {
   // y = A x (A symmetric, from the lower triangle of D).
   void squared_product(const double* x_in, double* y_out) const {
     const int n = static_cast<int>(d.rows());
-    parallel_for(2, [&](int half) {
-      double* y = partial.col(half).data();
-      std::fill(y, y + n, 0.0);
-      const int begin = half == 0 ? 0 : split, end = half == 0 ? split : n;
-      for (int j = begin; j < end; ++j)
-        y[j] += squared_column_product(d.col(j).data() + j + 1, x_in + j + 1, y + j + 1, n - 1 - j,
-                                       x_in[j]);
-    });
+    // Two threads only when a product is worth a thread start (about 50 us here): at n = 35
+    // the 33 products' thread starts made ISOMAP 20 times slower than its arithmetic. The
+    // halves and their sum are the same either way, so the result does not change.
+    parallel_for(
+        2,
+        [&](int half) {
+          double* y = partial.col(half).data();
+          std::fill(y, y + n, 0.0);
+          const int begin = half == 0 ? 0 : split, end = half == 0 ? split : n;
+          for (int j = begin; j < end; ++j)
+            y[j] += squared_column_product(d.col(j).data() + j + 1, x_in + j + 1, y + j + 1,
+                                           n - 1 - j, x_in[j]);
+        },
+        n >= kThreadedProductFrom ? default_thread_count() : 1);
     Eigen::Map<Eigen::VectorXd>(y_out, n) = partial.col(0) + partial.col(1);
   }
 
