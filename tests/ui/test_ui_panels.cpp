@@ -4,6 +4,7 @@
 #include <imgui_internal.h>
 
 #include <algorithm>
+#include <chrono>
 
 #include "fake_engine.h"
 #include "render/camera.h"
@@ -278,8 +279,11 @@ TEST_CASE("at 800 x 600 a build's progress bar shows its stage, and its text fit
   request.name = "dataset-2_walk_bandai_all_styles";
   request.files = {"a.bvh", "b.bvh", "c.bvh"};
   REQUIRE(editor_start_build(state, engine, request));
-  for (int i = 0; i < 2000 && state.build.job->progress.load() < 0.6; ++i)
-    std::this_thread::yield();
+  // Until the worker has reported (up to 10 s): 2000 yields were not always enough for it to
+  // be scheduled on a loaded machine (the suite under ASan with -j2 failed here once in a while).
+  for (int i = 0; i < 10000 && state.build.job->progress.load() < 0.6; ++i)
+    std::this_thread::sleep_for(std::chrono::milliseconds(1));
+  REQUIRE(state.build.job->progress.load() >= 0.6);
   editor_step(state, engine);
   editor_step(state, engine);
   CHECK(state.progress_text == "63%  ISOMAP of the dense samples");
