@@ -148,10 +148,7 @@ Result<IsomapResult> isomap(const Eigen::MatrixXd& distances, const IsomapOption
       [&] { return epsilon_graph(distances, options.epsilon); });
   if (!chosen) return Error{chosen.error()};
   const NeighborGraph& graph = chosen->graph;
-  r.neighbors_used = chosen->neighbors_used;
-  r.epsilon_used = chosen->epsilon_used;
-  r.components_at_start = chosen->components_at_start;
-  r.notes = chosen->notes;
+  record_graph_choice(*chosen, r);
 
   clock.lap(timings.graph_s, timings.graph_cpu_s);
   if (cancel_requested(options.cancel)) return Error{kCancelledError};

@@ -62,4 +62,11 @@ Result<IsomapGraph> isomap_graph(int n, const IsomapOptions& options,
   return r;
 }
 
+void record_graph_choice(const IsomapGraph& chosen, IsomapResult& r) {
+  r.neighbors_used = chosen.neighbors_used;
+  r.epsilon_used = chosen.epsilon_used;
+  r.components_at_start = chosen.components_at_start;
+  r.notes = chosen.notes;
+}
+
 }  // namespace manimo

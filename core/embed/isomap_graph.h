@@ -27,4 +27,7 @@ Result<IsomapGraph> isomap_graph(int n, const IsomapOptions& options,
                                  const std::function<NeighborGraph(int k)>& knn,
                                  const std::function<NeighborGraph()>& epsilon_ball);
 
+// Copies the choice (k or epsilon used, components at start, notes) into an ISOMAP result.
+void record_graph_choice(const IsomapGraph& chosen, IsomapResult& r);
+
 }  // namespace manimo

@@ -189,10 +189,7 @@ Result<IsomapResult> landmark_isomap_of_columns(Eigen::MatrixXd by_column,
   });
   if (!chosen) return Error{chosen.error()};
   const NeighborGraph& graph = chosen->graph;
-  r.neighbors_used = chosen->neighbors_used;
-  r.epsilon_used = chosen->epsilon_used;
-  r.components_at_start = chosen->components_at_start;
-  r.notes = chosen->notes;
+  record_graph_choice(*chosen, r);
   if (cancel_requested(options.cancel)) return Error{kCancelledError};
   // Up to 5 dimensions for the residual variances when the landmarks have them (as exact
   // ISOMAP reports d = 1..5); the first `dims` principal axes are the coordinates.
