@@ -16,6 +16,7 @@ void add_commands(CLI::App& cli, Action& action) {
   add_solve_command(cli, action);
   add_strip_command(cli, action);
   add_eval_command(cli, action);
+  add_reembed_command(cli, action);
 }
 
 }  // namespace manimo::app

@@ -26,6 +26,7 @@ void add_quantities_command(CLI::App& cli, Action& action);     // quantities
 void add_solve_command(CLI::App& cli, Action& action);          // solve
 void add_strip_command(CLI::App& cli, Action& action);          // strip
 void add_eval_command(CLI::App& cli, Action& action);           // eval
+void add_reembed_command(CLI::App& cli, Action& action);        // reembed
 
 // The editor (`manimo`, `manimo SPACE`, `manimo FILES/FOLDERS...`); returns the exit code.
 int run_editor(int argc, char** argv);

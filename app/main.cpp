@@ -10,7 +10,7 @@
 namespace {
 const char* const kSubcommands[] = {"info",  "convert", "generate-demo", "build",
                                     "embed", "synth",   "project",       "quantities",
-                                    "solve", "strip",   "eval"};
+                                    "solve", "strip",   "eval",          "reembed"};
 
 bool names_subcommand(int argc, char** argv) {
   if (argc < 2) return false;

@@ -25,21 +25,6 @@ double since(Clock::time_point t) {
   return std::chrono::duration<double>(Clock::now() - t).count();
 }
 
-// Rotates/reflects `coords` (centred) so its first rows best match `target` (orthogonal
-// Procrustes, no scaling): the final space keeps the clips where the clips-only
-// embedding put them, up to the change of shape, instead of an arbitrary MDS sign/rotation.
-Eigen::MatrixXd align_to(const Eigen::MatrixXd& coords, const Eigen::MatrixXd& target) {
-  const int n = static_cast<int>(target.rows());
-  const Eigen::RowVectorXd c_mean = coords.topRows(n).colwise().mean();
-  const Eigen::RowVectorXd t_mean = target.colwise().mean();
-  const Eigen::MatrixXd a = coords.topRows(n).rowwise() - c_mean;
-  const Eigen::MatrixXd b = target.rowwise() - t_mean;
-  Eigen::JacobiSVD<Eigen::MatrixXd> svd(a.transpose() * b,
-                                        Eigen::ComputeFullU | Eigen::ComputeFullV);
-  const Eigen::MatrixXd r = svd.matrixU() * svd.matrixV().transpose();
-  return ((coords.rowwise() - c_mean) * r).rowwise() + t_mean;
-}
-
 IsomapOptions isomap_options(const SpaceParameters& p, CancelFlag cancel) {
   IsomapOptions o;
   o.cancel = cancel;
@@ -82,6 +67,19 @@ Result<IsomapResult> reembed_large(const std::vector<Motion>& samples, const Fea
 }
 
 }  // namespace
+
+Eigen::MatrixXd align_to_clips(const Eigen::MatrixXd& coords, const Eigen::MatrixXd& clip_coords) {
+  const Eigen::MatrixXd& target = clip_coords;
+  const int n = static_cast<int>(target.rows());
+  const Eigen::RowVectorXd c_mean = coords.topRows(n).colwise().mean();
+  const Eigen::RowVectorXd t_mean = target.colwise().mean();
+  const Eigen::MatrixXd a = coords.topRows(n).rowwise() - c_mean;
+  const Eigen::MatrixXd b = target.rowwise() - t_mean;
+  Eigen::JacobiSVD<Eigen::MatrixXd> svd(a.transpose() * b,
+                                        Eigen::ComputeFullU | Eigen::ComputeFullV);
+  const Eigen::MatrixXd r = svd.matrixU() * svd.matrixV().transpose();
+  return ((coords.rowwise() - c_mean) * r).rowwise() + t_mean;
+}
 
 FeatureBasis space_feature_basis(const Space& space) {
   std::vector<const Motion*> clips;
@@ -270,7 +268,7 @@ Result<Space> build_space(const std::vector<SourceClip>& clips, const SpaceParam
       if (!dense) return Error{dense.error()};
       if (cancelled()) return Error{kCancelledError};
       for (const std::string& n : dense->notes) s.notes.push_back("dense set: " + n);
-      current = align_to(dense->coords, s.clip_coords);
+      current = align_to_clips(dense->coords, s.clip_coords);
       s.projection = exact ? make_projection_terms(*dense, distances->distances, current,
                                                    std::move(distances->pivots))
                            : ProjectionTerms{};
@@ -283,27 +281,7 @@ Result<Space> build_space(const std::vector<SourceClip>& clips, const SpaceParam
     s.resample_coords = made;
   }
   s.max_spacing = max_nearest_spacing(s.coords);
-  if (resample) {
-    // Re-embedding leaves parts of the hull without samples: fill them (space_coverage.h).
-    const Coverage holes = space_coverage(s);
-    if (holes.uncovered > 0) {
-      const int room = static_cast<int>(std::max<std::int64_t>(
-          0, static_cast<std::int64_t>(kMaxSpaceSamples) - s.sample_count()));
-      const int added = fill_coverage_holes(s, 4, 200, std::min(room, 4 * std::max(1, p.samples)));
-      const Coverage left = space_coverage(s);
-      char share[96];
-      std::snprintf(share, sizeof share, "%.2f %% of a 200 x 200 grid over the clips' hull",
-                    100.0 * holes.fraction());
-      std::string note = "dense set: " + std::string(share) +
-                         " was farther than the outside threshold from every sample; added " +
-                         std::to_string(added) + " samples there";
-      if (left.uncovered > 0) {
-        std::snprintf(share, sizeof share, "%.1f %%", 100.0 * left.fraction());
-        note += " (" + std::string(share) + " still uncovered: synthesis there is flagged outside)";
-      }
-      s.notes.push_back(note);
-    }
-  }
+  if (resample) fill_hull_holes(s);  // re-embedding leaves parts of the hull without samples
   if (progress) progress(1.0, "done");
   stats.seconds = since(t0);
   if (stats_out) *stats_out = stats;

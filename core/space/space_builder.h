@@ -43,6 +43,12 @@ Result<Space> build_space(const std::vector<SourceClip>& clips, const SpaceParam
 // source clips (the same basis serves clips, dense samples and out-of-sample clips).
 FeatureBasis space_feature_basis(const Space& space);
 
+// Rotates/reflects `coords` (centred) so its first clip_coords.rows() rows best match
+// `clip_coords` (orthogonal Procrustes, no scaling): the final space keeps the clips where the
+// clips-only embedding put them, up to the change of shape, instead of an arbitrary MDS
+// sign/rotation.
+Eigen::MatrixXd align_to_clips(const Eigen::MatrixXd& coords, const Eigen::MatrixXd& clip_coords);
+
 // One line naming the first bad parameter, or ok.
 Status validate_space_parameters(const SpaceParameters& parameters);
 

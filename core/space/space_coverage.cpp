@@ -1,9 +1,13 @@
 #include "core/space/space_coverage.h"
 
 #include <algorithm>
+#include <cstdint>
+#include <cstdio>
 #include <limits>
+#include <string>
 
 #include "core/motion/motion_blend.h"
+#include "core/space/space_limits.h"
 #include "core/space/synthesis.h"
 
 namespace manimo {
@@ -120,6 +124,27 @@ int fill_coverage_holes(Space& space, int neighbors, int grid, int max_added) {
   }
   space.placed_samples += space.sample_count() - before;
   return space.sample_count() - before;
+}
+
+void fill_hull_holes(Space& s) {
+  const Coverage holes = space_coverage(s);
+  if (holes.uncovered == 0) return;
+  const int room = static_cast<int>(std::max<std::int64_t>(
+      0, static_cast<std::int64_t>(kMaxSpaceSamples) - s.sample_count()));
+  const int added =
+      fill_coverage_holes(s, 4, 200, std::min(room, 4 * std::max(1, s.parameters.samples)));
+  const Coverage left = space_coverage(s);
+  char share[96];
+  std::snprintf(share, sizeof share, "%.2f %% of a 200 x 200 grid over the clips' hull",
+                100.0 * holes.fraction());
+  std::string note = "dense set: " + std::string(share) +
+                     " was farther than the outside threshold from every sample; added " +
+                     std::to_string(added) + " samples there";
+  if (left.uncovered > 0) {
+    std::snprintf(share, sizeof share, "%.1f %%", 100.0 * left.fraction());
+    note += " (" + std::string(share) + " still uncovered: synthesis there is flagged outside)";
+  }
+  s.notes.push_back(note);
 }
 
 }  // namespace manimo

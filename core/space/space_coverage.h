@@ -27,4 +27,9 @@ Coverage space_coverage(const Space& space, int grid = 200);
 // most `max_added` samples. Returns the number added (0 for spaces space_coverage skips).
 int fill_coverage_holes(Space& space, int neighbors = 4, int grid = 200, int max_added = 4000);
 
+// The build's last step for a resampled space (space_builder.h, live_reembed.h): fills the
+// holes (4 neighbours, a 200 x 200 grid, at most 4 x parameters.samples added within
+// kMaxSpaceSamples) and adds a "dense set: ..." note saying how much was uncovered.
+void fill_hull_holes(Space& space);
+
 }  // namespace manimo
