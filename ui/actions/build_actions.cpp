@@ -183,6 +183,7 @@ void publish_build(EditorState& state, const Engine& engine, const BuildRequest&
     state.spaces[index].view = std::move(space);
     state.spaces[index].plot.fitted = false;
     state.spaces[index].influence_radius.clear();
+    state.spaces[index].live_original.reset();  // the rebuilt space is the one to go back to
     if (activate || index == state.active_space) {
       state.active_space = -1;  // force the switch logic (re-synthesise at the kept point)
       editor_set_active_space(state, engine, index);
@@ -290,6 +291,7 @@ void editor_wait_for_running_jobs(EditorState& state) {
   if (state.build.job) job_wait<SpaceView>(*state.build.job);
   for (BackgroundBuild& b : state.build.background) job_wait<SpaceView>(*b.job);
   if (state.preprocessing.job) job_wait(*state.preprocessing.job);
+  if (state.live.job) job_wait(*state.live.job);
 }
 
 bool editor_builds_pending(const EditorState& state) {

@@ -113,6 +113,21 @@ void editor_wait_for_running_jobs(EditorState& state);
 // True while any build is running, queued or waiting to be published.
 bool editor_builds_pending(const EditorState& state);
 
+// Live re-embedding (the build panel's sliders). editor_live_change asks for the active space
+// with `params` (its k, epsilon, lambda and samples): started now on a worker, or after the
+// running one (see LiveRebuildState); false (with a message) when it cannot be done at all.
+// editor_poll_live shows a finished one: the space is replaced in place (same name, no file
+// until saved), the plot view and the pins stay where they are (pins are kept in memory,
+// not persisted under the original file while the re-embedded space is shown), a previewed
+// dense sample is dropped (its index means another sample now), and the synthesis point is
+// synthesised again. A failure is one error line; the space shown stays. The sliders
+// follow the active space when it changes otherwise (a switch, a rebuild).
+bool editor_live_change(EditorState& state, const Engine& engine, const SpaceParameters& params);
+void editor_poll_live(EditorState& state, const Engine& engine);
+// Brings back the space as it was before its first live change (and its pins' file key).
+bool editor_live_revert(EditorState& state, const Engine& engine);
+bool editor_live_busy(const EditorState& state);  // a live job running or pending
+
 // Starts preprocessing the active space's clip files (cycle and time warp per clip), and
 // picks the result up when ready, filling the space's ClipInfo (matched by file).
 bool editor_inspect_preprocessing(EditorState& state, const Engine& engine);

@@ -57,6 +57,14 @@ struct PlotState {
   std::vector<std::string> blend_list;
 };
 
+// The space as it was before its first live re-embedding, and where its pins persisted:
+// "Revert" brings them back (ui/actions/live_actions.cpp).
+struct LiveOriginal {
+  SpaceView view;
+  SpaceFileKey pins_key;
+  std::string pins_file;
+};
+
 // A space the user can switch to, with what the user did in it (kept across switches).
 struct LoadedSpace {
   SpaceView view;
@@ -74,6 +82,7 @@ struct LoadedSpace {
   std::vector<PinnedPoint> saved_pins{};
   bool pins_unsaved = false;
   std::vector<double> last_coords{};  // last_point's full coordinates (SynthesisState::point)
+  std::shared_ptr<const LiveOriginal> live_original{};  // set while a live re-embedding is shown
 };
 
 // What the 3D view derives from one shown motion (the synthesised or the previewed one),
@@ -160,6 +169,28 @@ struct BuildPanelState {
   std::chrono::steady_clock::time_point demo_started;
 };
 
+// Live re-embedding of the active space (the build panel's k, lambda and N sliders;
+// ui/actions/live_actions.cpp): one job at a time. Changes made while it runs coalesce into
+// one pending request (the latest values), started when it finishes; a job that has run
+// longer than kLiveStaleAfterS when a newer change comes is cancelled instead.
+struct LiveRebuildState {
+  SpaceParameters params = editor_default_parameters();  // the sliders' values
+  const void* synced_to = nullptr;  // engine data of the view the sliders were last set from
+  std::unique_ptr<Job<SpaceView>> job;
+  std::string job_space;  // the name of the space it re-embeds
+  const LiveSlot* job_slot = nullptr;  // and its live slot (a rebuilt space has another)
+  SpaceParameters job_params;
+  std::chrono::steady_clock::time_point job_changed_at, job_started_at;
+  bool has_pending = false;
+  SpaceParameters pending;
+  std::chrono::steady_clock::time_point pending_changed_at;
+  std::string error;          // the last failure, one line ("" after a success)
+  int updates = 0;            // re-embedded spaces shown so far
+  double last_latency_s = 0;  // from the slider change to the new plot, for the last one shown
+  ScreenRect slider_rects[3];  // k, lambda, N as drawn last frame (for tests)
+};
+constexpr double kLiveStaleAfterS = 0.15;
+
 // The per-clip panel's preprocessing inspection, computed off the UI thread.
 struct PreprocessView {
   std::unique_ptr<Job<std::vector<ClipInfo>>> job;  // null when none is pending
@@ -207,6 +238,7 @@ struct EditorState {
   Playback playback;
   LibraryState library;
   BuildPanelState build;
+  LiveRebuildState live;
   PreprocessView preprocessing;
   ExportState exporting;
   Messages messages;

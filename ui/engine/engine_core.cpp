@@ -10,6 +10,7 @@
 #include "core/motion/body_joints.h"
 #include "core/motion/kinematics.h"
 #include "core/prep/preprocess.h"
+#include "core/space/live_reembed.h"
 #include "core/space/space_builder.h"
 #include "core/space/space_file.h"
 #include "core/space/synthesis.h"
@@ -108,6 +109,8 @@ Engine make_core_engine() {
   g.solve_target =
       guarded<Result<TargetSolveOutput>(const SpaceView&, const std::string&, bool, int)>(
           e.solve_target);
+  g.live_reembed = guarded<Result<SpaceView>(const SpaceView&, const SpaceParameters&,
+                                             const std::atomic<bool>&)>(e.live_reembed);
   return g;
 }
 
@@ -197,6 +200,27 @@ Engine make_core_engine_unguarded() {
     return write_clip_file(path, motion);
   };
   e.solve_target = core_solve_target;
+  e.live_reembed = [](const SpaceView& view, const SpaceParameters& params,
+                      const std::atomic<bool>& cancel) -> Result<SpaceView> {
+    if (!view.live || !view.engine_data)
+      return Error{"this space has no engine data to re-embed (it was not built or loaded)"};
+    std::shared_ptr<const LiveSpace> live;
+    {
+      std::lock_guard<std::mutex> lock(view.live->mutex);
+      if (!view.live->prepared) {
+        auto base = std::static_pointer_cast<const Space>(view.engine_data);
+        Result<LiveSpace> made = prepare_live_space(base);
+        if (!made) return Error{made.error()};
+        view.live->prepared = std::make_shared<const LiveSpace>(std::move(*made));
+      }
+      live = std::static_pointer_cast<const LiveSpace>(view.live->prepared);
+    }
+    Result<Space> s = live_reembed(*live, params, &cancel);
+    if (!s) return Error{s.error()};
+    SpaceView out = make_space_view(std::make_shared<const Space>(std::move(*s)), view.name);
+    out.live = view.live;
+    return out;
+  };
   e.preprocess_clips = [](const std::vector<std::string>& files,
                           const SpaceParameters& params) -> Result<std::vector<ClipInfo>> {
     std::vector<SourceClip> clips;

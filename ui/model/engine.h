@@ -8,6 +8,7 @@
 #include <cstdint>
 #include <functional>
 #include <memory>
+#include <mutex>
 #include <string>
 #include <vector>
 
@@ -66,6 +67,15 @@ struct ClipInfo : SpaceClip {
   bool reference = false;  // the medoid clip the others were warped to
 };
 
+// Where the engine keeps what live re-embedding prepared for a space (its feature distances:
+// core/space/live_reembed.h), opaque here. The editor makes one per space on its first live
+// change; the spaces that re-embedding makes share it. Only the worker touches `prepared`,
+// under `mutex`.
+struct LiveSlot {
+  std::mutex mutex;
+  std::shared_ptr<const void> prepared;
+};
+
 // What the editor knows of a loaded space. Valid when points.size() == point_names.size()
 // and every quantity column has one value per point. `coords` holds every point's full
 // coordinates (row-major, points.size() x dims); empty: the space is the points' (x, y)
@@ -92,6 +102,7 @@ struct SpaceView {
   // (conversions, hierarchies left out), one line each; the editor shows them.
   std::vector<std::string> read_notes;
   std::shared_ptr<const void> engine_data;
+  std::shared_ptr<LiveSlot> live;  // null until the first live change
 };
 
 // What solving for a target gives (Engine::solve_target): the point, its motion (with the
@@ -157,6 +168,12 @@ struct Engine {
   std::function<Result<TargetSolveOutput>(const SpaceView& space, const std::string& target,
                                           bool exact, int k)>
       solve_target;
+  // Live re-embedding (`manimo reembed`): `space` with params' neighbors, epsilon, lambda and
+  // samples, from its samples; runs on a worker thread like build_space. The first call on a
+  // space prepares space.live (not cancellable: it is needed anyway); the result shares it.
+  std::function<Result<SpaceView>(const SpaceView& space, const SpaceParameters& params,
+                                  const std::atomic<bool>& cancel)>
+      live_reembed;
 };
 
 }  // namespace manimo::ui

@@ -3,6 +3,7 @@
 #include <imgui.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 
 #include "ui/actions/editor_actions.h"
@@ -18,6 +19,63 @@ ScreenRect plot_lines(const char* id, const std::vector<float>& values, float lo
   const ImVec2 a = ImGui::GetItemRectMin(), b = ImGui::GetItemRectMax();
   return {a.x, a.y, b.x, b.y};
 }
+
+namespace {
+// The last slider's frame (without its label).
+ScreenRect last_slider_rect() {
+  const ImVec2 a = ImGui::GetItemRectMin(), b = ImGui::GetItemRectMax();
+  return {a.x, a.y, a.x + ImGui::CalcItemWidth(), b.y};
+}
+
+// The active space's k, lambda and N as sliders: every change re-embeds it on a worker from
+// the samples it has (ui/actions/live_actions.cpp); the plot follows as results come.
+void live_sliders(EditorState& state, const Engine& engine) {
+  LoadedSpace* space = active_space(state);
+  if (!space || !engine.live_reembed) return;
+  LiveRebuildState& live = state.live;
+  int clips = 0;
+  for (const PlotPoint& pt : space->view.points) clips += pt.kind == PointKind::SourceClip;
+  const SpaceParameters& built =
+      space->live_original ? space->live_original->view.params : space->view.params;
+  const bool filter = built.passes == 1 && built.samples > clips;
+  SpaceParameters p = live.params;
+  bool changed = false;
+  ImGui::TextUnformatted("Live re-embedding: the plot follows the sliders");
+  ImGui::PushItemWidth(160);
+  int k = p.epsilon > 0 ? 0 : p.neighbors;
+  if (ImGui::SliderInt("k (0 = auto)##live", &k, 0, 30)) {
+    p.neighbors = k, p.epsilon = 0, changed = true;
+  }
+  live.slider_rects[0] = last_slider_rect();
+  if (!filter) ImGui::BeginDisabled();
+  float lambda = static_cast<float>(p.lambda);
+  if (ImGui::SliderFloat("lambda##live", &lambda, 0.5f, 3.0f, "%.2f")) {
+    p.lambda = std::round(lambda * 100.0) / 100.0, changed = true;
+  }
+  live.slider_rects[1] = last_slider_rect();
+  int n = p.samples;
+  if (ImGui::SliderInt("samples N##live", &n, clips, std::max(clips + 1, built.samples))) {
+    p.samples = n, changed = true;
+  }
+  live.slider_rects[2] = last_slider_rect();
+  if (!filter) {
+    ImGui::EndDisabled();
+    ImGui::TextDisabled("lambda and N re-filter the samples of a one-pass resampled build");
+  }
+  ImGui::PopItemWidth();
+  if (changed) editor_live_change(state, engine, p);
+  if (editor_live_busy(state))
+    ImGui::TextDisabled("re-embedding...");
+  else if (live.updates > 0)
+    ImGui::TextDisabled("last: %.0f ms from the slider to the plot", 1e3 * live.last_latency_s);
+  if (!live.error.empty())
+    ImGui::TextColored(ImVec4(1.0f, 0.45f, 0.4f, 1.0f), "%s", live.error.c_str());
+  if (space->live_original) {
+    if (ImGui::Button("Revert to the built space")) editor_live_revert(state, engine);
+  }
+  ImGui::Separator();
+}
+}  // namespace
 
 void build_panel(EditorState& state, const Engine& engine) {
   SpaceParameters& p = state.build.params;
@@ -42,6 +100,7 @@ void build_panel(EditorState& state, const Engine& engine) {
     }
     ImGui::Separator();
   }
+  if (!running) live_sliders(state, engine);
   if (running) ImGui::BeginDisabled();
   ImGui::PushItemWidth(120);
   ImGui::InputInt("dims", &p.dims);

@@ -336,6 +336,7 @@ SceneRequest editor_frame(EditorState& state, const Engine& engine,
                           const render::ViewportImage& viewport, double dt_s) {
   SceneRequest req;
   editor_poll_build(state, engine);
+  editor_poll_live(state, engine);
   editor_poll_preprocessing(state);
   on_space_shown(state, engine);
   playback_advance(state.playback, dt_s);
