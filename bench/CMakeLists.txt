@@ -9,7 +9,8 @@ endif()
 
 file(GLOB BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_executable(manimo_bench EXCLUDE_FROM_ALL ${BENCH_SOURCES})
-target_link_libraries(manimo_bench PRIVATE manimo_core benchmark::benchmark benchmark::benchmark_main)
+target_link_libraries(manimo_bench PRIVATE manimo_core manimo_ui_actions benchmark::benchmark
+                      benchmark::benchmark_main)  # ui: the editor's live re-embedding path
 # Its sources include each other from the repo root ("bench/bench_support.h"), as app/ does.
 set(bench_root ${CMAKE_BINARY_DIR}/include/manimo_bench)
 file(MAKE_DIRECTORY ${bench_root})

@@ -24,6 +24,7 @@ import tempfile
 BEGIN, END = "<!-- bench-table:begin -->", "<!-- bench-table:end -->"
 FRAME_BUDGET_MS = 1000.0 / 60.0
 BUILD_BUDGET_S = 5.0
+LIVE_BUDGET_S = 0.100  # issue 12: a slider change to the new plot, 500-sample space
 STARTUP_BUDGET_S = 2.0
 
 
@@ -50,7 +51,7 @@ class Bench:
     def get(self, prefix):
         """(run, None) or (None, why)."""
         for name, b in self.runs.items():
-            base = re.sub(r"/(iterations:\d+|process_time|real_time)", "", name)
+            base = re.sub(r"/(iterations:\d+|process_time|real_time|manual_time)", "", name)
             if base == prefix:
                 if b.get("error_occurred"):
                     return None, b.get("error_message", "error")
@@ -237,6 +238,20 @@ def rows_for(d):
                          fmt_ratio(old_wall / wall, old_cpu / cpu if cpu > 0 else None)))
         else:
             rows.append((what, mine, fmt_time(cpu), old_what, "-", "-"))
+    # 4c. Live re-embedding: from a slider change to the new plot, through the editor's path.
+    for space, label in [("DemoWalks500", "demo walks"), ("BandaiWalks500", "35 Bandai walks")]:
+        for arg, slider in [(0, "k"), (1, "lambda"), (2, "N")]:
+            b, why = bench.get(f"BM_LiveRebuild_{space}/slider:{arg}")
+            what = f"Live re-embedding, {label} built with --samples 500: {slider} slider change to new plot"
+            if not b:
+                skipped(what, why, "100 ms budget")
+                continue
+            mine = (f"mean {b['mean_ms']:.1f} ms, p95 {b['p95_ms']:.1f} ms ({int(b['samples'])} samples; "
+                    f"the first change also prepares: {b['prepare_ms']:.0f} ms)")
+            rows.append((what, mine, fmt_time(Bench.seconds(b, "cpu_time")),
+                         "100 ms budget (a full build of it)", f"100 ms ({b['full_build_s']:.2f} s)",
+                         fmt_ratio(LIVE_BUDGET_S * 1e3 / b["p95_ms"]) + " (p95)"))
+
     agree, why = bench.get("BM_ProjectAgreement_BandaiWalks2000")
     what = "`project`: stored terms against re-running ISOMAP, leave-one-out walks (distance / extent)"
     if agree:
@@ -357,6 +372,9 @@ def self_test():
              "bytes_per_second": 5e7, "frames_per_s": 2.5e4},
             {"name": "BM_Isomap/set:0/process_time/real_time", "run_name": "BM_Isomap/set:0/process_time/real_time",
              "run_type": "iteration", "real_time": 1.0, "cpu_time": 1.0, "time_unit": "ms", "n": 35, "k": 6},
+            {"name": "BM_LiveRebuild_DemoWalks500/slider:0/iterations:20/process_time/manual_time",
+             "run_type": "iteration", "real_time": 40.0, "cpu_time": 42.0, "time_unit": "ms", "mean_ms": 40.0,
+             "p95_ms": 50.0, "samples": 516, "prepare_ms": 150.0, "full_build_s": 0.4},
             {"name": "BM_Synthesis_DemoGrabs/process_time/real_time", "run_type": "iteration",
              "error_occurred": True, "error_message": "SKIPPED: data absent"}]}
         with open(os.path.join(d, "manimo_bench.json"), "w") as f:
@@ -370,7 +388,7 @@ def self_test():
         t = table(d)
         expect = ["4.00× (CPU 2.00×)", "200.0 MB/s", "2.00× (CPU 3.00×)", "| SKIPPED: data absent |",
                   "mean 10.00 ms, p95 12.00 ms, 100.0 fps (300 frames, median of 3 runs)",
-                  "1.67× (CPU 2.08×)"]
+                  "1.67× (CPU 2.08×)", "mean 40.0 ms, p95 50.0 ms (516 samples", "2.00× (p95)"]
         missing = [e for e in expect if e not in t]
         if missing:
             print(t)
