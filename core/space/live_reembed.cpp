@@ -8,7 +8,9 @@
 #include <utility>
 
 #include "core/base/number_text.h"
+#include "core/base/parallel_for.h"
 #include "core/embed/features.h"
+#include "core/motion/motion_blend.h"
 #include "core/embed/isomap.h"
 #include "core/space/resample.h"
 #include "core/space/space_builder.h"
@@ -70,14 +72,6 @@ Result<LiveSpace> prepare_live_space(std::shared_ptr<const Space> base, CancelFl
   LiveSpace live;
   live.base = base;
   live.embedded = embedded;
-  std::vector<const Motion*> motions;
-  for (int i = 0; i < embedded; ++i) motions.push_back(&s.samples[i]);
-  const Eigen::MatrixXd features = feature_matrix(motions, space_feature_basis(s), cancel);
-  if (cancel_requested(cancel)) return Error{kCancelledError};
-  live.distances = pairwise_distances(features, cancel);
-  if (cancel_requested(cancel)) return Error{kCancelledError};
-  live.pivots = choose_projection_pivots(features, live.distances, n0);
-
   const SpaceParameters& p = s.parameters;
   const int d = static_cast<int>(s.clip_coords.cols());
   if (embedded == n0)
@@ -90,20 +84,53 @@ Result<LiveSpace> prepare_live_space(std::shared_ptr<const Space> base, CancelFl
   live.volume = reachable_volume(s.clip_coords);
   if (live.can_filter && !(live.volume > 0))
     live.can_filter = false, live.why_not_filter = "the clips span no region to resample";
-  if (live.can_filter)
+  live.made = s.resample_coords.topRows(embedded);
+  if (live.can_filter) {
     live.built_threshold =
         p.lambda * uniform_nearest_spacing(live.volume, std::max(p.samples, n0), d);
+    // The extra samples: resampling goes on from the built set, blending the clips only.
+    ResampleOptions o;
+    o.target_samples = live_pool_target(n0, p.samples);
+    o.lambda = p.lambda;
+    o.seed = p.seed + 1;
+    o.time_limit_s = std::max(1.0, p.time_limit_s);
+    o.start_samples = n0;
+    std::vector<Motion> no_motions;
+    auto extended = dense_resample(live.made, no_motions, live.extra_recipes, s.body(), o, {}, cancel);
+    if (!extended) return Error{"live re-embedding: " + extended.error()};
+    if (extended->cancelled) return Error{kCancelledError};
+    live.extra.resize(live.extra_recipes.size());
+    parallel_for(static_cast<int>(live.extra.size()), [&](int i) {
+      const SampleRecipe& r = live.extra_recipes[i];
+      std::vector<const Motion*> from;
+      for (int src : r.sources) from.push_back(&s.samples[src]);
+      blend_motions(from, r.weights, s.body(), live.extra[i]);
+    });
+  }
+  std::vector<const Motion*> motions;
+  for (int i = 0; i < embedded; ++i) motions.push_back(&s.samples[i]);
+  for (const Motion& m : live.extra) motions.push_back(&m);
+  const Eigen::MatrixXd features = feature_matrix(motions, space_feature_basis(s), cancel);
+  if (cancel_requested(cancel)) return Error{kCancelledError};
+  live.distances = pairwise_distances(features, cancel);
+  if (cancel_requested(cancel)) return Error{kCancelledError};
+  live.pivots = choose_projection_pivots(features, live.distances, n0);
   // r_i: each dense sample's spacing when made, relative to the built tau.
-  for (int i = n0; i < embedded; ++i) {
+  for (int i = n0; i < live.pool(); ++i) {
     double nearest2 = std::numeric_limits<double>::infinity();
     for (int j = 0; j < i; ++j)
-      nearest2 = std::min(nearest2, (s.resample_coords.row(i) - s.resample_coords.row(j)).squaredNorm());
+      nearest2 = std::min(nearest2, (live.made.row(i) - live.made.row(j)).squaredNorm());
     const double r = live.built_threshold > 0 ? std::sqrt(nearest2) / live.built_threshold : 1.0;
     // A hair below, so the space's own tau keeps exactly its samples despite rounding.
     live.spacing_scale.push_back(std::min(1.0, r) * (1.0 - 1e-9));
   }
   live.prepare_s = since(t0);
   return live;
+}
+
+int live_pool_target(int clips, int samples) {
+  const long target = clips + static_cast<long>(kLivePoolFactor) * std::max(0, samples - clips);
+  return static_cast<int>(std::min<long>(target, kMaxExactReembedSamples));
 }
 
 std::vector<int> live_dense_selection(const LiveSpace& live, double lambda, int samples,
@@ -113,7 +140,7 @@ std::vector<int> live_dense_selection(const LiveSpace& live, double lambda, int 
   std::vector<int> kept;
   if (threshold) *threshold = 0;
   if (!live.can_filter) {
-    for (int i = n0; i < live.embedded; ++i) kept.push_back(i);
+    for (int i = n0; i < live.pool(); ++i) kept.push_back(i);
     return kept;
   }
   const int target = std::max(samples, n0);
@@ -123,18 +150,18 @@ std::vector<int> live_dense_selection(const LiveSpace& live, double lambda, int 
   const double tau = lambda * uniform_nearest_spacing(live.volume, target, d);
   std::vector<int> points;  // the clips and the samples kept so far
   for (int i = 0; i < n0; ++i) points.push_back(i);
-  std::vector<bool> taken(static_cast<size_t>(live.embedded), false);
+  std::vector<bool> taken(static_cast<size_t>(live.pool()), false);
   // When the made samples run out before N, tau shrinks by 10 % and the rest are filtered
   // again, as resampling shrinks it when candidates run out (resample.h).
   double scale = 1.0;
   for (int shrink = 0; shrink <= kLiveMaxShrinks && static_cast<int>(kept.size()) < want;
        ++shrink, scale *= 0.9) {
-    for (int i = n0; i < live.embedded && static_cast<int>(kept.size()) < want; ++i) {
+    for (int i = n0; i < live.pool() && static_cast<int>(kept.size()) < want; ++i) {
       if (taken[i]) continue;
       const double t = scale * tau * live.spacing_scale[i - n0], t2 = t * t;
       bool far_enough = true;
       for (int j : points)
-        if ((s.resample_coords.row(i) - s.resample_coords.row(j)).squaredNorm() < t2) {
+        if ((live.made.row(i) - live.made.row(j)).squaredNorm() < t2) {
           far_enough = false;
           break;
         }
@@ -171,9 +198,16 @@ Result<Space> live_reembed(const LiveSpace& live, const SpaceParameters& params,
 
   LiveStats stats;
   const int n0 = b.clip_count();
-  std::vector<int> dense = live_dense_selection(live, params.lambda, params.samples, &stats.threshold);
+  // The space's own lambda and N keep the build's samples, even where it made fewer than N.
+  std::vector<int> dense;
+  if (refilter) {
+    dense = live_dense_selection(live, params.lambda, params.samples, &stats.threshold);
+  } else {
+    for (int i = n0; i < live.embedded; ++i) dense.push_back(i);
+    stats.threshold = live.built_threshold;
+  }
   stats.kept = static_cast<int>(dense.size());
-  stats.available = live.embedded - n0;
+  stats.available = live.pool() - n0;
   stats.select_s = since(t0);
   if (cancel_requested(cancel)) return Error{kCancelledError};
 
@@ -207,7 +241,7 @@ Result<Space> live_reembed(const LiveSpace& live, const SpaceParameters& params,
   s.samples.assign(b.samples.begin(), b.samples.begin() + n0);
 
   // As build_space: resampling happens when N exceeds the clip count.
-  const bool resampled = params.samples > n0 && live.embedded > n0;
+  const bool resampled = params.samples > n0 && live.pool() > n0;
   auto pivots_of = [&](const std::vector<int>& rows) {
     ProjectionPivots p;
     p.pivots = live.pivots.pivots;
@@ -230,13 +264,15 @@ Result<Space> live_reembed(const LiveSpace& live, const SpaceParameters& params,
     if (!refilter)
       for (const std::string& n : b.notes)
         if (n.rfind("resampling pass", 0) == 0) s.notes.push_back(n);
+    // One pass (and the extra samples): every recipe's sources are clips, all kept.
     for (int i : dense) {
-      s.samples.push_back(b.samples[i]);
-      s.recipes.push_back(b.recipes[i - n0]);  // one pass: its sources are clips, all kept
+      const bool built = i < live.embedded;
+      s.samples.push_back(built ? b.samples[i] : live.extra[i - live.embedded]);
+      s.recipes.push_back(built ? b.recipes[i - n0] : live.extra_recipes[i - live.embedded]);
     }
-    s.resample_coords.resize(static_cast<Eigen::Index>(rows.size()), b.resample_coords.cols());
+    s.resample_coords.resize(static_cast<Eigen::Index>(rows.size()), live.made.cols());
     for (size_t r = 0; r < rows.size(); ++r)
-      s.resample_coords.row(static_cast<Eigen::Index>(r)) = b.resample_coords.row(rows[r]);
+      s.resample_coords.row(static_cast<Eigen::Index>(r)) = live.made.row(rows[r]);
     const Eigen::MatrixXd distances = gather(live.distances, rows);
     if (cancel_requested(cancel)) return Error{kCancelledError};
     auto embedded = isomap(distances, o);
@@ -258,9 +294,11 @@ Result<Space> live_reembed(const LiveSpace& live, const SpaceParameters& params,
     std::string note = "live re-embedding of the samples a build made at " + k_text(bp) +
                        ", lambda " + number_text(bp.lambda) + ", N " + std::to_string(bp.samples);
     if (resampled)
-      note += ": kept " + std::to_string(stats.kept) + " of " + std::to_string(stats.available);
+      note += ": kept " + std::to_string(stats.kept) + " of " + std::to_string(stats.available) +
+              " (" + std::to_string(live.embedded - n0) + " built, " +
+              std::to_string(live.extra.size()) + " extra)";
     if (resampled && refilter && n0 + stats.kept < params.samples)
-      note += " (" + std::to_string(params.samples - n0) + " asked: the build made no more)";
+      note += " (" + std::to_string(params.samples - n0) + " asked: no more were made)";
     note += "; a full build with these parameters makes new samples";
     s.notes.push_back(note);
   }

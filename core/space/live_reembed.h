@@ -2,11 +2,13 @@
 // space embedded again with another ISOMAP k (or epsilon), eq. (3) lambda or sample count
 // N, from what its build already made, in tens of milliseconds instead of a full build.
 //
-// prepare_live_space does the expensive part once: the feature distances between all the
-// space's embedded samples (clips and dense samples), the projection pivots' exact
-// distances, and each dense sample's spacing when it was made. live_reembed then only
-//   1. picks the dense samples (lambda, N): the samples already made are re-filtered with
-//      eq. (3) in the order they were made: sample i is kept when its point (where
+// prepare_live_space does the expensive part once: it makes as many dense samples again
+// (the pool: the build's samples, then extra ones resampled from the clips at the pool's
+// size, seed + 1, so that lambda can choose among more than N and N can grow), and the
+// feature distances between all of them, the projection pivots' exact distances, and each
+// sample's spacing when it was made. live_reembed then only
+//   1. picks the dense samples (lambda, N): the pool is re-filtered with eq. (3) in the
+//      order it was made (the build's samples first): sample i is kept when its point (where
 //      resampling made it) is at least tau * r_i from every clip and every sample kept
 //      before it, until N samples are kept. tau = lambda * s_N as in resample.h;
 //      r_i = min(1, m_i / tau_built), m_i its distance to the nearest earlier sample in
@@ -22,7 +24,8 @@
 // without dense samples is exactly build_space with the new k. What differs: a full build
 // with another k, lambda or N resamples from scratch (new samples, made from the clips'
 // embedding at that k), while here the samples stay the ones made at the space's k, filtered
-// by the rule above; a larger N than the build made keeps what is there (a note says so);
+// by the rule above; a lambda below the build's keeps the build's samples (they are far
+// enough apart), and N beyond the pool keeps what is there (a note says so);
 // such results carry a note naming the space's build parameters. Only one-pass builds
 // re-filter their samples (a later pass makes samples in another embedding); k and epsilon
 // work on any space of at most kMaxExactReembedSamples samples.
@@ -42,22 +45,32 @@ namespace manimo {
 
 constexpr int kLiveMaxShrinks = 20;
 
-// Valid when made by prepare_live_space from `base` (which must not change afterwards):
-// distances is embedded x embedded over base's first `embedded` samples (clips then dense
-// samples, placed ones excluded), pivot_distances pivots x embedded, spacing_scale one
-// entry per dense sample. Never changed by live_reembed, so several may run on it at once.
+// Valid when made by prepare_live_space from `base` (which must not change afterwards). The
+// pool is base's first `embedded` samples (clips, then the dense samples; placed ones
+// excluded) followed by the extra samples; distances and made cover the whole pool,
+// pivot_distances too, spacing_scale its dense part. Never changed by live_reembed, so
+// several may run on it at once.
 struct LiveSpace {
   std::shared_ptr<const Space> base;
-  int embedded = 0;                  // base's clips + dense samples (placed samples excluded)
-  Eigen::MatrixXd distances;         // their feature distances
-  ProjectionPivots pivots;           // among the clips, with exact distances to all of them
-  std::vector<double> spacing_scale;  // r_i per dense sample (see the header)
-  double volume = 0;                 // V of eq. (3) over the clips' embedding
-  double built_threshold = 0;        // tau of the base's own lambda and N
-  bool can_filter = false;           // lambda and N can change (a one-pass resampled build)
-  std::string why_not_filter;        // else why not, one line
-  double prepare_s = 0;              // what preparing took
+  int embedded = 0;                 // base's clips + dense samples (placed samples excluded)
+  std::vector<Motion> extra;        // the extra samples (blends of the clips)...
+  std::vector<SampleRecipe> extra_recipes;  // ...and their recipes
+  Eigen::MatrixXd made;             // each pool sample's point where resampling made it
+  Eigen::MatrixXd distances;        // the pool's feature distances
+  ProjectionPivots pivots;          // among the clips, with exact distances to the pool
+  std::vector<double> spacing_scale;  // r_i per dense pool sample (see the header)
+  double volume = 0;                // V of eq. (3) over the clips' embedding
+  double built_threshold = 0;       // tau of the base's own lambda and N
+  bool can_filter = false;          // lambda and N can change (a one-pass resampled build)
+  std::string why_not_filter;       // else why not, one line
+  double prepare_s = 0;             // what preparing took
+  int pool() const { return static_cast<int>(made.rows()); }
 };
+
+// The pool's size for a build of `clips` clips and N = `samples`: as many dense samples again
+// (kLivePoolFactor times the build's), within kMaxExactReembedSamples.
+constexpr int kLivePoolFactor = 2;
+int live_pool_target(int clips, int samples);
 
 // Errors: a space with pending samples, more than kMaxExactReembedSamples embedded samples,
 // cancellation.

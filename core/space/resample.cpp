@@ -194,7 +194,9 @@ Result<ResampleStats> dense_resample(Eigen::MatrixXd& coords, std::vector<Motion
   std::vector<int> nn(m);
   std::vector<double> nd(m), w(m), p(d), y(d);
   std::vector<Eigen::Index> nn_index(m);
-  const Eigen::MatrixXd start = coords;
+  const int starts = o.start_samples > 0 ? std::min(o.start_samples, n0) : n0;
+  if (starts < m) return Error{"resampling needs at least " + std::to_string(m) + " starting samples"};
+  const Eigen::MatrixXd start = coords.topRows(starts);
   const StartTree start_tree(static_cast<size_t>(d), std::cref(start), 10);
   PointCloud cloud{&pts, d, static_cast<size_t>(n0)};
   DynamicTree tree(d, cloud, nanoflann::KDTreeSingleIndexAdaptorParams(10),

@@ -60,6 +60,10 @@ struct ResampleOptions {
   std::uint64_t seed = 1;
   long patience = 2000;          // rejections in a row before tau shrinks by 10 %
   long max_idle_tries = 100000;  // stop when this many candidates in a row are rejected
+  // > 0: only the first start_samples rows are the pass's starting samples (blended, step 2);
+  // all rows still count for eq. (3). 0: every row (a build's pass). Live re-embedding
+  // (live_reembed.h) adds samples to a one-pass set this way: blends of the clips alone.
+  int start_samples = 0;
 };
 
 struct ResampleStats {

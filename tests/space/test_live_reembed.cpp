@@ -4,6 +4,7 @@
 // live is one clear error line.
 #include <doctest/doctest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <memory>
 
@@ -155,7 +156,7 @@ TEST_CASE("lambda and N re-filter the built samples with eq. (3)") {
     auto re = live_reembed(live, p, nullptr, &stats);
     REQUIRE_MESSAGE(re.ok(), re.error());
     CHECK(stats.kept == 150 - n0);
-    CHECK(stats.available == made);
+    CHECK(stats.available == live.pool() - n0);
     CHECK(re->embedded_count() == 150);
     CHECK(re->parameters.samples == 150);
     CHECK(stats.threshold > live.built_threshold);
@@ -171,32 +172,55 @@ TEST_CASE("lambda and N re-filter the built samples with eq. (3)") {
     CHECK(mean_nearest_spacing(re->resample_coords.topRows(embedded)) >
           mean_nearest_spacing(base->resample_coords.topRows(base->embedded_count())));
   }
-  SUBCASE("a larger lambda keeps fewer before its tau shrinks, all of them at least tau apart") {
+  SUBCASE("a larger lambda: the kept samples are at least its final tau apart") {
     double tau = 0;
     const std::vector<int> kept = live_dense_selection(live, 2.0, base->parameters.samples, &tau);
     CHECK(tau > 0);
-    CHECK(static_cast<int>(kept.size()) <= made);
-    // Every kept sample is at least the final tau (times its own shrink factor) from the
-    // clips and the kept samples made before it.
+    CHECK(static_cast<int>(kept.size()) == base->parameters.samples - n0);
+    // Any two kept samples are at least the final tau, times the smaller of their shrink
+    // factors, apart where they were made (each was checked against those kept before it at
+    // a tau no smaller than the final one); each is that far from every clip too.
     for (size_t a = 0; a < kept.size(); ++a) {
-      double nearest = 1e300;
+      const double ra = live.spacing_scale[kept[a] - n0];
       for (int c = 0; c < n0; ++c)
-        nearest = std::min(nearest, (base->resample_coords.row(kept[a]) -
-                                     base->resample_coords.row(c)).norm());
-      for (size_t b = 0; b < a; ++b)
-        nearest = std::min(nearest, (base->resample_coords.row(kept[a]) -
-                                     base->resample_coords.row(kept[b])).norm());
-      CHECK(nearest >= tau * live.spacing_scale[kept[a] - n0] * (1 - 1e-9));
+        CHECK((live.made.row(kept[a]) - live.made.row(c)).norm() >= tau * ra * (1 - 1e-9));
+      for (size_t b = 0; b < a; ++b) {
+        const double r = std::min(ra, live.spacing_scale[kept[b] - n0]);
+        CHECK((live.made.row(kept[a]) - live.made.row(kept[b])).norm() >= tau * r * (1 - 1e-9));
+      }
     }
   }
-  SUBCASE("a larger N than the build made keeps all it made, and says so") {
+  SUBCASE("a larger lambda at the built N takes extra samples for built ones too close") {
     SpaceParameters p = base->parameters;
-    p.samples = 2000;
+    p.lambda = 1.5;
     LiveStats stats;
     auto re = live_reembed(live, p, nullptr, &stats);
     REQUIRE_MESSAGE(re.ok(), re.error());
     CHECK(stats.kept == made);
-    CHECK(re->notes.back().find("the build made no more") != std::string::npos);
+    const std::vector<int> kept = live_dense_selection(live, p.lambda, p.samples);
+    const long extra = std::count_if(kept.begin(), kept.end(),
+                                     [&](int i) { return i >= live.embedded; });
+    MESSAGE("lambda 1.5: ", extra, " of ", kept.size(), " kept samples are extra ones");
+    CHECK(extra > 0);
+    // The extra samples are blends of the clips, as the built ones.
+    for (int i : kept)
+      if (i >= live.embedded)
+        for (int src : live.extra_recipes[i - live.embedded].sources) CHECK(src < n0);
+  }
+  SUBCASE("a larger N grows into the extra samples; beyond the pool it keeps all, and says so") {
+    CHECK(live.pool() - n0 > made);
+    CHECK(live.pool() <= live_pool_target(n0, base->parameters.samples));
+    SpaceParameters p = base->parameters;
+    p.samples = 400;
+    LiveStats stats;
+    auto re = live_reembed(live, p, nullptr, &stats);
+    REQUIRE_MESSAGE(re.ok(), re.error());
+    CHECK(stats.kept == std::min(400 - n0, live.pool() - n0));
+    p.samples = 2000;
+    re = live_reembed(live, p, nullptr, &stats);
+    REQUIRE_MESSAGE(re.ok(), re.error());
+    CHECK(stats.kept == live.pool() - n0);
+    CHECK(re->notes.back().find("no more were made") != std::string::npos);
   }
 }
 

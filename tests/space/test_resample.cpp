@@ -256,3 +256,28 @@ TEST_CASE("resampling works in 1 and 3 dimensions") {
     CHECK(r.recipes.front().sources.size() == static_cast<size_t>(d + 1));
   }
 }
+
+TEST_CASE("start_samples: resampling goes on from a grown set, blending the first rows only") {
+  const int n0 = 20;
+  auto [coords, recipes] = resample_random_points(n0, 2, 7, 200);
+  const Eigen::MatrixXd before = coords;
+  std::vector<Motion> none;
+  ResampleOptions o;
+  o.target_samples = 400;
+  o.seed = 8;
+  o.start_samples = n0;
+  auto r = dense_resample(coords, none, recipes, 1, o);
+  REQUIRE_MESSAGE(r.ok(), r.error());
+  CHECK(r->reached_target);
+  REQUIRE(coords.rows() == 400);
+  CHECK(coords.topRows(200) == before);  // the set it went on from is untouched
+  for (size_t i = 180; i < recipes.size(); ++i)
+    for (int src : recipes[i].sources) CHECK(src < n0);
+  // Eq. (3) against every row, old and new: the new ones keep their distance from all.
+  const double tau = r->threshold;
+  for (int i = 200; i < 400; ++i)
+    for (int j = 0; j < i; ++j) CHECK((coords.row(i) - coords.row(j)).norm() >= tau * (1 - 1e-12));
+  o.start_samples = 2;  // fewer than d + 1
+  o.target_samples = 500;
+  CHECK_FALSE(dense_resample(coords, none, recipes, 1, o).ok());
+}

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "core/space/live_reembed.h"
 #include "ui/actions/editor_actions.h"
 #include "ui/panels/panels.h"
 
@@ -54,7 +55,8 @@ void live_sliders(EditorState& state, const Engine& engine) {
   }
   live.slider_rects[1] = last_slider_rect();
   int n = p.samples;
-  if (ImGui::SliderInt("samples N##live", &n, clips, std::max(clips + 1, built.samples))) {
+  if (ImGui::SliderInt("samples N##live", &n, clips,
+                       std::max(clips + 1, live_pool_target(clips, built.samples)))) {
     p.samples = n, changed = true;
   }
   live.slider_rects[2] = last_slider_rect();
