@@ -287,3 +287,31 @@ TEST_CASE("the core engine re-embeds a built space live, preparing it once") {
   CHECK(state.live.error.find("connected components; use a larger k") != std::string::npos);
   CHECK(static_cast<const Space*>(active_space(state)->view.engine_data.get()) == shown);
 }
+
+TEST_CASE_FIXTURE(FakeEditor, "showing the sliders prepares the space once, on a worker") {
+  std::atomic<int> prepared{0};
+  engine.live_prepare = [&](const SpaceView& view) -> Status {
+    CHECK(view.live != nullptr);
+    ++prepared;
+    return ok_status();
+  };
+  LiveFake live;
+  live.install(engine);
+  SpaceView b = small_built_space();
+  b.name = "grabs";
+  editor_add_space(state, small_built_space(), true);
+  editor_add_space(state, b, false);
+  for (int i = 0; i < 3; ++i) {
+    panel_frame(state, engine);
+    editor_wait_for_running_jobs(state);
+  }
+  CHECK(prepared == 1);
+  editor_set_active_space(state, engine, 1);
+  for (int i = 0; i < 3; ++i) {
+    panel_frame(state, engine);
+    editor_wait_for_running_jobs(state);
+  }
+  CHECK(prepared == 2);
+  CHECK(live.call_count() == 0);  // preparing is not re-embedding: the spaces are as built
+  CHECK(state.live.updates == 0);
+}

@@ -292,6 +292,7 @@ void editor_wait_for_running_jobs(EditorState& state) {
   for (BackgroundBuild& b : state.build.background) job_wait<SpaceView>(*b.job);
   if (state.preprocessing.job) job_wait(*state.preprocessing.job);
   if (state.live.job) job_wait(*state.live.job);
+  if (state.live.prepare_job) job_wait(*state.live.prepare_job);
 }
 
 bool editor_builds_pending(const EditorState& state) {

@@ -127,6 +127,9 @@ void editor_poll_live(EditorState& state, const Engine& engine);
 // Brings back the space as it was before its first live change (and its pins' file key).
 bool editor_live_revert(EditorState& state, const Engine& engine);
 bool editor_live_busy(const EditorState& state);  // a live job running or pending
+// Prepares the active space for live changes on a worker, once per space (the build panel
+// calls it every frame it shows the sliders), so the first change is as quick as the next.
+void editor_live_prepare(EditorState& state, const Engine& engine);
 
 // Starts preprocessing the active space's clip files (cycle and time warp per clip), and
 // picks the result up when ready, filling the space's ClipInfo (matched by file).

@@ -188,6 +188,9 @@ struct LiveRebuildState {
   int updates = 0;            // re-embedded spaces shown so far
   double last_latency_s = 0;  // from the slider change to the new plot, for the last one shown
   ScreenRect slider_rects[3];  // k, lambda, N as drawn last frame (for tests)
+  // Preparing the shown space ahead of the first change (editor_live_prepare), once a slot.
+  std::unique_ptr<Job<bool>> prepare_job;
+  const LiveSlot* prepare_asked = nullptr;
 };
 constexpr double kLiveStaleAfterS = 0.15;
 

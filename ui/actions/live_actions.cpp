@@ -88,6 +88,29 @@ void show_result(EditorState& state, const Engine& engine, LoadedSpace& space, S
 
 }  // namespace
 
+void editor_live_prepare(EditorState& state, const Engine& engine) {
+  LiveRebuildState& live = state.live;
+  if (live.prepare_job && job_running(*live.prepare_job)) return;
+  if (live.prepare_job) {
+    // A failure is said again, as an error line, by the first change that meets it.
+    (void)job_take_result(*live.prepare_job);
+    live.prepare_job.reset();
+  }
+  LoadedSpace* space = active_space(state);
+  if (!space || !engine.live_prepare) return;
+  if (!space->view.live) space->view.live = std::make_shared<LiveSlot>();
+  if (live.prepare_asked == space->view.live.get()) return;
+  live.prepare_asked = space->view.live.get();
+  live.prepare_job = std::make_unique<Job<bool>>();
+  job_start<bool>(*live.prepare_job,
+                  [hook = engine.live_prepare, view = space->view](JobControl&) -> Result<bool> {
+                    lower_current_thread_priority();  // the user may not touch the sliders
+                    Status s = hook(view);
+                    if (!s) return Error{s.error()};
+                    return true;
+                  });
+}
+
 bool editor_live_busy(const EditorState& state) {
   return state.live.job != nullptr || state.live.has_pending;
 }

@@ -111,6 +111,7 @@ Engine make_core_engine() {
           e.solve_target);
   g.live_reembed = guarded<Result<SpaceView>(const SpaceView&, const SpaceParameters&,
                                              const std::atomic<bool>&)>(e.live_reembed);
+  g.live_prepare = guarded<Status(const SpaceView&)>(e.live_prepare);
   return g;
 }
 
@@ -200,22 +201,29 @@ Engine make_core_engine_unguarded() {
     return write_clip_file(path, motion);
   };
   e.solve_target = core_solve_target;
-  e.live_reembed = [](const SpaceView& view, const SpaceParameters& params,
-                      const std::atomic<bool>& cancel) -> Result<SpaceView> {
+  // The slot's preparation, made once under its mutex (whichever hook comes first).
+  auto prepared = [](const SpaceView& view) -> Result<std::shared_ptr<const LiveSpace>> {
     if (!view.live || !view.engine_data)
       return Error{"this space has no engine data to re-embed (it was not built or loaded)"};
-    std::shared_ptr<const LiveSpace> live;
-    {
-      std::lock_guard<std::mutex> lock(view.live->mutex);
-      if (!view.live->prepared) {
-        auto base = std::static_pointer_cast<const Space>(view.engine_data);
-        Result<LiveSpace> made = prepare_live_space(base);
-        if (!made) return Error{made.error()};
-        view.live->prepared = std::make_shared<const LiveSpace>(std::move(*made));
-      }
-      live = std::static_pointer_cast<const LiveSpace>(view.live->prepared);
+    std::lock_guard<std::mutex> lock(view.live->mutex);
+    if (!view.live->prepared) {
+      Result<LiveSpace> made =
+          prepare_live_space(std::static_pointer_cast<const Space>(view.engine_data));
+      if (!made) return Error{made.error()};
+      view.live->prepared = std::make_shared<const LiveSpace>(std::move(*made));
     }
-    Result<Space> s = live_reembed(*live, params, &cancel);
+    return std::static_pointer_cast<const LiveSpace>(view.live->prepared);
+  };
+  e.live_prepare = [prepared](const SpaceView& view) -> Status {
+    auto live = prepared(view);
+    if (!live) return Error{live.error()};
+    return ok_status();
+  };
+  e.live_reembed = [prepared](const SpaceView& view, const SpaceParameters& params,
+                              const std::atomic<bool>& cancel) -> Result<SpaceView> {
+    auto live = prepared(view);
+    if (!live) return Error{live.error()};
+    Result<Space> s = live_reembed(**live, params, &cancel);
     if (!s) return Error{s.error()};
     SpaceView out = make_space_view(std::make_shared<const Space>(std::move(*s)), view.name);
     out.live = view.live;

@@ -174,6 +174,9 @@ struct Engine {
   std::function<Result<SpaceView>(const SpaceView& space, const SpaceParameters& params,
                                   const std::atomic<bool>& cancel)>
       live_reembed;
+  // Prepares space.live ahead of the first change (the editor calls it on a worker when the
+  // sliders are shown): the same preparation, without re-embedding.
+  std::function<Status(const SpaceView& space)> live_prepare;
 };
 
 }  // namespace manimo::ui

@@ -33,6 +33,7 @@ ScreenRect last_slider_rect() {
 void live_sliders(EditorState& state, const Engine& engine) {
   LoadedSpace* space = active_space(state);
   if (!space || !engine.live_reembed) return;
+  editor_live_prepare(state, engine);  // ahead of the first change
   LiveRebuildState& live = state.live;
   int clips = 0;
   for (const PlotPoint& pt : space->view.points) clips += pt.kind == PointKind::SourceClip;
@@ -41,7 +42,7 @@ void live_sliders(EditorState& state, const Engine& engine) {
   const bool filter = built.passes == 1 && built.samples > clips;
   SpaceParameters p = live.params;
   bool changed = false;
-  ImGui::TextUnformatted("Live re-embedding: the plot follows the sliders");
+  ImGui::TextWrapped("Live re-embedding: the plot follows the sliders");
   ImGui::PushItemWidth(160);
   int k = p.epsilon > 0 ? 0 : p.neighbors;
   if (ImGui::SliderInt("k (0 = auto)##live", &k, 0, 30)) {
@@ -62,7 +63,9 @@ void live_sliders(EditorState& state, const Engine& engine) {
   live.slider_rects[2] = last_slider_rect();
   if (!filter) {
     ImGui::EndDisabled();
-    ImGui::TextDisabled("lambda and N re-filter the samples of a one-pass resampled build");
+    ImGui::PushStyleColor(ImGuiCol_Text, ImGui::GetStyleColorVec4(ImGuiCol_TextDisabled));
+    ImGui::TextWrapped("lambda and N re-filter the samples of a one-pass resampled build");
+    ImGui::PopStyleColor();
   }
   ImGui::PopItemWidth();
   if (changed) editor_live_change(state, engine, p);
@@ -70,8 +73,11 @@ void live_sliders(EditorState& state, const Engine& engine) {
     ImGui::TextDisabled("re-embedding...");
   else if (live.updates > 0)
     ImGui::TextDisabled("last: %.0f ms from the slider to the plot", 1e3 * live.last_latency_s);
-  if (!live.error.empty())
-    ImGui::TextColored(ImVec4(1.0f, 0.45f, 0.4f, 1.0f), "%s", live.error.c_str());
+  if (!live.error.empty()) {
+    ImGui::PushStyleColor(ImGuiCol_Text, ImVec4(1.0f, 0.45f, 0.4f, 1.0f));
+    ImGui::TextWrapped("%s", live.error.c_str());
+    ImGui::PopStyleColor();
+  }
   if (space->live_original) {
     if (ImGui::Button("Revert to the built space")) editor_live_revert(state, engine);
   }
