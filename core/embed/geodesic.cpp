@@ -174,6 +174,29 @@ void permute_back(Eigen::MatrixXd& g, const std::vector<int>& position) {
 
 }  // namespace
 
+RenumberedGraph breadth_first_renumbered(const NeighborGraph& graph) {
+  const int n = graph.node_count;
+  RenumberedGraph r;
+  r.order.reserve(n);
+  r.position.assign(n, -1);
+  for (int root = 0; root < n; ++root) {
+    if (r.position[root] >= 0) continue;
+    r.position[root] = static_cast<int>(r.order.size());
+    r.order.push_back(root);
+    for (size_t head = r.order.size() - 1; head < r.order.size(); ++head) {
+      const int u = r.order[head];
+      for (int e = graph.offsets[u]; e < graph.offsets[u + 1]; ++e) {
+        const int v = graph.targets[e];
+        if (r.position[v] >= 0) continue;
+        r.position[v] = static_cast<int>(r.order.size());
+        r.order.push_back(v);
+      }
+    }
+  }
+  r.graph = renumbered(graph, r.order, r.position);
+  return r;
+}
+
 Eigen::VectorXd geodesic_row(const NeighborGraph& graph, int source) {
   const int n = graph.node_count;
   Eigen::VectorXd dist = Eigen::VectorXd::Constant(n, kInf);

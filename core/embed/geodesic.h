@@ -12,6 +12,7 @@
 // reuses the rows of earlier blocks and of its own half, never of the other half in flight.
 #pragma once
 #include <Eigen/Core>
+#include <vector>
 
 #include "core/base/progress.h"
 #include "core/embed/neighbor_graph.h"
@@ -28,6 +29,17 @@ Eigen::MatrixXd geodesic_distances(const NeighborGraph& graph, CancelFlag cancel
 // Shortest-path lengths from `source` to every node (plain Dijkstra; +infinity when
 // unreachable). One row of geodesic_distances; used for landmarks and as its reference.
 Eigen::VectorXd geodesic_row(const NeighborGraph& graph, int source);
+
+// The graph with its nodes renumbered in breadth-first order (from node 0, then from the
+// lowest node not reached yet), so a search's neighbours of neighbours sit close in memory:
+// on samples in random order (dense resampling makes them so) Dijkstra runs faster on it.
+// order[p] is the original node numbered p, position its inverse. The shortest-path lengths
+// are the same numbers (a Dijkstra result does not depend on the numbering).
+struct RenumberedGraph {
+  NeighborGraph graph;
+  std::vector<int> order, position;
+};
+RenumberedGraph breadth_first_renumbered(const NeighborGraph& graph);
 
 // Shortest-path lengths from a point outside the graph joined to node sources[i] by an edge
 // of length start[i]: min over i of start[i] + d(sources[i], t), in one Dijkstra run (the

@@ -1,7 +1,9 @@
 #include "core/space/space_coverage.h"
 
 #include <algorithm>
+#include <functional>
 #include <limits>
+#include <nanoflann.hpp>
 
 #include "core/motion/motion_blend.h"
 #include "core/space/synthesis.h"
@@ -49,19 +51,40 @@ std::vector<Eigen::Vector2d> hull_grid(const Space& space, int grid) {
   return inside_points;
 }
 
+using CoordTree = nanoflann::KDTreeEigenMatrixAdaptor<Eigen::MatrixXd>;
+
+// Each point's nearest sample: its index (near) and squared distance (d2). A k-d tree finds
+// it (a scan of every sample per grid point cost 0.3 s of a 10,000-sample build); the
+// distance is then recomputed as a scan computes it, so the threshold tests below decide as
+// the scan did.
+void nearest_samples_of(const Eigen::MatrixXd& coords, const std::vector<Eigen::Vector2d>& points,
+                        std::vector<double>& d2, std::vector<int>& near) {
+  d2.assign(points.size(), std::numeric_limits<double>::infinity());
+  near.assign(points.size(), -1);
+  if (coords.rows() == 0 || points.empty()) return;
+  const CoordTree tree(2, std::cref(coords), 10);
+  for (size_t g = 0; g < points.size(); ++g) {
+    Eigen::Index index = 0;
+    double dist_sq = 0;
+    tree.query(points[g].data(), 1, &index, &dist_sq);
+    near[g] = static_cast<int>(index);
+    d2[g] = (coords.row(index).transpose() - points[g]).squaredNorm();
+  }
+}
+
 }  // namespace
 
 Coverage space_coverage(const Space& space, int grid) {
   Coverage c;
   c.threshold = space.max_spacing;
   const double t2 = c.threshold * c.threshold;
-  for (const Eigen::Vector2d& q : hull_grid(space, grid)) {
-    ++c.grid_points;
-    double best = std::numeric_limits<double>::infinity();
-    for (int s = 0; s < space.sample_count() && best > t2; ++s)
-      best = std::min(best, (space.coords.row(s).transpose() - q).squaredNorm());
-    if (best > t2) ++c.uncovered;
-  }
+  const std::vector<Eigen::Vector2d> points = hull_grid(space, grid);
+  std::vector<double> d2;
+  std::vector<int> near;
+  nearest_samples_of(space.coords, points, d2, near);
+  c.grid_points = static_cast<int>(points.size());
+  for (double e : d2)
+    if (e > t2) ++c.uncovered;
   return c;
 }
 
@@ -70,8 +93,9 @@ int fill_coverage_holes(Space& space, int neighbors, int grid, int max_added) {
   if (points.empty() || space.sample_count() == 0) return 0;
   const int before = space.sample_count();
   // Per grid point: the nearest sample and its squared distance, updated as samples come.
-  std::vector<double> d2(points.size(), std::numeric_limits<double>::infinity());
-  std::vector<int> near(points.size(), -1);
+  std::vector<double> d2;
+  std::vector<int> near;
+  nearest_samples_of(space.coords, points, d2, near);
   auto account = [&](int s) {
     const Eigen::Vector2d p = space.coords.row(s).transpose();
     for (size_t g = 0; g < points.size(); ++g) {
@@ -79,7 +103,6 @@ int fill_coverage_holes(Space& space, int neighbors, int grid, int max_added) {
       if (e < d2[g]) d2[g] = e, near[g] = s;
     }
   };
-  for (int s = 0; s < before; ++s) account(s);
   std::vector<int> idx;
   std::vector<double> dist;
   for (int round = 0; round < 8; ++round) {

@@ -2,6 +2,7 @@
 // graphs, polylines whose geodesics are their arc lengths, and disconnected graphs.
 #include <doctest/doctest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <vector>
 
@@ -80,4 +81,35 @@ TEST_CASE("geodesics between components are infinite") {
 
 TEST_CASE("a graph of one node has a zero geodesic to itself") {
   CHECK(geodesic_distances(knn_graph(Eigen::MatrixXd::Zero(1, 1), 5))(0, 0) == 0.0);
+}
+
+TEST_CASE("a breadth-first renumbering keeps every shortest-path length, bit for bit") {
+  // Two components (points 0..59 near the origin, 60..89 far away), numbered at random.
+  Eigen::MatrixXd p = test::random_points(90, 3, 5);
+  p.bottomRows(30).array() += 100.0;
+  const NeighborGraph g = knn_graph(euclidean(p), 4);
+  const RenumberedGraph r = breadth_first_renumbered(g);
+  REQUIRE(r.order.size() == 90);
+  std::vector<int> seen(90, 0);
+  for (int p_new = 0; p_new < 90; ++p_new) {
+    ++seen[r.order[p_new]];
+    CHECK(r.position[r.order[p_new]] == p_new);
+  }
+  CHECK(std::count(seen.begin(), seen.end(), 1) == 90);  // a permutation
+  CHECK(r.graph.edge_count() == g.edge_count());
+  // Breadth-first: node 0 first, and each later node of a component is a neighbour of an
+  // earlier one.
+  CHECK(r.order[0] == 0);
+  for (int v = 1; v < 90; ++v) {
+    bool has_earlier = false;
+    for (int e = r.graph.offsets[v]; e < r.graph.offsets[v + 1]; ++e)
+      has_earlier = has_earlier || r.graph.targets[e] < v;
+    const bool starts_component = !has_earlier;
+    if (starts_component) CHECK(std::isinf(geodesic_row(r.graph, 0)[v]));
+  }
+  for (int source : {0, 17, 59, 60, 89}) {
+    const Eigen::VectorXd direct = geodesic_row(g, source);
+    const Eigen::VectorXd local = geodesic_row(r.graph, r.position[source]);
+    for (int v = 0; v < 90; ++v) CHECK(local[r.position[v]] == direct[v]);
+  }
 }
