@@ -240,6 +240,7 @@ int run(const EditorOptions& o) {
       break;
     }
   }
+  ui::editor_stop_jobs(state);  // no worker may outlive the window and engine below
   ui::editor_save_pins(state);  // normally a no-op: every frame already wrote its pin changes
   if (!scripted && !ui::settings_path().empty()) {
     int w = 0, h = 0;

@@ -104,3 +104,24 @@ TEST_CASE("a cancelled build says cancelled, not failed, and logs the cancel") {
   step_until_built(state, engine);
   CHECK(state.messages.errors.empty());
 }
+
+TEST_CASE(
+    "quitting stops every job: a running build that only ends when cancelled, and the queue") {
+  Engine engine;
+  std::atomic<int> started{0};
+  engine.build_space = [&](const BuildRequest&, const BuildProgressFn&,
+                           const std::atomic<bool>& cancel) -> Result<SpaceView> {
+    ++started;
+    while (!cancel) std::this_thread::yield();
+    return Error{"cancelled"};
+  };
+  EditorState state;
+  editor_add_space(state, space_of({"a", "b", "c"}, {}), true);
+  REQUIRE(editor_start_build(state, engine, editor_rebuild_request(state)));
+  while (started == 0) std::this_thread::yield();
+  editor_stop_jobs(state);  // returns only once the worker has seen the cancel and ended
+  REQUIRE(state.build.job);
+  CHECK_FALSE(build_job_running(*state.build.job));
+  CHECK(state.build.queue.empty());
+  CHECK(started == 1);
+}

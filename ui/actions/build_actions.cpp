@@ -292,6 +292,14 @@ void editor_wait_for_running_jobs(EditorState& state) {
   if (state.preprocessing.job) job_wait(*state.preprocessing.job);
 }
 
+void editor_stop_jobs(EditorState& state) {
+  state.build.queue.clear();
+  if (state.build.job) job_cancel(*state.build.job);
+  for (BackgroundBuild& b : state.build.background) job_cancel(*b.job);
+  if (state.preprocessing.job) job_cancel(*state.preprocessing.job);
+  editor_wait_for_running_jobs(state);  // all asked first, so they stop side by side
+}
+
 bool editor_builds_pending(const EditorState& state) {
   return state.build.job || !state.build.background.empty() || !state.build.queue.empty() ||
          !state.build.parked.empty();

@@ -110,6 +110,9 @@ void editor_poll_build(EditorState& state, const Engine& engine);
 // Blocks until every running job (builds, preprocessing) has finished; their results are
 // published by the next poll. For tests and shutdown: the UI thread polls instead.
 void editor_wait_for_running_jobs(EditorState& state);
+// For quitting: cancels every job (builds, queued builds, preprocessing) and waits for the
+// running ones, so no worker outlives the window, the engine or the state around it.
+void editor_stop_jobs(EditorState& state);
 // True while any build is running, queued or waiting to be published.
 bool editor_builds_pending(const EditorState& state);
 

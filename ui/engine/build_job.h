@@ -11,7 +11,15 @@ namespace manimo::ui {
 
 struct BuildJob : Job<SpaceView> {
   BuildRequest request;
-  double build_s = 0;  // the build's time, without the cache write
+  double build_s = 0;  // the build's time, without the cache write (set by the worker)
+
+  BuildJob() = default;
+  // The worker writes build_s: it is stopped and joined before this part of the job goes
+  // (~Job would join only after these members were destroyed).
+  ~BuildJob() {
+    cancel = true;
+    if (worker.joinable()) worker.join();
+  }
 };
 
 // Starts `engine.build_space(request)` (or `open_space(request.open_path)`) on a new
