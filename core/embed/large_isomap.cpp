@@ -50,25 +50,43 @@ std::vector<double> landmark_residual_variances(const Eigen::MatrixXd& landmark_
                                                 const Eigen::MatrixXd& coords) {
   const int dims = static_cast<int>(coords.cols());
   const Eigen::Index n = coords.rows();
-  std::vector<double> out;
-  for (int d = 1; d <= dims; ++d) {
-    // Shifted sums (by the first pair) for stability, as residual_variances does.
-    double sx = 0, sy = 0, sxx = 0, syy = 0, sxy = 0, x0 = 0, y0 = 0;
-    long long count = 0;
+  // One pass for every d: point by point (a column of the M x n geodesics is contiguous),
+  // the landmarks' coordinates side by side, and the embedded distance grown a dimension at
+  // a time. Shifted sums (by the first pair) for stability, as residual_variances does.
+  const Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> lm_coords =
+      coords(landmarks, Eigen::all);
+  struct Sums {
+    double sx = 0, sy = 0, sxx = 0, syy = 0, sxy = 0, y0 = 0;
+  };
+  std::vector<Sums> sums(static_cast<size_t>(dims));
+  std::vector<double> yj(static_cast<size_t>(dims));
+  double x0 = 0;
+  long long count = 0;
+  for (Eigen::Index j = 0; j < n; ++j) {
+    for (int a = 0; a < dims; ++a) yj[a] = coords(j, a);
+    const double* g = landmark_geodesic.col(j).data();
     for (size_t l = 0; l < landmarks.size(); ++l) {
-      const Eigen::RowVectorXd yl = coords.row(landmarks[l]).leftCols(d);
-      for (Eigen::Index j = 0; j < n; ++j) {
-        if (j == landmarks[l]) continue;
-        const double gx = landmark_geodesic(static_cast<Eigen::Index>(l), j);
-        const double gy = (coords.row(j).leftCols(d) - yl).norm();
-        if (count == 0) x0 = gx, y0 = gy;
-        const double x = gx - x0, y = gy - y0;
-        sx += x, sy += y, sxx += x * x, syy += y * y, sxy += x * y;
-        ++count;
+      if (landmarks[l] == j) continue;
+      const double* yl = lm_coords.row(static_cast<Eigen::Index>(l)).data();
+      if (count == 0) x0 = g[l];
+      const double x = g[l] - x0;
+      double squared = 0;
+      for (int a = 0; a < dims; ++a) {
+        const double diff = yj[a] - yl[a];
+        squared += diff * diff;
+        Sums& s = sums[a];
+        if (count == 0) s.y0 = std::sqrt(squared);
+        const double y = std::sqrt(squared) - s.y0;
+        s.sx += x, s.sy += y, s.sxx += x * x, s.syy += y * y, s.sxy += x * y;
       }
+      ++count;
     }
-    const double c = static_cast<double>(count);
-    const double vx = sxx - sx * sx / c, vy = syy - sy * sy / c, cxy = sxy - sx * sy / c;
+  }
+  std::vector<double> out;
+  const double c = static_cast<double>(count);
+  for (const Sums& s : sums) {
+    const double vx = s.sxx - s.sx * s.sx / c, vy = s.syy - s.sy * s.sy / c,
+                 cxy = s.sxy - s.sx * s.sy / c;
     out.push_back(vx > 0 && vy > 0 ? 1.0 - cxy * cxy / (vx * vy) : 1.0);
   }
   return out;
