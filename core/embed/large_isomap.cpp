@@ -149,13 +149,26 @@ std::vector<std::vector<int>> rows_within(const Eigen::MatrixXd& rows, double ep
 }
 
 NeighborGraph graph_of_column_lists(const Eigen::MatrixXd& by_column,
-                                    const std::vector<std::vector<int>>& lists, int k) {
+                                    const std::vector<std::vector<int>>& lists, int k,
+                                    const std::vector<std::vector<double>>* squared) {
   std::vector<std::vector<int>> firsts(lists.size());
   for (size_t i = 0; i < lists.size(); ++i)
     firsts[i].assign(lists[i].begin(),
                      lists[i].begin() + std::min<size_t>(lists[i].size(), static_cast<size_t>(k)));
-  return graph_from_lists(
-      firsts, [&](int lo, int hi) { return (by_column.col(lo) - by_column.col(hi)).norm(); });
+  // An edge's weight is the same number from either end: taken from whichever list holds it.
+  auto known = [&](int from, int to, double& out) {
+    if (!squared) return false;
+    const std::vector<int>& l = firsts[from];
+    const auto at = std::find(l.begin(), l.end(), to);
+    if (at == l.end()) return false;
+    out = std::sqrt((*squared)[from][at - l.begin()]);
+    return true;
+  };
+  return graph_from_lists(firsts, [&](int lo, int hi) {
+    double w = 0;
+    if (known(lo, hi, w) || known(hi, lo, w)) return w;
+    return (by_column.col(lo) - by_column.col(hi)).norm();
+  });
 }
 
 NeighborGraph graph_of_row_lists(const Eigen::MatrixXd& rows,
@@ -190,13 +203,16 @@ Result<IsomapResult> landmark_isomap_of_columns(Eigen::MatrixXd by_column,
   const Eigen::MatrixXd rows =
       projected ? Eigen::MatrixXd() : Eigen::MatrixXd(plan.by_column.transpose());
   std::vector<std::vector<int>> lists;
-  auto graph_of = [&](const std::vector<std::vector<int>>& l, int k) {
-    return graph_of_column_lists(plan.by_column, l, k);  // exact distances, contiguous rows
+  std::vector<std::vector<double>> squared;  // of the projected lists
+  auto graph_of = [&](const std::vector<std::vector<int>>& l, int k,
+                      const std::vector<std::vector<double>>* sq = nullptr) {
+    return graph_of_column_lists(plan.by_column, l, k, sq);  // exact distances, contiguous rows
   };
   auto knn = [&](int k) {
-    if (projected)
-      lists = nearest_rows_projected(plan, std::min(n - 1, k), options.cancel);
-    else if (lists.empty() || static_cast<int>(lists[0].size()) < k)
+    if (projected) {
+      lists = nearest_rows_projected(plan, std::min(n - 1, k), options.cancel, &squared);
+      return lists.empty() ? NeighborGraph{} : graph_of(lists, k, &squared);
+    } else if (lists.empty() || static_cast<int>(lists[0].size()) < k)
       lists = nearest_rows_by_tiles(rows, std::min(n - 1, 4 * k), options.cancel);
     return lists.empty() ? NeighborGraph{} : graph_of(lists, k);
   };

@@ -29,9 +29,12 @@ std::vector<std::vector<int>> rows_within(const Eigen::MatrixXd& rows, double ep
 // The symmetric graph of such lists (the first k of each), weighted by exact distances.
 NeighborGraph graph_of_row_lists(const Eigen::MatrixXd& rows,
                                  const std::vector<std::vector<int>>& lists, int k);
-// The same with the rows given as columns (D x n, as RowProjection::by_column).
+// The same with the rows given as columns (D x n, as RowProjection::by_column). `squared`
+// (optional): the lists' squared distances as nearest_rows_projected gives them, used
+// instead of computing the weights again (the same numbers).
 NeighborGraph graph_of_column_lists(const Eigen::MatrixXd& by_column,
-                                    const std::vector<std::vector<int>>& lists, int k);
+                                    const std::vector<std::vector<int>>& lists, int k,
+                                    const std::vector<std::vector<double>>* squared = nullptr);
 
 // isomap(pairwise_distances(rows), options) computed as above with `landmarks` landmarks:
 // the same options, notes, k raising and errors; `geodesic` is left empty (0 x 0) and the

@@ -70,9 +70,11 @@ RowProjection projected_neighbors_plan(Eigen::MatrixXd by_column) {
 }
 
 std::vector<std::vector<int>> nearest_rows_projected(const RowProjection& projection, int k,
-                                                     CancelFlag cancel) {
+                                                     CancelFlag cancel,
+                                                     std::vector<std::vector<double>>* squared) {
   const int n = static_cast<int>(projection.by_column.cols());
   std::vector<std::vector<int>> lists(n);
+  if (squared) squared->assign(static_cast<size_t>(n), {});
   if (n < 2) return lists;
   k = std::clamp(k, 1, n - 1);
   const Eigen::MatrixXd& points = projection.projected;
@@ -85,6 +87,7 @@ std::vector<std::vector<int>> nearest_rows_projected(const RowProjection& projec
     std::vector<double> dist_sq(k + 1);
     std::vector<std::pair<Eigen::Index, double>> within;
     std::vector<std::pair<double, int>> candidates;
+    std::vector<std::pair<int, double>> known;  // the k hits' full squared distances
     Eigen::VectorXd query(points.cols());
     for (int i = t * kRowsPerTask; i < std::min(n, (t + 1) * kRowsPerTask); ++i) {
       query = points.row(i).transpose();
@@ -93,24 +96,31 @@ std::vector<std::vector<int>> nearest_rows_projected(const RowProjection& projec
       tree.index->findNeighbors(hits, query.data(), nanoflann::SearchParams());
       // tau^2: the k-th smallest full distance among k rows nearest in the projection.
       double tau2 = 0;
-      int taken = 0;
-      for (size_t h = 0; h < hits.size() && taken < k; ++h) {
+      known.clear();
+      for (size_t h = 0; h < hits.size() && static_cast<int>(known.size()) < k; ++h) {
         const int j = static_cast<int>(index[h]);
         if (j == i) continue;
-        tau2 = std::max(tau2, squared_distance(by_column, i, j));
-        ++taken;
+        known.emplace_back(j, squared_distance(by_column, i, j));
+        tau2 = std::max(tau2, known.back().second);
       }
       within.clear();
       tree.index->radiusSearch(query.data(), tau2 * (1 + kRadiusSlack) + 1e-300, within,
                                nanoflann::SearchParams(32, 0, false));
       candidates.clear();
-      for (const auto& [j, ignored] : within)
-        if (j != i)
-          candidates.emplace_back(squared_distance(by_column, i, static_cast<int>(j)),
-                                  static_cast<int>(j));
+      for (const auto& [jj, ignored] : within) {
+        const int j = static_cast<int>(jj);
+        if (j == i) continue;
+        // The k hits are inside the ball too: their distances are known already.
+        auto hit =
+            std::find_if(known.begin(), known.end(), [j](const auto& e) { return e.first == j; });
+        candidates.emplace_back(
+            hit != known.end() ? hit->second : squared_distance(by_column, i, j), j);
+      }
       const size_t keep = std::min<size_t>(static_cast<size_t>(k), candidates.size());
       std::partial_sort(candidates.begin(), candidates.begin() + keep, candidates.end());
       for (size_t c = 0; c < keep; ++c) lists[i].push_back(candidates[c].second);
+      if (squared)
+        for (size_t c = 0; c < keep; ++c) (*squared)[i].push_back(candidates[c].first);
     }
   });
   if (cancel_requested(cancel)) return {};

@@ -38,9 +38,11 @@ RowProjection projected_neighbors_plan(Eigen::MatrixXd by_column);
 
 // Each row's k nearest other rows by Euclidean distance, nearest first, ties to the lower
 // index (k clamped to [1, n - 1]), through `projection` (with basis columns). Empty lists
-// once cancelled.
-std::vector<std::vector<int>> nearest_rows_projected(const RowProjection& projection, int k,
-                                                     CancelFlag cancel = nullptr);
+// once cancelled. `squared` (optional) gets each list's squared distances, in list order,
+// computed as (col(i) - col(j)).squaredNorm() (the same number from either end).
+std::vector<std::vector<int>> nearest_rows_projected(
+    const RowProjection& projection, int k, CancelFlag cancel = nullptr,
+    std::vector<std::vector<double>>* squared = nullptr);
 
 // For every row, the other rows within epsilon, by index, through `projection`.
 std::vector<std::vector<int>> rows_within_projected(const RowProjection& projection, double epsilon,

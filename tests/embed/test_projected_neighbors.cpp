@@ -83,6 +83,23 @@ TEST_CASE("rows near a subspace: the projected k-NN lists are the all-pairs ones
     CAPTURE(k);
     CHECK(differing_lists(fast, slow) == 0);
     CHECK(fast == nearest_rows_projected(plan, k));
+    // The lists' squared distances, handed to the graph, give the very weights it computes.
+    std::vector<std::vector<double>> squared;
+    const auto with = nearest_rows_projected(plan, k, nullptr, &squared);
+    REQUIRE(with == fast);
+    REQUIRE(squared.size() == with.size());
+    int unequal = 0;
+    for (size_t i = 0; i < with.size(); ++i)
+      for (size_t c = 0; c < with[i].size(); ++c)
+        unequal += squared[i][c] != (plan.by_column.col(static_cast<Eigen::Index>(i)) -
+                                     plan.by_column.col(with[i][c]))
+                                        .squaredNorm();
+    CHECK(unequal == 0);
+    const NeighborGraph computed = graph_of_column_lists(plan.by_column, with, k);
+    const NeighborGraph reused = graph_of_column_lists(plan.by_column, with, k, &squared);
+    CHECK(reused.offsets == computed.offsets);
+    CHECK(reused.targets == computed.targets);
+    CHECK(reused.weights == computed.weights);
   }
   // The duplicates find each other first, the lower index first.
   const auto lists = nearest_rows(rows, 2);
