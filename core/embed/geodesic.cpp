@@ -219,6 +219,41 @@ Eigen::VectorXd geodesic_row(const NeighborGraph& graph, int source) {
   return dist;
 }
 
+Eigen::VectorXd geodesic_row_reusing(const NeighborGraph& graph, int source,
+                                     const std::vector<const double*>& known_row) {
+  const int n = graph.node_count;
+  Eigen::VectorXd out = Eigen::VectorXd::Constant(n, kInf);
+  std::vector<double> edge(n, kInf);  // length of the live heap entry; -1 once settled
+  double* dist = out.data();
+  MinHeap heap;
+  dist[source] = edge[source] = 0.0;
+  heap.push({0.0, source});
+  while (!heap.empty()) {
+    const HeapEntry top = heap.pop();
+    const int u = top.node;
+    if (top.key != edge[u]) continue;  // stale or settled
+    edge[u] = -1.0;
+    const double du = top.key;
+    if (const double* row = known_row[u]) {
+      // Clearly shorter than this path: u lies behind another known node, which has
+      // covered everything beyond u (as in distances_after).
+      if (row[source] < du * (1 - 1e-12)) continue;
+      min_plus_row(dist, row, du, n);
+      continue;
+    }
+    if (dist[u] < du) continue;  // a known row reached u by a shorter path, and all beyond it
+    for (int e = graph.offsets[u]; e < graph.offsets[u + 1]; ++e) {
+      const int v = graph.targets[e];
+      const double nd = du + graph.weights[e];
+      if (nd < dist[v]) {
+        dist[v] = edge[v] = nd;
+        heap.push({nd, v});
+      }
+    }
+  }
+  return out;
+}
+
 Eigen::VectorXd geodesic_from_sources(const NeighborGraph& graph, const std::vector<int>& sources,
                                       const std::vector<double>& start) {
   const int n = graph.node_count;

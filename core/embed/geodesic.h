@@ -30,6 +30,15 @@ Eigen::MatrixXd geodesic_distances(const NeighborGraph& graph, CancelFlag cancel
 // unreachable). One row of geodesic_distances; used for landmarks and as its reference.
 Eigen::VectorXd geodesic_row(const NeighborGraph& graph, int source);
 
+// The same lengths when some nodes' rows are already known (landmark ISOMAP's earlier
+// landmarks): known_row[u] points at u's distances to every node, or is null. As in
+// geodesic_distances, settling such a node hands its row on at once (d(source, u) + d(u, v),
+// one vectorised pass) and the nodes it reaches first are not expanded. Equal to
+// geodesic_row up to rounding (a length may be summed through the known node instead of
+// along the path: under 1e-12 relative).
+Eigen::VectorXd geodesic_row_reusing(const NeighborGraph& graph, int source,
+                                     const std::vector<const double*>& known_row);
+
 // The graph with its nodes renumbered in breadth-first order (from node 0, then from the
 // lowest node not reached yet), so a search's neighbours of neighbours sit close in memory:
 // on samples in random order (dense resampling makes them so) Dijkstra runs faster on it.

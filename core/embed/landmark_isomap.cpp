@@ -38,24 +38,33 @@ Result<LandmarkIsomapResult> landmark_isomap(const NeighborGraph& graph, int lan
   const auto t0 = std::chrono::steady_clock::now();
 
   LandmarkIsomapResult r;
-  r.landmark_geodesic.resize(m, n);
-  advise_huge_pages(r.landmark_geodesic.data(), sizeof(double) * r.landmark_geodesic.size());
   // The searches run on a breadth-first numbering (about 1.4x faster on samples in random
-  // order, the same numbers); rows and the MaxMin choice stay in the caller's numbering.
+  // order, the same numbers), and each reuses the earlier landmarks' rows (kept there as
+  // columns); rows and the MaxMin choice stay in the caller's numbering.
   const RenumberedGraph local = breadth_first_renumbered(graph);
+  Eigen::MatrixXd local_rows(n, m);
+  advise_huge_pages(local_rows.data(), sizeof(double) * local_rows.size());
+  std::vector<const double*> known(n, nullptr);
   Eigen::VectorXd nearest = Eigen::VectorXd::Constant(n, std::numeric_limits<double>::infinity());
   Eigen::VectorXd row(n);
   int next = 0;
   for (int l = 0; l < m; ++l) {
     r.landmarks.push_back(next);
-    const Eigen::VectorXd local_row = geodesic_row(local.graph, local.position[next]);
+    const int source = local.position[next];
+    local_rows.col(l) = geodesic_row_reusing(local.graph, source, known);
+    known[source] = local_rows.col(l).data();
+    const double* local_row = local_rows.col(l).data();
     for (int p = 0; p < n; ++p) row[local.order[p]] = local_row[p];
     if (l == 0 && !row.allFinite())
       return Error{"landmark ISOMAP: the neighbour graph is not connected; use a larger k"};
-    r.landmark_geodesic.row(l) = row.transpose();
     nearest = nearest.cwiseMin(row);
     nearest.maxCoeff(&next);  // MaxMin: the point farthest from every landmark so far
   }
+  r.landmark_geodesic.resize(m, n);  // M x n in the caller's numbering
+  advise_huge_pages(r.landmark_geodesic.data(), sizeof(double) * r.landmark_geodesic.size());
+  for (int p = 0; p < n; ++p)
+    r.landmark_geodesic.col(local.order[p]) = local_rows.row(p).transpose();
+  local_rows.resize(0, 0);
   r.geodesic_s = seconds_since(t0);
   const auto t1 = std::chrono::steady_clock::now();
 

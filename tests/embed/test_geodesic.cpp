@@ -113,3 +113,28 @@ TEST_CASE("a breadth-first renumbering keeps every shortest-path length, bit for
     for (int v = 0; v < 90; ++v) CHECK(local[r.position[v]] == direct[v]);
   }
 }
+
+TEST_CASE("a search reusing known rows gives plain Dijkstra's lengths") {
+  const Eigen::MatrixXd p = test::random_points(400, 3, 21);
+  const NeighborGraph g = knn_graph(euclidean(p), 5);
+  // The rows of every 7th node are known (as earlier landmarks' would be).
+  std::vector<Eigen::VectorXd> rows(400);
+  std::vector<const double*> known(400, nullptr);
+  for (int u = 0; u < 400; u += 7) {
+    rows[u] = geodesic_row(g, u);
+    known[u] = rows[u].data();
+  }
+  double worst = 0;
+  for (int source : {0, 3, 7, 200, 399}) {  // known and unknown sources
+    const Eigen::VectorXd direct = geodesic_row(g, source);
+    const Eigen::VectorXd reused = geodesic_row_reusing(g, source, known);
+    REQUIRE(direct.allFinite());
+    for (int v = 0; v < 400; ++v)
+      worst = std::max(worst, std::abs(reused[v] - direct[v]) / std::max(direct[v], 1e-300));
+    CHECK(reused[source] == 0.0);
+  }
+  CHECK(worst < 1e-12);
+  // Without known rows it is plain Dijkstra, bit for bit.
+  const std::vector<const double*> none(400, nullptr);
+  CHECK((geodesic_row_reusing(g, 11, none).array() == geodesic_row(g, 11).array()).all());
+}
