@@ -1,5 +1,8 @@
 #include "core/embed/landmark_isomap.h"
 
+#include <Spectra/MatOp/DenseSymMatProd.h>
+#include <Spectra/SymEigsSolver.h>
+
 #include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <chrono>
@@ -25,6 +28,39 @@ void fix_signs(Eigen::MatrixXd& m) {
     if (m(at, k) < 0) m.col(k) *= -1.0;
   }
 }
+// The top `count` eigenpairs of the symmetric b (values descending). Only those are needed:
+// Spectra's Lanczos on b + |b|_F I (the shift that keeps Spectra away from exact zero
+// eigenvalues, as in mds.cpp) for a few hundred landmarks, checked; the dense solver for
+// few landmarks or when that check fails.
+bool top_eigenpairs(const Eigen::MatrixXd& b, int count, Eigen::VectorXd& values,
+                    Eigen::MatrixXd& vectors) {
+  const int m = static_cast<int>(b.rows());
+  constexpr int kLanczosFrom = 100;  // landmarks; the dense solve of 300 took 50-80 ms
+  if (m >= kLanczosFrom && count < m) {
+    const double norm = b.norm();
+    const Eigen::MatrixXd shifted = b + norm * Eigen::MatrixXd::Identity(m, m);
+    Spectra::DenseSymMatProd<double> op(shifted);
+    Spectra::SymEigsSolver<Spectra::DenseSymMatProd<double>> eigs(
+        op, count, std::min(m, std::max(2 * count + 1, 20)));
+    eigs.init();
+    eigs.compute(Spectra::SortRule::LargestAlge, 10000, 1e-11);
+    if (eigs.info() == Spectra::CompInfo::Successful && eigs.eigenvectors().cols() == count) {
+      values = eigs.eigenvalues().array() - norm;
+      vectors = eigs.eigenvectors();
+      const double residual = (b * vectors - vectors * values.asDiagonal()).norm();
+      const double ortho =
+          (vectors.transpose() * vectors - Eigen::MatrixXd::Identity(count, count)).norm();
+      if (residual <= 1e-8 * norm && ortho <= 1e-8) return true;
+    }
+  }
+  const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig(b);
+  if (eig.info() != Eigen::Success) return false;
+  const int k = std::min(count, m);
+  values = eig.eigenvalues().reverse().head(k);
+  vectors = eig.eigenvectors().rowwise().reverse().leftCols(k);
+  return true;
+}
+
 }  // namespace
 
 Result<LandmarkIsomapResult> landmark_isomap(const NeighborGraph& graph, int landmark_count,
@@ -78,9 +114,9 @@ Result<LandmarkIsomapResult> landmark_isomap(const NeighborGraph& graph, int lan
   b.rowwise() -= mean.transpose();
   b.colwise() -= mean;
   b.array() = -0.5 * (b.array() + mean.mean());
-  const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig(b);
-  if (eig.info() != Eigen::Success) return Error{"landmark ISOMAP: the eigen-solver failed"};
-  r.eigenvalues = eig.eigenvalues().reverse();
+  Eigen::MatrixXd vectors;  // the top `dims` eigenvectors, by column
+  if (!top_eigenpairs(b, dims, r.eigenvalues, vectors))
+    return Error{"landmark ISOMAP: the eigen-solver failed"};
   for (int k = 0; k < dims; ++k)
     if (!(r.eigenvalues[k] > 0))
       return Error{"landmark ISOMAP: only " + std::to_string(k) + " positive eigenvalues with " +
@@ -89,7 +125,7 @@ Result<LandmarkIsomapResult> landmark_isomap(const NeighborGraph& graph, int lan
   // Triangulation: y(x) = -1/2 L# (delta_x - mean), L# row k = v_k / sqrt(lambda_k).
   Eigen::MatrixXd pinv(dims, m);
   for (int k = 0; k < dims; ++k)
-    pinv.row(k) = eig.eigenvectors().col(m - 1 - k).transpose() / std::sqrt(r.eigenvalues[k]);
+    pinv.row(k) = vectors.col(k).transpose() / std::sqrt(r.eigenvalues[k]);
   Eigen::MatrixXd sq(m, n);  // M x n
   advise_huge_pages(sq.data(), sizeof(double) * sq.size());
   sq = r.landmark_geodesic.array().square().matrix();

@@ -18,8 +18,8 @@ struct LandmarkIsomapResult {
   Eigen::MatrixXd coords;             // n x dims, centred, axes along the principal directions
   std::vector<int> landmarks;         // chosen by MaxMin: each the farthest from those before
   Eigen::MatrixXd landmark_geodesic;  // M x n
-  Eigen::VectorXd eigenvalues;        // of the landmarks' centred Gram matrix, descending
-  double geodesic_s = 0, mds_s = 0;   // wall seconds of the two stages
+  Eigen::VectorXd eigenvalues;  // the top `dims` of the landmarks' centred Gram matrix, descending
+  double geodesic_s = 0, mds_s = 0;  // wall seconds of the two stages
 };
 
 // `graph` must be connected. M is clamped to [dims + 1, n]. The first landmark is node 0.
