@@ -1,8 +1,5 @@
 #include "core/embed/landmark_isomap.h"
 
-#include <Spectra/MatOp/DenseSymMatProd.h>
-#include <Spectra/SymEigsSolver.h>
-
 #include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <chrono>
@@ -12,6 +9,7 @@
 
 #include "core/base/huge_pages.h"
 #include "core/embed/geodesic.h"
+#include "core/embed/top_eigenpairs.h"
 
 namespace manimo {
 
@@ -28,39 +26,6 @@ void fix_signs(Eigen::MatrixXd& m) {
     if (m(at, k) < 0) m.col(k) *= -1.0;
   }
 }
-// The top `count` eigenpairs of the symmetric b (values descending). Only those are needed:
-// Spectra's Lanczos on b + |b|_F I (the shift that keeps Spectra away from exact zero
-// eigenvalues, as in mds.cpp) for a few hundred landmarks, checked; the dense solver for
-// few landmarks or when that check fails.
-bool top_eigenpairs(const Eigen::MatrixXd& b, int count, Eigen::VectorXd& values,
-                    Eigen::MatrixXd& vectors) {
-  const int m = static_cast<int>(b.rows());
-  constexpr int kLanczosFrom = 100;  // landmarks; the dense solve of 300 took 50-80 ms
-  if (m >= kLanczosFrom && count < m) {
-    const double norm = b.norm();
-    const Eigen::MatrixXd shifted = b + norm * Eigen::MatrixXd::Identity(m, m);
-    Spectra::DenseSymMatProd<double> op(shifted);
-    Spectra::SymEigsSolver<Spectra::DenseSymMatProd<double>> eigs(
-        op, count, std::min(m, std::max(2 * count + 1, 20)));
-    eigs.init();
-    eigs.compute(Spectra::SortRule::LargestAlge, 10000, 1e-11);
-    if (eigs.info() == Spectra::CompInfo::Successful && eigs.eigenvectors().cols() == count) {
-      values = eigs.eigenvalues().array() - norm;
-      vectors = eigs.eigenvectors();
-      const double residual = (b * vectors - vectors * values.asDiagonal()).norm();
-      const double ortho =
-          (vectors.transpose() * vectors - Eigen::MatrixXd::Identity(count, count)).norm();
-      if (residual <= 1e-8 * norm && ortho <= 1e-8) return true;
-    }
-  }
-  const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig(b);
-  if (eig.info() != Eigen::Success) return false;
-  const int k = std::min(count, m);
-  values = eig.eigenvalues().reverse().head(k);
-  vectors = eig.eigenvectors().rowwise().reverse().leftCols(k);
-  return true;
-}
-
 }  // namespace
 
 Result<LandmarkIsomapResult> landmark_isomap(const NeighborGraph& graph, int landmark_count,

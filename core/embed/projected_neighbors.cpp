@@ -7,6 +7,7 @@
 
 #include "core/base/huge_pages.h"
 #include "core/base/parallel_for.h"
+#include "core/embed/top_eigenpairs.h"
 
 namespace manimo {
 
@@ -45,12 +46,14 @@ RowProjection projected_neighbors_plan(Eigen::MatrixXd by_column) {
   Eigen::MatrixXd sample(d, m);  // centred rows of an even subsample, as columns
   for (Eigen::Index s = 0; s < m; ++s) sample.col(s) = cols.col(s * n / m) - mean;
   const Eigen::MatrixXd gram = sample.transpose() * sample;
-  const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig(gram);
-  if (eig.info() != Eigen::Success) return p;
-  const Eigen::VectorXd values = eig.eigenvalues().reverse().cwiseMax(0.0);
-  const double total = values.sum();
-  if (!(total > 0)) return p;
+  // Only the top directions are wanted; the variance they keep is against the trace.
   const int r = static_cast<int>(std::min<Eigen::Index>(kMaxDirections, m - 1));
+  Eigen::VectorXd values;
+  Eigen::MatrixXd vectors;
+  if (!top_eigenpairs(gram, r, values, vectors)) return p;
+  values = values.cwiseMax(0.0);
+  const double total = gram.trace();
+  if (!(total > 0)) return p;
   double kept = 0;
   int used = 0;
   while (used < r && values[used] > 1e-12 * values[0]) kept += values[used++];
@@ -59,8 +62,7 @@ RowProjection projected_neighbors_plan(Eigen::MatrixXd by_column) {
   // Directions in feature space: sample u / sqrt(lambda), made orthonormal once more (the
   // bound needs an orthonormal basis; rounding in the eigenvectors would break it slightly).
   Eigen::MatrixXd basis(d, used);
-  for (int c = 0; c < used; ++c)
-    basis.col(c) = sample * eig.eigenvectors().col(m - 1 - c) / std::sqrt(values[c]);
+  for (int c = 0; c < used; ++c) basis.col(c) = sample * vectors.col(c) / std::sqrt(values[c]);
   const Eigen::HouseholderQR<Eigen::MatrixXd> qr(basis);
   p.basis = qr.householderQ() * Eigen::MatrixXd::Identity(d, used);
   // (row - mean) * basis without an n x D temporary of the centred rows.
