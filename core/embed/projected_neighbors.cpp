@@ -7,6 +7,7 @@
 
 #include "core/base/huge_pages.h"
 #include "core/base/parallel_for.h"
+#include "core/embed/top_eigenpairs.h"
 
 namespace manimo {
 
@@ -45,12 +46,14 @@ RowProjection projected_neighbors_plan(Eigen::MatrixXd by_column) {
   Eigen::MatrixXd sample(d, m);  // centred rows of an even subsample, as columns
   for (Eigen::Index s = 0; s < m; ++s) sample.col(s) = cols.col(s * n / m) - mean;
   const Eigen::MatrixXd gram = sample.transpose() * sample;
-  const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig(gram);
-  if (eig.info() != Eigen::Success) return p;
-  const Eigen::VectorXd values = eig.eigenvalues().reverse().cwiseMax(0.0);
-  const double total = values.sum();
-  if (!(total > 0)) return p;
+  // Only the top directions are wanted; the variance they keep is against the trace.
   const int r = static_cast<int>(std::min<Eigen::Index>(kMaxDirections, m - 1));
+  Eigen::VectorXd values;
+  Eigen::MatrixXd vectors;
+  if (!top_eigenpairs(gram, r, values, vectors)) return p;
+  values = values.cwiseMax(0.0);
+  const double total = gram.trace();
+  if (!(total > 0)) return p;
   double kept = 0;
   int used = 0;
   while (used < r && values[used] > 1e-12 * values[0]) kept += values[used++];
@@ -59,8 +62,7 @@ RowProjection projected_neighbors_plan(Eigen::MatrixXd by_column) {
   // Directions in feature space: sample u / sqrt(lambda), made orthonormal once more (the
   // bound needs an orthonormal basis; rounding in the eigenvectors would break it slightly).
   Eigen::MatrixXd basis(d, used);
-  for (int c = 0; c < used; ++c)
-    basis.col(c) = sample * eig.eigenvectors().col(m - 1 - c) / std::sqrt(values[c]);
+  for (int c = 0; c < used; ++c) basis.col(c) = sample * vectors.col(c) / std::sqrt(values[c]);
   const Eigen::HouseholderQR<Eigen::MatrixXd> qr(basis);
   p.basis = qr.householderQ() * Eigen::MatrixXd::Identity(d, used);
   // (row - mean) * basis without an n x D temporary of the centred rows.
@@ -70,9 +72,11 @@ RowProjection projected_neighbors_plan(Eigen::MatrixXd by_column) {
 }
 
 std::vector<std::vector<int>> nearest_rows_projected(const RowProjection& projection, int k,
-                                                     CancelFlag cancel) {
+                                                     CancelFlag cancel,
+                                                     std::vector<std::vector<double>>* squared) {
   const int n = static_cast<int>(projection.by_column.cols());
   std::vector<std::vector<int>> lists(n);
+  if (squared) squared->assign(static_cast<size_t>(n), {});
   if (n < 2) return lists;
   k = std::clamp(k, 1, n - 1);
   const Eigen::MatrixXd& points = projection.projected;
@@ -85,6 +89,7 @@ std::vector<std::vector<int>> nearest_rows_projected(const RowProjection& projec
     std::vector<double> dist_sq(k + 1);
     std::vector<std::pair<Eigen::Index, double>> within;
     std::vector<std::pair<double, int>> candidates;
+    std::vector<std::pair<int, double>> known;  // the k hits' full squared distances
     Eigen::VectorXd query(points.cols());
     for (int i = t * kRowsPerTask; i < std::min(n, (t + 1) * kRowsPerTask); ++i) {
       query = points.row(i).transpose();
@@ -93,24 +98,31 @@ std::vector<std::vector<int>> nearest_rows_projected(const RowProjection& projec
       tree.index->findNeighbors(hits, query.data(), nanoflann::SearchParams());
       // tau^2: the k-th smallest full distance among k rows nearest in the projection.
       double tau2 = 0;
-      int taken = 0;
-      for (size_t h = 0; h < hits.size() && taken < k; ++h) {
+      known.clear();
+      for (size_t h = 0; h < hits.size() && static_cast<int>(known.size()) < k; ++h) {
         const int j = static_cast<int>(index[h]);
         if (j == i) continue;
-        tau2 = std::max(tau2, squared_distance(by_column, i, j));
-        ++taken;
+        known.emplace_back(j, squared_distance(by_column, i, j));
+        tau2 = std::max(tau2, known.back().second);
       }
       within.clear();
       tree.index->radiusSearch(query.data(), tau2 * (1 + kRadiusSlack) + 1e-300, within,
                                nanoflann::SearchParams(32, 0, false));
       candidates.clear();
-      for (const auto& [j, ignored] : within)
-        if (j != i)
-          candidates.emplace_back(squared_distance(by_column, i, static_cast<int>(j)),
-                                  static_cast<int>(j));
+      for (const auto& [jj, ignored] : within) {
+        const int j = static_cast<int>(jj);
+        if (j == i) continue;
+        // The k hits are inside the ball too: their distances are known already.
+        auto hit =
+            std::find_if(known.begin(), known.end(), [j](const auto& e) { return e.first == j; });
+        candidates.emplace_back(
+            hit != known.end() ? hit->second : squared_distance(by_column, i, j), j);
+      }
       const size_t keep = std::min<size_t>(static_cast<size_t>(k), candidates.size());
       std::partial_sort(candidates.begin(), candidates.begin() + keep, candidates.end());
       for (size_t c = 0; c < keep; ++c) lists[i].push_back(candidates[c].second);
+      if (squared)
+        for (size_t c = 0; c < keep; ++c) (*squared)[i].push_back(candidates[c].first);
     }
   });
   if (cancel_requested(cancel)) return {};

@@ -2,6 +2,7 @@
 // graphs, polylines whose geodesics are their arc lengths, and disconnected graphs.
 #include <doctest/doctest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <vector>
 
@@ -80,4 +81,60 @@ TEST_CASE("geodesics between components are infinite") {
 
 TEST_CASE("a graph of one node has a zero geodesic to itself") {
   CHECK(geodesic_distances(knn_graph(Eigen::MatrixXd::Zero(1, 1), 5))(0, 0) == 0.0);
+}
+
+TEST_CASE("a breadth-first renumbering keeps every shortest-path length, bit for bit") {
+  // Two components (points 0..59 near the origin, 60..89 far away), numbered at random.
+  Eigen::MatrixXd p = test::random_points(90, 3, 5);
+  p.bottomRows(30).array() += 100.0;
+  const NeighborGraph g = knn_graph(euclidean(p), 4);
+  const RenumberedGraph r = breadth_first_renumbered(g);
+  REQUIRE(r.order.size() == 90);
+  std::vector<int> seen(90, 0);
+  for (int p_new = 0; p_new < 90; ++p_new) {
+    ++seen[r.order[p_new]];
+    CHECK(r.position[r.order[p_new]] == p_new);
+  }
+  CHECK(std::count(seen.begin(), seen.end(), 1) == 90);  // a permutation
+  CHECK(r.graph.edge_count() == g.edge_count());
+  // Breadth-first: node 0 first, and each later node of a component is a neighbour of an
+  // earlier one.
+  CHECK(r.order[0] == 0);
+  for (int v = 1; v < 90; ++v) {
+    bool has_earlier = false;
+    for (int e = r.graph.offsets[v]; e < r.graph.offsets[v + 1]; ++e)
+      has_earlier = has_earlier || r.graph.targets[e] < v;
+    const bool starts_component = !has_earlier;
+    if (starts_component) CHECK(std::isinf(geodesic_row(r.graph, 0)[v]));
+  }
+  for (int source : {0, 17, 59, 60, 89}) {
+    const Eigen::VectorXd direct = geodesic_row(g, source);
+    const Eigen::VectorXd local = geodesic_row(r.graph, r.position[source]);
+    for (int v = 0; v < 90; ++v) CHECK(local[r.position[v]] == direct[v]);
+  }
+}
+
+TEST_CASE("a search reusing known rows gives plain Dijkstra's lengths") {
+  const Eigen::MatrixXd p = test::random_points(400, 3, 21);
+  const NeighborGraph g = knn_graph(euclidean(p), 5);
+  // The rows of every 7th node are known (as earlier landmarks' would be).
+  std::vector<Eigen::VectorXd> rows(400);
+  std::vector<const double*> known(400, nullptr);
+  for (int u = 0; u < 400; u += 7) {
+    rows[u] = geodesic_row(g, u);
+    known[u] = rows[u].data();
+  }
+  double worst = 0;
+  for (int source : {0, 3, 7, 200, 399}) {  // known and unknown sources
+    const Eigen::VectorXd direct = geodesic_row(g, source);
+    const Eigen::VectorXd reused = geodesic_row_reusing(g, source, known);
+    REQUIRE(direct.allFinite());
+    for (int v = 0; v < 400; ++v)
+      worst = std::max(worst, std::abs(reused[v] - direct[v]) / std::max(direct[v], 1e-300));
+    CHECK(reused[source] == 0.0);
+  }
+  CHECK(worst < 1e-12);
+  // Without known rows it is plain Dijkstra, bit for bit.
+  const std::vector<const double*> none(400, nullptr);
+  CHECK((geodesic_row_reusing(g, 11, none).array() == geodesic_row(g, 11).array()).all());
 }

@@ -290,7 +290,7 @@ TEST_CASE("the core engine re-embeds a built space live, preparing it once") {
 
 TEST_CASE_FIXTURE(FakeEditor, "showing the sliders prepares the space once, on a worker") {
   std::atomic<int> prepared{0};
-  engine.live_prepare = [&](const SpaceView& view) -> Status {
+  engine.live_prepare = [&](const SpaceView& view, const std::atomic<bool>&) -> Status {
     CHECK(view.live != nullptr);
     ++prepared;
     return ok_status();

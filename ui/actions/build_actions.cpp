@@ -295,6 +295,17 @@ void editor_wait_for_running_jobs(EditorState& state) {
   if (state.live.prepare_job) job_wait(*state.live.prepare_job);
 }
 
+void editor_stop_jobs(EditorState& state) {
+  state.build.queue.clear();
+  if (state.build.job) job_cancel(*state.build.job);
+  for (BackgroundBuild& b : state.build.background) job_cancel(*b.job);
+  if (state.preprocessing.job) job_cancel(*state.preprocessing.job);
+  state.live.has_pending = false;
+  if (state.live.job) job_cancel(*state.live.job);
+  if (state.live.prepare_job) job_cancel(*state.live.prepare_job);
+  editor_wait_for_running_jobs(state);  // all asked first, so they stop side by side
+}
+
 bool editor_builds_pending(const EditorState& state) {
   return state.build.job || !state.build.background.empty() || !state.build.queue.empty() ||
          !state.build.parked.empty();

@@ -103,9 +103,10 @@ void editor_live_prepare(EditorState& state, const Engine& engine) {
   live.prepare_asked = space->view.live.get();
   live.prepare_job = std::make_unique<Job<bool>>();
   job_start<bool>(*live.prepare_job,
-                  [hook = engine.live_prepare, view = space->view](JobControl&) -> Result<bool> {
+                  [hook = engine.live_prepare,
+                   view = space->view](JobControl& control) -> Result<bool> {
                     lower_current_thread_priority();  // the user may not touch the sliders
-                    Status s = hook(view);
+                    Status s = hook(view, control.cancel);
                     if (!s) return Error{s.error()};
                     return true;
                   });

@@ -111,7 +111,7 @@ Engine make_core_engine() {
           e.solve_target);
   g.live_reembed = guarded<Result<SpaceView>(const SpaceView&, const SpaceParameters&,
                                              const std::atomic<bool>&)>(e.live_reembed);
-  g.live_prepare = guarded<Status(const SpaceView&)>(e.live_prepare);
+  g.live_prepare = guarded<Status(const SpaceView&, const std::atomic<bool>&)>(e.live_prepare);
   return g;
 }
 
@@ -202,26 +202,27 @@ Engine make_core_engine_unguarded() {
   };
   e.solve_target = core_solve_target;
   // The slot's preparation, made once under its mutex (whichever hook comes first).
-  auto prepared = [](const SpaceView& view) -> Result<std::shared_ptr<const LiveSpace>> {
+  auto prepared = [](const SpaceView& view,
+                     CancelFlag cancel) -> Result<std::shared_ptr<const LiveSpace>> {
     if (!view.live || !view.engine_data)
       return Error{"this space has no engine data to re-embed (it was not built or loaded)"};
     std::lock_guard<std::mutex> lock(view.live->mutex);
     if (!view.live->prepared) {
       Result<LiveSpace> made =
-          prepare_live_space(std::static_pointer_cast<const Space>(view.engine_data));
+          prepare_live_space(std::static_pointer_cast<const Space>(view.engine_data), cancel);
       if (!made) return Error{made.error()};
       view.live->prepared = std::make_shared<const LiveSpace>(std::move(*made));
     }
     return std::static_pointer_cast<const LiveSpace>(view.live->prepared);
   };
-  e.live_prepare = [prepared](const SpaceView& view) -> Status {
-    auto live = prepared(view);
+  e.live_prepare = [prepared](const SpaceView& view, const std::atomic<bool>& cancel) -> Status {
+    auto live = prepared(view, &cancel);
     if (!live) return Error{live.error()};
     return ok_status();
   };
   e.live_reembed = [prepared](const SpaceView& view, const SpaceParameters& params,
                               const std::atomic<bool>& cancel) -> Result<SpaceView> {
-    auto live = prepared(view);
+    auto live = prepared(view, nullptr);  // needed now: not given up halfway
     if (!live) return Error{live.error()};
     Result<Space> s = live_reembed(**live, params, &cancel);
     if (!s) return Error{s.error()};

@@ -175,8 +175,9 @@ struct Engine {
                                   const std::atomic<bool>& cancel)>
       live_reembed;
   // Prepares space.live ahead of the first change (the editor calls it on a worker when the
-  // sliders are shown): the same preparation, without re-embedding.
-  std::function<Status(const SpaceView& space)> live_prepare;
+  // sliders are shown): the same preparation, without re-embedding; a cancel leaves the space
+  // unprepared (the first change then prepares it).
+  std::function<Status(const SpaceView& space, const std::atomic<bool>& cancel)> live_prepare;
 };
 
 }  // namespace manimo::ui
