@@ -46,23 +46,22 @@ int run_reembed(const ReembedArgs& a) {
   if (!space) return fail(a.space + ": " + space.error());
   for (const std::string& n : space->notes) std::fprintf(stderr, "reembed: note: %s\n", n.c_str());
   if (auto saved = save_space(a.output, *space); !saved) return fail(saved.error());
-  json out = {{"space", a.output},
-              {"from", a.space},
-              {"clips", space->clip_count()},
-              {"samples", space->sample_count()},
-              {"dense_kept", stats.kept},
-              {"dense_made", stats.available},
-              {"neighbors", space->neighbors_used},
-              {"lambda", p.lambda},
-              {"threshold", stats.threshold},
-              {"residual_variance", space->residual_variance},
-              {"prepare_s", live->prepare_s},
-              {"reembed_s", stats.seconds},
-              {"stages_s",
-               {{"select", stats.select_s},
-                {"isomap", stats.isomap_s},
-                {"coverage", stats.coverage_s}}},
-              {"notes", space->notes}};
+  json out = {
+      {"space", a.output},
+      {"from", a.space},
+      {"clips", space->clip_count()},
+      {"samples", space->sample_count()},
+      {"dense_kept", stats.kept},
+      {"dense_made", stats.available},
+      {"neighbors", space->neighbors_used},
+      {"lambda", p.lambda},
+      {"threshold", stats.threshold},
+      {"residual_variance", space->residual_variance},
+      {"prepare_s", live->prepare_s},
+      {"reembed_s", stats.seconds},
+      {"stages_s",
+       {{"select", stats.select_s}, {"isomap", stats.isomap_s}, {"coverage", stats.coverage_s}}},
+      {"notes", space->notes}};
   print_json_line(out, "reembed");
   return 0;
 }
@@ -71,9 +70,9 @@ int run_reembed(const ReembedArgs& a) {
 
 void add_reembed_command(CLI::App& cli, Action& action) {
   auto args = std::make_shared<ReembedArgs>();
-  CLI::App* c = cli.add_subcommand(
-      "reembed",
-      "Embed a built space again with another k, epsilon, lambda or sample count, from its samples");
+  CLI::App* c = cli.add_subcommand("reembed",
+                                   "Embed a built space again with another k, epsilon, lambda or "
+                                   "sample count, from its samples");
   c->add_option("SPACE", args->space, "The space file")->required();
   c->add_option("-o,--output", args->output, "The space file to write")->required();
   args->neighbors_set =

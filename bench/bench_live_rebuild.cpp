@@ -62,8 +62,8 @@ void live_rebuild(benchmark::State& state, const std::vector<std::string>& files
   editor.spaces[0].view =
       ui::make_space_view(std::make_shared<const Space>(std::move(*built)), "bench");
   ui::editor_set_active_space(editor, engine, 0);
-  ui::editor_synthesize_at(editor, engine, {editor.spaces[0].view.points[0].x,
-                                            editor.spaces[0].view.points[0].y},
+  ui::editor_synthesize_at(editor, engine,
+                           {editor.spaces[0].view.points[0].x, editor.spaces[0].view.points[0].y},
                            false);
   const int slider = static_cast<int>(state.range(0));
   // The first change prepares the space: timed apart.

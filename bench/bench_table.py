@@ -248,9 +248,11 @@ def rows_for(d):
                 continue
             mine = (f"mean {b['mean_ms']:.1f} ms, p95 {b['p95_ms']:.1f} ms ({int(b['samples'])} samples; "
                     f"the first change also prepares: {b['prepare_ms']:.0f} ms)")
-            rows.append((what, mine, fmt_time(Bench.seconds(b, "cpu_time")),
-                         "100 ms budget (a full build of it)", f"100 ms ({b['full_build_s']:.2f} s)",
-                         fmt_ratio(LIVE_BUDGET_S * 1e3 / b["p95_ms"]) + " (p95)"))
+            cpu = Bench.seconds(b, "cpu_time")
+            rows.append((what, mine, fmt_time(cpu), "100 ms budget (a full build of it)",
+                         f"100 ms ({b['full_build_s']:.2f} s)",
+                         fmt_ratio(LIVE_BUDGET_S * 1e3 / b["p95_ms"], LIVE_BUDGET_S / cpu if cpu > 0 else None)
+                         + " (p95)"))
 
     agree, why = bench.get("BM_ProjectAgreement_BandaiWalks2000")
     what = "`project`: stored terms against re-running ISOMAP, leave-one-out walks (distance / extent)"
@@ -388,7 +390,7 @@ def self_test():
         t = table(d)
         expect = ["4.00× (CPU 2.00×)", "200.0 MB/s", "2.00× (CPU 3.00×)", "| SKIPPED: data absent |",
                   "mean 10.00 ms, p95 12.00 ms, 100.0 fps (300 frames, median of 3 runs)",
-                  "1.67× (CPU 2.08×)", "mean 40.0 ms, p95 50.0 ms (516 samples", "2.00× (p95)"]
+                  "1.67× (CPU 2.08×)", "mean 40.0 ms, p95 50.0 ms (516 samples", "2.00× (CPU 2.38×) (p95)"]
         missing = [e for e in expect if e not in t]
         if missing:
             print(t)

@@ -10,8 +10,8 @@
 #include "core/base/number_text.h"
 #include "core/base/parallel_for.h"
 #include "core/embed/features.h"
-#include "core/motion/motion_blend.h"
 #include "core/embed/isomap.h"
+#include "core/motion/motion_blend.h"
 #include "core/space/resample.h"
 #include "core/space/space_builder.h"
 #include "core/space/space_coverage.h"
@@ -37,8 +37,8 @@ Eigen::MatrixXd gather(const Eigen::MatrixXd& m, const std::vector<int>& keep) {
 // The notes build_space writes before its first ISOMAP (preprocessing, conventions): the base's
 // leading notes up to the first one a later stage wrote.
 std::vector<std::string> preprocessing_notes(const Space& s) {
-  static const char* const later[] = {"k = ", "graph had", "eigenvalue", "dense set:",
-                                      "resampling pass", "live re-embedding"};
+  static const char* const later[] = {"k = ",       "graph had",       "eigenvalue",
+                                      "dense set:", "resampling pass", "live re-embedding"};
   std::vector<std::string> out;
   for (const std::string& n : s.notes) {
     for (const char* prefix : later)
@@ -75,8 +75,9 @@ Result<LiveSpace> prepare_live_space(std::shared_ptr<const Space> base, CancelFl
   const SpaceParameters& p = s.parameters;
   const int d = static_cast<int>(s.clip_coords.cols());
   if (embedded == n0)
-    live.why_not_filter = "this space has no dense samples to re-filter: change lambda or N with "
-                          "a full build";
+    live.why_not_filter =
+        "this space has no dense samples to re-filter: change lambda or N with "
+        "a full build";
   else if (p.passes != 1)
     live.why_not_filter = "lambda and N are re-filtered only in a one-pass space (this one has " +
                           std::to_string(p.passes) + " passes): change them with a full build";
@@ -96,7 +97,8 @@ Result<LiveSpace> prepare_live_space(std::shared_ptr<const Space> base, CancelFl
     o.time_limit_s = std::max(1.0, p.time_limit_s);
     o.start_samples = n0;
     std::vector<Motion> no_motions;
-    auto extended = dense_resample(live.made, no_motions, live.extra_recipes, s.body(), o, {}, cancel);
+    auto extended =
+        dense_resample(live.made, no_motions, live.extra_recipes, s.body(), o, {}, cancel);
     if (!extended) return Error{"live re-embedding: " + extended.error()};
     if (extended->cancelled) return Error{kCancelledError};
     live.extra.resize(live.extra_recipes.size());
@@ -176,8 +178,8 @@ std::vector<int> live_dense_selection(const LiveSpace& live, double lambda, int 
   return kept;
 }
 
-Result<Space> live_reembed(const LiveSpace& live, const SpaceParameters& params,
-                           CancelFlag cancel, LiveStats* stats_out) {
+Result<Space> live_reembed(const LiveSpace& live, const SpaceParameters& params, CancelFlag cancel,
+                           LiveStats* stats_out) {
   const auto t0 = Clock::now();
   if (!live.base) return Error{"live re-embedding needs a prepared space"};
   if (Status v = validate_space_parameters(params); !v) return Error{v.error()};

@@ -52,18 +52,18 @@ constexpr int kLiveMaxShrinks = 20;
 // several may run on it at once.
 struct LiveSpace {
   std::shared_ptr<const Space> base;
-  int embedded = 0;                 // base's clips + dense samples (placed samples excluded)
-  std::vector<Motion> extra;        // the extra samples (blends of the clips)...
+  int embedded = 0;           // base's clips + dense samples (placed samples excluded)
+  std::vector<Motion> extra;  // the extra samples (blends of the clips)...
   std::vector<SampleRecipe> extra_recipes;  // ...and their recipes
-  Eigen::MatrixXd made;             // each pool sample's point where resampling made it
-  Eigen::MatrixXd distances;        // the pool's feature distances
-  ProjectionPivots pivots;          // among the clips, with exact distances to the pool
-  std::vector<double> spacing_scale;  // r_i per dense pool sample (see the header)
-  double volume = 0;                // V of eq. (3) over the clips' embedding
-  double built_threshold = 0;       // tau of the base's own lambda and N
-  bool can_filter = false;          // lambda and N can change (a one-pass resampled build)
-  std::string why_not_filter;       // else why not, one line
-  double prepare_s = 0;             // what preparing took
+  Eigen::MatrixXd made;                     // each pool sample's point where resampling made it
+  Eigen::MatrixXd distances;                // the pool's feature distances
+  ProjectionPivots pivots;                  // among the clips, with exact distances to the pool
+  std::vector<double> spacing_scale;        // r_i per dense pool sample (see the header)
+  double volume = 0;                        // V of eq. (3) over the clips' embedding
+  double built_threshold = 0;               // tau of the base's own lambda and N
+  bool can_filter = false;                  // lambda and N can change (a one-pass resampled build)
+  std::string why_not_filter;               // else why not, one line
+  double prepare_s = 0;                     // what preparing took
   int pool() const { return static_cast<int>(made.rows()); }
 };
 
@@ -80,9 +80,9 @@ Result<LiveSpace> prepare_live_space(std::shared_ptr<const Space> base,
 // What one re-embedding did.
 struct LiveStats {
   double seconds = 0, select_s = 0, isomap_s = 0, coverage_s = 0;
-  int kept = 0;           // dense samples kept
-  int available = 0;      // dense samples made by the build
-  double threshold = 0;   // tau the filter ended with (0 without one)
+  int kept = 0;          // dense samples kept
+  int available = 0;     // dense samples made by the build
+  double threshold = 0;  // tau the filter ended with (0 without one)
 };
 
 // The space with `params`: its neighbors, epsilon, lambda and samples are used; dims,

@@ -195,7 +195,8 @@ Result<ResampleStats> dense_resample(Eigen::MatrixXd& coords, std::vector<Motion
   std::vector<double> nd(m), w(m), p(d), y(d);
   std::vector<Eigen::Index> nn_index(m);
   const int starts = o.start_samples > 0 ? std::min(o.start_samples, n0) : n0;
-  if (starts < m) return Error{"resampling needs at least " + std::to_string(m) + " starting samples"};
+  if (starts < m)
+    return Error{"resampling needs at least " + std::to_string(m) + " starting samples"};
   const Eigen::MatrixXd start = coords.topRows(starts);
   const StartTree start_tree(static_cast<size_t>(d), std::cref(start), 10);
   PointCloud cloud{&pts, d, static_cast<size_t>(n0)};

@@ -152,8 +152,8 @@ int fill_coverage_holes(Space& space, int neighbors, int grid, int max_added) {
 void fill_hull_holes(Space& s) {
   const Coverage holes = space_coverage(s);
   if (holes.uncovered == 0) return;
-  const int room = static_cast<int>(std::max<std::int64_t>(
-      0, static_cast<std::int64_t>(kMaxSpaceSamples) - s.sample_count()));
+  const int room = static_cast<int>(
+      std::max<std::int64_t>(0, static_cast<std::int64_t>(kMaxSpaceSamples) - s.sample_count()));
   const int added =
       fill_coverage_holes(s, 4, 200, std::min(room, 4 * std::max(1, s.parameters.samples)));
   const Coverage left = space_coverage(s);

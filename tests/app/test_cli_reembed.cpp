@@ -38,8 +38,8 @@ std::string last_line(std::string s) {
 
 TEST_CASE("reembed writes the space at another k and N, keeping what is not given") {
   const std::string out = temp_dir("cli-reembed-out") + "/k8.space";
-  const RunResult r = run_manimo("reembed '" + walk_space() + "' -o '" + out +
-                                 "' --neighbors 8 --samples 120");
+  const RunResult r =
+      run_manimo("reembed '" + walk_space() + "' -o '" + out + "' --neighbors 8 --samples 120");
   REQUIRE_MESSAGE(r.exit_code == 0, r.err);
   const json j = json::parse(r.out);
   CHECK(j["neighbors"] == 8);
@@ -68,8 +68,8 @@ TEST_CASE("reembed errors are one line, exit 1, and write nothing") {
                                   "components; use a larger k");
   }
   SUBCASE("both k and epsilon") {
-    const RunResult r = run_manimo("reembed '" + walk_space() + "' -o '" + out +
-                                   "' --neighbors 5 --epsilon 0.5");
+    const RunResult r =
+        run_manimo("reembed '" + walk_space() + "' -o '" + out + "' --neighbors 5 --epsilon 0.5");
     CHECK(r.exit_code == 1);
     CHECK(last_line(r.err) == "give either --neighbors or --epsilon, not both");
   }

@@ -77,8 +77,7 @@ TEST_CASE("the space's own parameters give the built space back") {
     CHECK(again->residual_variance[i] == doctest::Approx(base->residual_variance[i]).epsilon(1e-9));
   CHECK(again->projection.samples == base->projection.samples);
   CHECK(again->projection.pivots == base->projection.pivots);
-  CHECK(max_abs_diff(again->projection.pivot_distances, base->projection.pivot_distances) <
-        1e-12);
+  CHECK(max_abs_diff(again->projection.pivot_distances, base->projection.pivot_distances) < 1e-12);
 }
 
 TEST_CASE("a space without dense samples re-embedded at another k is build_space at that k") {
@@ -121,8 +120,7 @@ TEST_CASE("another k embeds the same samples as ISOMAP at that k from fresh dist
   // at k = 8; equal up to the rigid alignment onto the clips.
   std::vector<const Motion*> motions;
   for (int i = 0; i < embedded; ++i) motions.push_back(&base->samples[i]);
-  const Eigen::MatrixXd d =
-      pairwise_distances(feature_matrix(motions, space_feature_basis(*base)));
+  const Eigen::MatrixXd d = pairwise_distances(feature_matrix(motions, space_feature_basis(*base)));
   IsomapOptions o;
   o.neighbors = 8;
   auto iso = isomap(d, o);
@@ -138,8 +136,7 @@ TEST_CASE("another k embeds the same samples as ISOMAP at that k from fresh dist
   }());
   REQUIRE_MESSAGE(full.ok(), full.error());
   const int n0 = base->clip_count();
-  const double clip_error =
-      procrustes_error(full->coords.topRows(n0), re->coords.topRows(n0));
+  const double clip_error = procrustes_error(full->coords.topRows(n0), re->coords.topRows(n0));
   MESSAGE("k = 8: the clips' places, live against a full build: Procrustes error ", clip_error);
   CHECK(clip_error < 0.5);
 }
@@ -198,8 +195,8 @@ TEST_CASE("lambda and N re-filter the built samples with eq. (3)") {
     REQUIRE_MESSAGE(re.ok(), re.error());
     CHECK(stats.kept == made);
     const std::vector<int> kept = live_dense_selection(live, p.lambda, p.samples);
-    const long extra = std::count_if(kept.begin(), kept.end(),
-                                     [&](int i) { return i >= live.embedded; });
+    const long extra =
+        std::count_if(kept.begin(), kept.end(), [&](int i) { return i >= live.embedded; });
     MESSAGE("lambda 1.5: ", extra, " of ", kept.size(), " kept samples are extra ones");
     CHECK(extra > 0);
     // The extra samples are blends of the clips, as the built ones.

@@ -224,7 +224,8 @@ TEST_CASE_FIXTURE(FakeEditor, "a change after a long-running job cancels it; the
   CHECK(state.messages.errors.empty());  // a cancel is not a failure
 }
 
-TEST_CASE_FIXTURE(FakeEditor, "the sliders follow the active space, and a switch drops the result") {
+TEST_CASE_FIXTURE(FakeEditor,
+                  "the sliders follow the active space, and a switch drops the result") {
   LiveFake live;
   Gate gate;
   live.gate = gate.opened;
@@ -261,8 +262,8 @@ TEST_CASE("the core engine re-embeds a built space live, preparing it once") {
   REQUIRE_MESSAGE(built.ok(), built.error());
   EditorState state;
   state.options.preview_on_open = false;
-  editor_add_space(state, make_space_view(std::make_shared<const Space>(std::move(*built)), "walks"),
-                   true);
+  editor_add_space(
+      state, make_space_view(std::make_shared<const Space>(std::move(*built)), "walks"), true);
   panel_frame(state, engine);
   SpaceParameters p = state.live.params;
   p.neighbors = 8;

@@ -177,16 +177,16 @@ struct LiveRebuildState {
   SpaceParameters params = editor_default_parameters();  // the sliders' values
   const void* synced_to = nullptr;  // engine data of the view the sliders were last set from
   std::unique_ptr<Job<SpaceView>> job;
-  std::string job_space;  // the name of the space it re-embeds
+  std::string job_space;               // the name of the space it re-embeds
   const LiveSlot* job_slot = nullptr;  // and its live slot (a rebuilt space has another)
   SpaceParameters job_params;
   std::chrono::steady_clock::time_point job_changed_at, job_started_at;
   bool has_pending = false;
   SpaceParameters pending;
   std::chrono::steady_clock::time_point pending_changed_at;
-  std::string error;          // the last failure, one line ("" after a success)
-  int updates = 0;            // re-embedded spaces shown so far
-  double last_latency_s = 0;  // from the slider change to the new plot, for the last one shown
+  std::string error;           // the last failure, one line ("" after a success)
+  int updates = 0;             // re-embedded spaces shown so far
+  double last_latency_s = 0;   // from the slider change to the new plot, for the last one shown
   ScreenRect slider_rects[3];  // k, lambda, N as drawn last frame (for tests)
   // Preparing the shown space ahead of the first change (editor_live_prepare), once a slot.
   std::unique_ptr<Job<bool>> prepare_job;

@@ -19,9 +19,10 @@ constexpr const char* kLiveErrorPrefix = "live re-embedding: ";
 
 void drop_live_errors(EditorState& state) {
   std::vector<std::string>& errors = state.messages.errors;
-  errors.erase(std::remove_if(errors.begin(), errors.end(),
-                              [](const std::string& e) { return e.rfind(kLiveErrorPrefix, 0) == 0; }),
-               errors.end());
+  errors.erase(
+      std::remove_if(errors.begin(), errors.end(),
+                     [](const std::string& e) { return e.rfind(kLiveErrorPrefix, 0) == 0; }),
+      errors.end());
 }
 
 // The sliders take the active space's parameters when it is another space than they were
@@ -45,10 +46,9 @@ void start_job(EditorState& state, const Engine& engine, LoadedSpace& space,
   live.job_params = params;
   live.job_changed_at = changed_at;
   live.job_started_at = Clock::now();
-  job_start<SpaceView>(*live.job, [hook = engine.live_reembed, view = space.view,
-                                   params](JobControl& control) -> Result<SpaceView> {
-    return hook(view, params, control.cancel);
-  });
+  job_start<SpaceView>(*live.job,
+                       [hook = engine.live_reembed, view = space.view, params](JobControl& control)
+                           -> Result<SpaceView> { return hook(view, params, control.cancel); });
 }
 
 void show_result(EditorState& state, const Engine& engine, LoadedSpace& space, SpaceView result,
@@ -81,8 +81,8 @@ void show_result(EditorState& state, const Engine& engine, LoadedSpace& space, S
   std::snprintf(line, sizeof line, "reembed neighbors=%d lambda=%.3g samples=%d seconds=%.3f",
                 params.neighbors, params.lambda, params.samples, live.last_latency_s);
   log_line(state.log, line);
-  std::snprintf(line, sizeof line, "re-embedded %s: %zu samples in %.0f ms", space.view.name.c_str(),
-                space.view.points.size(), 1e3 * live.last_latency_s);
+  std::snprintf(line, sizeof line, "re-embedded %s: %zu samples in %.0f ms",
+                space.view.name.c_str(), space.view.points.size(), 1e3 * live.last_latency_s);
   editor_status(state, line);
 }
 
@@ -102,14 +102,14 @@ void editor_live_prepare(EditorState& state, const Engine& engine) {
   if (live.prepare_asked == space->view.live.get()) return;
   live.prepare_asked = space->view.live.get();
   live.prepare_job = std::make_unique<Job<bool>>();
-  job_start<bool>(*live.prepare_job,
-                  [hook = engine.live_prepare,
-                   view = space->view](JobControl& control) -> Result<bool> {
-                    lower_current_thread_priority();  // the user may not touch the sliders
-                    Status s = hook(view, control.cancel);
-                    if (!s) return Error{s.error()};
-                    return true;
-                  });
+  job_start<bool>(
+      *live.prepare_job,
+      [hook = engine.live_prepare, view = space->view](JobControl& control) -> Result<bool> {
+        lower_current_thread_priority();  // the user may not touch the sliders
+        Status s = hook(view, control.cancel);
+        if (!s) return Error{s.error()};
+        return true;
+      });
 }
 
 bool editor_live_busy(const EditorState& state) {
