@@ -316,3 +316,27 @@ TEST_CASE_FIXTURE(FakeEditor, "showing the sliders prepares the space once, on a
   CHECK(live.call_count() == 0);  // preparing is not re-embedding: the spaces are as built
   CHECK(state.live.updates == 0);
 }
+
+TEST_CASE_FIXTURE(FakeEditor, "Revert while a job runs does not wait for it, and drops its result") {
+  LiveFake live;
+  Gate gate;
+  live.install(engine);
+  editor_add_space(state, small_built_space(), true);
+  panel_frame(state, engine);
+  const void* built = active_space(state)->view.engine_data.get();
+  SpaceParameters p = state.live.params;
+  p.neighbors = 5;
+  editor_live_change(state, engine, p);
+  settle_live(state, engine);
+  REQUIRE(active_space(state)->live_original != nullptr);
+  live.gate = gate.opened;  // no worker runs now: the next one waits at the gate
+  p.neighbors = 7;
+  editor_live_change(state, engine, p);
+  CHECK(editor_live_revert(state, engine));  // returns at once, the worker still waits
+  CHECK(active_space(state)->view.engine_data.get() == built);
+  gate.open();
+  settle_live(state, engine);
+  CHECK(active_space(state)->view.engine_data.get() == built);  // the late result is dropped
+  CHECK(active_space(state)->live_original == nullptr);
+  CHECK(state.live.updates == 1);
+}

@@ -179,6 +179,8 @@ struct LiveRebuildState {
   std::unique_ptr<Job<SpaceView>> job;
   std::string job_space;               // the name of the space it re-embeds
   const LiveSlot* job_slot = nullptr;  // and its live slot (a rebuilt space has another)
+  // Bumped by Revert: a job started before it is dropped when it finishes (not waited for).
+  std::uint64_t generation = 0, job_generation = 0;
   SpaceParameters job_params;
   std::chrono::steady_clock::time_point job_changed_at, job_started_at;
   bool has_pending = false;

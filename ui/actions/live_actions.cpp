@@ -43,6 +43,7 @@ void start_job(EditorState& state, const Engine& engine, LoadedSpace& space,
   live.job = std::make_unique<Job<SpaceView>>();
   live.job_space = space.view.name;
   live.job_slot = space.view.live.get();
+  live.job_generation = live.generation;
   live.job_params = params;
   live.job_changed_at = changed_at;
   live.job_started_at = Clock::now();
@@ -148,12 +149,14 @@ void editor_poll_live(EditorState& state, const Engine& engine) {
   const bool cancelled = live.job->cancel;
   const std::string name = live.job_space;
   const LiveSlot* slot = live.job_slot;
+  const bool reverted = live.job_generation != live.generation;
   const SpaceParameters params = live.job_params;
   const Clock::time_point changed_at = live.job_changed_at;
   live.job.reset();
   LoadedSpace* space = active_space(state);
   // Still the space it started from (a rebuild of the same name has another slot).
-  const bool current = space && space->view.name == name && space->view.live.get() == slot;
+  const bool current =
+      !reverted && space && space->view.name == name && space->view.live.get() == slot;
   if (current && result->ok()) {
     show_result(state, engine, *space, std::move(result->value()), params, changed_at);
   } else if (current && !cancelled && result->error() != kCancelledError) {
@@ -172,11 +175,8 @@ bool editor_live_revert(EditorState& state, const Engine& engine) {
   if (!space || !space->live_original) return false;
   LiveRebuildState& live = state.live;
   live.has_pending = false;
-  if (live.job) {
-    job_cancel(*live.job);
-    job_wait(*live.job);
-    live.job.reset();
-  }
+  if (live.job) job_cancel(*live.job);  // not waited for: its result is dropped (generation)
+  ++live.generation;
   const LiveOriginal original = *space->live_original;
   space->live_original.reset();
   space->view = original.view;
