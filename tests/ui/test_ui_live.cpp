@@ -317,7 +317,8 @@ TEST_CASE_FIXTURE(FakeEditor, "showing the sliders prepares the space once, on a
   CHECK(state.live.updates == 0);
 }
 
-TEST_CASE_FIXTURE(FakeEditor, "Revert while a job runs does not wait for it, and drops its result") {
+TEST_CASE_FIXTURE(FakeEditor,
+                  "Revert while a job runs does not wait for it, and drops its result") {
   LiveFake live;
   Gate gate;
   live.install(engine);
