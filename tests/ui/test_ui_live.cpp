@@ -341,3 +341,37 @@ TEST_CASE_FIXTURE(FakeEditor,
   CHECK(active_space(state)->live_original == nullptr);
   CHECK(state.live.updates == 1);
 }
+
+TEST_CASE_FIXTURE(FakeEditor,
+                  "Rebuild at these values asks a full build with the sliders' values") {
+  LiveFake live;
+  live.install(engine);
+  BuildRequest asked;
+  engine.build_space = [&](const BuildRequest& r, const BuildProgressFn&,
+                           const std::atomic<bool>&) -> Result<SpaceView> {
+    asked = r;
+    SpaceView v = small_built_space();
+    v.params = r.params;
+    return v;
+  };
+  SpaceView v = small_built_space();
+  for (int i = 0; i < 4; ++i) {
+    ClipInfo c;
+    c.name = "clip" + std::to_string(i), c.file = "/clips/clip" + std::to_string(i) + ".bvh";
+    v.clips.push_back(c);
+  }
+  editor_add_space(state, v, true);
+  panel_frame(state, engine);
+  SpaceParameters p = state.live.params;
+  p.neighbors = 9, p.samples = 8, p.lambda = 1.5;
+  editor_live_change(state, engine, p);
+  settle_live(state, engine);
+  REQUIRE(editor_live_rebuild(state, engine));
+  step_until_built(state, engine);
+  CHECK(asked.files.size() == 4);
+  CHECK(asked.params.neighbors == 9);
+  CHECK(asked.params.samples == 8);
+  CHECK(asked.params.lambda == 1.5);
+  CHECK(active_space(state)->view.params.neighbors == 9);
+  CHECK(active_space(state)->live_original == nullptr);  // the rebuilt space is the built one
+}

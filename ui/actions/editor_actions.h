@@ -130,6 +130,9 @@ void editor_poll_live(EditorState& state, const Engine& engine);
 // Brings back the space as it was before its first live change (and its pins' file key).
 bool editor_live_revert(EditorState& state, const Engine& engine);
 bool editor_live_busy(const EditorState& state);  // a live job running or pending
+// A full build of the active space at the sliders' values (they become the build panel's
+// k, epsilon, lambda and N): new samples, as the re-embedding cannot make (a Rebuild).
+bool editor_live_rebuild(EditorState& state, const Engine& engine);
 // Prepares the active space for live changes on a worker, once per space (the build panel
 // calls it every frame it shows the sliders), so the first change is as quick as the next.
 void editor_live_prepare(EditorState& state, const Engine& engine);

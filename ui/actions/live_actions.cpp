@@ -113,6 +113,14 @@ void editor_live_prepare(EditorState& state, const Engine& engine) {
       });
 }
 
+bool editor_live_rebuild(EditorState& state, const Engine& engine) {
+  if (!active_space(state)) return false;
+  SpaceParameters& b = state.build.params;
+  const SpaceParameters& p = state.live.params;
+  b.neighbors = p.neighbors, b.epsilon = p.epsilon, b.lambda = p.lambda, b.samples = p.samples;
+  return editor_start_build(state, engine, editor_rebuild_request(state));
+}
+
 bool editor_live_busy(const EditorState& state) {
   return state.live.job != nullptr || state.live.has_pending;
 }

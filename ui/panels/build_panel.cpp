@@ -69,6 +69,14 @@ void live_sliders(EditorState& state, const Engine& engine) {
   }
   ImGui::PopItemWidth();
   if (changed) editor_live_change(state, engine, p);
+  // The sliders keep the samples; a full build at another k also resamples (PERFORMANCE.md).
+  if (p.neighbors != built.neighbors || p.epsilon != built.epsilon) {
+    ImGui::PushStyleColor(ImGuiCol_Text, ImGui::GetStyleColorVec4(ImGuiCol_TextDisabled));
+    ImGui::TextWrapped(
+        "k re-embeds the samples made at the built k; a full build at this k "
+        "also resamples (\"Rebuild at these values\")");
+    ImGui::PopStyleColor();
+  }
   if (editor_live_busy(state))
     ImGui::TextDisabled("re-embedding...");
   else if (live.updates > 0)
@@ -80,6 +88,8 @@ void live_sliders(EditorState& state, const Engine& engine) {
   }
   if (space->live_original) {
     if (ImGui::Button("Revert to the built space")) editor_live_revert(state, engine);
+    ImGui::SameLine();
+    if (ImGui::Button("Rebuild at these values")) editor_live_rebuild(state, engine);
   }
   ImGui::Separator();
 }
