@@ -65,8 +65,10 @@ RowProjection projected_neighbors_plan(Eigen::MatrixXd by_column) {
   for (int c = 0; c < used; ++c) basis.col(c) = sample * vectors.col(c) / std::sqrt(values[c]);
   const Eigen::HouseholderQR<Eigen::MatrixXd> qr(basis);
   p.basis = qr.householderQ() * Eigen::MatrixXd::Identity(d, used);
-  // (row - mean) * basis without an n x D temporary of the centred rows.
-  p.projected = cols.transpose() * p.basis;
+  // (row - mean) * basis without an n x D temporary of the centred rows. As basis^T cols:
+  // Eigen packs the long side of cols^T basis into one n x 576 block (46 MB of page faults at
+  // n = 10,000), while this way round its blocks stay under 1 MB.
+  p.projected = (p.basis.transpose() * cols).transpose();
   p.projected.rowwise() -= mean.transpose() * p.basis;
   return p;
 }
