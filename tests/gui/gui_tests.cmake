@@ -41,6 +41,12 @@ if(XVFB_RUN)
                      $<TARGET_FILE:manimo> $<TARGET_FILE:gui_png_check> ${CMAKE_CURRENT_BINARY_DIR}/gui_target
                      ${CMAKE_SOURCE_DIR})
     set_tests_properties(gui_editor_target PROPERTIES RESOURCE_LOCK xvfb TIMEOUT 120)
+    # A real shift-drag across the plot makes a strip: the log line and a screenshot.
+    add_test(NAME gui_editor_strip
+             COMMAND ${XVFB_RUN} ${XVFB_ARGS} bash ${CMAKE_SOURCE_DIR}/scripts/gui_test_strip.sh
+                     $<TARGET_FILE:manimo> $<TARGET_FILE:gui_png_check> ${CMAKE_CURRENT_BINARY_DIR}/gui_strip
+                     ${CMAKE_SOURCE_DIR})
+    set_tests_properties(gui_editor_strip PROPERTIES RESOURCE_LOCK xvfb TIMEOUT 120)
     # Keys tapped faster than a frame still act (Ctrl+O, Enter, keypad Enter in the path fields).
     add_test(NAME gui_editor_keys
              COMMAND ${XVFB_RUN} ${XVFB_ARGS} bash ${CMAKE_SOURCE_DIR}/scripts/gui_test_keys.sh

@@ -116,6 +116,16 @@ void editor_stop_jobs(EditorState& state);
 // True while any build is running, queued or waiting to be published.
 bool editor_builds_pending(const EditorState& state);
 
+// Strips (ui/actions/strip_actions.cpp): synthesises state.strip.count motions evenly from
+// plot position `from` to `to` in the active space, shows them side by side and logs
+// `strip from=X,Y to=X,Y count=N`. False (with the error shown) when there is no space or a
+// synthesis fails; the previous strip then stays.
+bool editor_make_strip(EditorState& state, const Engine& engine, Vec2d from, Vec2d to);
+// Hides the strip (a plain click in the plot does too): the view shows the synthesis again.
+void editor_clear_strip(EditorState& state);
+// Writes the strip's motions as DIR/strip_00.bvh, strip_01.bvh, ...; returns how many.
+int editor_export_strip(EditorState& state, const Engine& engine, const std::string& dir);
+
 // Starts preprocessing the active space's clip files (cycle and time warp per clip), and
 // picks the result up when ready, filling the space's ClipInfo (matched by file).
 bool editor_inspect_preprocessing(EditorState& state, const Engine& engine);

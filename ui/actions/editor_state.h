@@ -121,6 +121,20 @@ struct PreviewState {
   MotionSceneCache scene;
 };
 
+// A strip of motions along a line of the plot (shift-drag, the paper's Figs. 9-11): `count`
+// syntheses evenly from `from` to `to` (plot positions, both ends included), shown side by
+// side in the 3D view and exported together.
+struct StripState {
+  bool active = false;    // motions are made and shown
+  bool dragging = false;  // a shift-drag is drawing the line: `to` follows the mouse
+  Vec2d from, to;
+  int count = 5;
+  std::vector<std::vector<double>> points;  // the full point of each motion
+  std::vector<Motion> motions;
+  std::vector<MotionSceneCache> scene;  // what the view derives from each motion
+  std::uint64_t revision = 0;           // bumped whenever the motions are replaced
+};
+
 struct LibraryState {
   std::string path_input;
   std::vector<LoadedClip> clips;
@@ -170,6 +184,7 @@ struct ExportState {
   std::string path = "synth.bvh";
   std::string pinned_dir = "pinned";
   std::string grid_dir = "grid";
+  std::string strip_dir = "strip";
   int grid_n = 3, grid_m = 3;
   std::string space_path = "space.manimo";
   std::string overwrite_pending;  // an export path that exists: the editor asks first
@@ -202,6 +217,7 @@ struct EditorState {
   std::vector<LoadedSpace> spaces;
   int active_space = -1;
   SynthesisState synth;
+  StripState strip;
   TargetState target;  // the wrist target (ui/model/target_state.h)
   PreviewState preview;
   Playback playback;

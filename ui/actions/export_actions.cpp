@@ -182,4 +182,26 @@ int editor_export_grid(EditorState& state, const Engine& engine, const std::stri
   return written;
 }
 
+int editor_export_strip(EditorState& state, const Engine& engine, const std::string& name) {
+  const std::string dir = editor_output_path(state, name);
+  if (!state.strip.active || state.strip.motions.empty()) {
+    editor_error(state, "no strip to export: shift-drag a line in the plot first");
+    return 0;
+  }
+  if (dir.empty()) {
+    editor_error(state, "strip export: type a folder name first");
+    return 0;
+  }
+  if (!make_dir(state, dir)) return 0;
+  int written = 0;
+  const std::vector<Motion> motions = state.strip.motions;  // write_motion may show errors
+  for (size_t i = 0; i < motions.size(); ++i) {
+    char file[32];
+    std::snprintf(file, sizeof file, "strip_%02zu.bvh", i);  // as `manimo strip` names them
+    written += write_motion(state, engine, (fs::path(dir) / file).string(), motions[i]);
+  }
+  editor_status(state, "wrote " + std::to_string(written) + " strip motions to " + dir);
+  return written;
+}
+
 }  // namespace manimo::ui

@@ -147,9 +147,39 @@ void fill_scene_from(const EditorState& state, const SceneNeeds& needs,
   }
 }
 
+// A strip's motions side by side along +X, a body's width apart, in the synthesis colour:
+// they replace the synthesis and preview while the strip is shown.
+void fill_strip(const EditorState& state, const std::vector<MotionSceneCache>& caches,
+                render::ViewRequest& req) {
+  const StripState& s = state.strip;
+  if (s.motions.empty() || caches.size() != s.motions.size()) return;
+  const double step = caches[0].side_by_side_offset_cm;
+  for (size_t i = 0; i < s.motions.size(); ++i) {
+    const Eigen::Vector3d offset(step * static_cast<double>(i), 0, 0);
+    req.skeletons.push_back(
+        pose_at(s.motions[i], state.playback, render::kSynthesisedColor, false, offset, caches[i]));
+    req.skeletons.back().label = "strip " + std::to_string(i + 1);
+    if (state.options.show_trails)
+      add_trails(caches[i], state.playback, render::kSynthesisedColor, offset, req);
+  }
+}
+
+bool strip_shown(const EditorState& state) {
+  return state.strip.active && !state.strip.motions.empty() &&
+         state.strip.motions[0].frame_count > 0;
+}
+
 }  // namespace
 
 void fill_scene(EditorState& state, render::ViewRequest& req) {
+  if (strip_shown(state)) {
+    StripState& s = state.strip;
+    s.scene.resize(s.motions.size());
+    for (size_t i = 0; i < s.motions.size(); ++i)
+      refresh_scene_cache(s.scene[i], s.motions[i], s.revision, state.options.show_trails);
+    fill_strip(state, s.scene, req);
+    return;
+  }
   const SceneNeeds n = scene_needs(state);
   if (n.synth)
     refresh_scene_cache(state.synth.scene, state.synth.output.motion, state.synth.motion_revision,
@@ -161,6 +191,13 @@ void fill_scene(EditorState& state, render::ViewRequest& req) {
 }
 
 void fill_scene(const EditorState& state, render::ViewRequest& req) {
+  if (strip_shown(state)) {
+    std::vector<MotionSceneCache> caches(state.strip.motions.size());
+    for (size_t i = 0; i < caches.size(); ++i)
+      refresh_scene_cache(caches[i], state.strip.motions[i], 0, state.options.show_trails);
+    fill_strip(state, caches, req);
+    return;
+  }
   const SceneNeeds n = scene_needs(state);
   MotionSceneCache synth, preview;
   if (n.synth) refresh_scene_cache(synth, state.synth.output.motion, 0, n.synth_tracks);

@@ -11,6 +11,8 @@ const std::vector<Shortcut>& shortcut_table() {
        ""},
       {C::None, Key::None, false, "Left-drag in the plot",
        "keep synthesising as the cursor moves (playback phase kept)", ""},
+      {C::None, Key::None, false, "Shift-drag in the plot",
+       "a strip: motions along the line, side by side (count and export: Export tab)", ""},
       {C::None, Key::None, false, "Right-click near a sample",
        "preview that sample; hovering shows its name", ""},
       {C::None, Key::None, false, "Wheel / middle-drag in the plot",

@@ -261,11 +261,17 @@ void viewport_window(EditorState& state, const render::ViewportImage& viewport,
       dl->AddRectFilled(p0, ImVec2(p0.x + size.x, p0.y + size.y), IM_COL32(40, 42, 48, 255));
     }
     // The hint stays over the opening preview: it is what a first start shows.
-    if (!state.synth.active && (!state.preview.active || state.preview.is_default))
+    const bool strip = state.strip.active && !state.strip.motions.empty();
+    if (!strip && !state.synth.active && (!state.preview.active || state.preview.is_default))
       dl->AddText(
           ImVec2(p0.x + 10, p0.y + 10), IM_COL32(220, 220, 220, 200),
           "Left-click in the plot to synthesise a motion; right-click a sample to preview it.");
-    if (state.preview.active)
+    if (strip)
+      dl->AddText(ImVec2(p0.x + 10, p0.y + size.y - 20), IM_COL32(255, 190, 110, 230),
+                  ("strip: " + std::to_string(state.strip.motions.size()) +
+                   " motions along the line, first on the left")
+                      .c_str());
+    else if (state.preview.active)
       if (const LoadedSpace* s = active_space(state))
         if (state.preview.point >= 0 &&
             state.preview.point < static_cast<int>(s->view.point_names.size()))

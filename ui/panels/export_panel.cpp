@@ -1,6 +1,9 @@
-// Export: the synthesised motion, the pinned points (named), an N x M grid, and the space file.
+// Export: the synthesised motion, the pinned points (named), an N x M grid, the strip, and
+// the space file.
 #include <imgui.h>
 #include <imgui_stdlib.h>
+
+#include <algorithm>
 
 #include "ui/actions/editor_actions.h"
 #include "ui/panels/panels.h"
@@ -68,6 +71,16 @@ void export_panel(EditorState& state, const Engine& engine) {
   ImGui::SameLine();
   if (ImGui::Button("Export grid"))
     editor_export_grid(state, engine, e.grid_dir, e.grid_n, e.grid_m);
+  ImGui::Separator();
+
+  ImGui::Text("Strip: %zu motions (shift-drag a line in the plot)", state.strip.motions.size());
+  ImGui::SetNextItemWidth(80);
+  if (ImGui::InputInt("motions", &state.strip.count))
+    state.strip.count = std::clamp(state.strip.count, 2, 50);
+  ImGui::SetNextItemWidth(-130);
+  ImGui::InputText("##strip_dir", &e.strip_dir);
+  ImGui::SameLine();
+  if (ImGui::Button("Export strip")) editor_export_strip(state, engine, e.strip_dir);
   ImGui::Separator();
 
   ImGui::TextUnformatted("Space file (Ctrl+S save, Ctrl+O open)");

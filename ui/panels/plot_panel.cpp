@@ -203,7 +203,21 @@ void plot_panel(EditorState& state, const Engine& engine) {
   if (active && ImGui::IsMouseDown(ImGuiMouseButton_Middle) &&
       (io.MouseDelta.x != 0 || io.MouseDelta.y != 0))
     plot_pan_pixels(plot.view, io.MouseDelta.x, io.MouseDelta.y);
-  if (hovered && ImGui::IsMouseClicked(ImGuiMouseButton_Left)) {
+  // Shift-drag draws a strip's line; it is made when the button comes up.
+  StripState& strip = state.strip;
+  if (hovered && ImGui::IsMouseClicked(ImGuiMouseButton_Left) && io.KeyShift) {
+    strip.dragging = true;
+    strip.from = strip.to = screen_to_space(plot.view, rect, mouse);
+  } else if (strip.dragging && ImGui::IsMouseDown(ImGuiMouseButton_Left)) {
+    strip.to = screen_to_space(plot.view, rect, mouse);
+  } else if (strip.dragging) {
+    strip.dragging = false;
+    const Vec2d a = space_to_screen(plot.view, rect, strip.from),
+                b = space_to_screen(plot.view, rect, strip.to);
+    if (std::hypot(a.x - b.x, a.y - b.y) >= kMinStripPx)  // a shift-click alone makes none
+      editor_make_strip(state, engine, strip.from, strip.to);
+  } else if (hovered && ImGui::IsMouseClicked(ImGuiMouseButton_Left)) {
+    editor_clear_strip(state);  // a plain click goes back to one synthesis
     state.dragging_synthesis = true;
     editor_synthesize_at(state, engine, screen_to_space(plot.view, rect, mouse), false);
   } else if (state.dragging_synthesis && active && ImGui::IsMouseDown(ImGuiMouseButton_Left) &&
@@ -279,10 +293,23 @@ void plot_panel(EditorState& state, const Engine& engine) {
     dl->AddText(ImVec2(p.x + 8, p.y - 7), IM_COL32(255, 190, 230, 255), pin.name.c_str());
   }
   draw_control_overlays(dl, s, plot, rect, state.target);
+  // The strip: its line while it is drawn, and a dot at each of its motions once made.
+  if (strip.dragging || strip.active) {
+    const ImVec2 a = to_im(space_to_screen(plot.view, rect, strip.from));
+    const ImVec2 b = to_im(space_to_screen(plot.view, rect, strip.to));
+    dl->AddLine(a, b, IM_COL32(255, 170, 60, strip.dragging ? 160 : 230), 2.0f);
+    const int n =
+        strip.dragging ? std::clamp(strip.count, 2, 50) : static_cast<int>(strip.points.size());
+    for (int i = 0; i < n; ++i) {
+      const float t = n > 1 ? static_cast<float>(i) / (n - 1) : 0.0f;
+      dl->AddCircleFilled(ImVec2(a.x + t * (b.x - a.x), a.y + t * (b.y - a.y)), 4.0f,
+                          IM_COL32(255, 170, 60, 255), 12);
+    }
+  }
   // The synthesis marker, lines and rings at its k neighbours (thicker = heavier), and a
   // box listing their weights beside the marker (neighbours are often too close together
   // for labels on the lines).
-  if (state.synth.active) {
+  if (state.synth.active && !state.strip.active) {
     const ImVec2 m = to_im(space_to_screen(plot.view, rect, state.synth.at));
     const SynthesisResult& out = state.synth.output;
     plot.blend =

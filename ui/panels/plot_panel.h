@@ -11,6 +11,7 @@ namespace manimo::ui {
 
 // Hit radius for right-click preview and hover, in pixels.
 constexpr double kPickRadiusPx = 10;
+constexpr double kMinStripPx = 6;  // a shorter shift-drag is a shift-click: no strip
 
 // Draws the plot filling the current window's remaining content region, and applies the
 // user's mouse actions through editor_actions.
