@@ -106,7 +106,7 @@ manimo_library(manimo_render render DEPS manimo_scene glad glm::glm)
 
 # ui/: plain UI state (model), the engine seam's adapter and jobs (engine), the actions on the
 # editor state (actions), and the ImGui panels (panels). No raw GL.
-manimo_library(manimo_ui_model ui/model DEPS manimo_space nlohmann_json::nlohmann_json)
+manimo_library(manimo_ui_model ui/model DEPS manimo_space manimo_scene nlohmann_json::nlohmann_json)
 manimo_library(manimo_ui_engine ui/engine DEPS manimo_ui_model manimo_space manimo_control)
 manimo_library(manimo_ui_actions ui/actions DEPS manimo_ui_engine manimo_scene manimo_demo)
 manimo_library(manimo_ui_panels ui/panels DEPS manimo_ui_actions PkgConfig::IMGUI)

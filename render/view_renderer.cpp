@@ -139,6 +139,16 @@ void view_renderer_draw(ViewRenderer& v, const ViewRequest& request) {
   glBindFramebuffer(GL_FRAMEBUFFER, 0);
 }
 
-ViewportImage view_renderer_image(const ViewRenderer& v) { return viewport_image(v.viewport); }
+ViewportImage view_renderer_image(const ViewRenderer& v) {
+  ViewportImage img = viewport_image(v.viewport);
+  if (v.viewport.width_px > 0 && v.viewport.height_px > 0) {
+    const float aspect = float(v.viewport.width_px) / float(v.viewport.height_px);
+    const glm::mat4 view_proj = camera_projection(v.camera, aspect) * camera_view(v.camera);
+    for (int c = 0; c < 4; ++c)
+      for (int r = 0; r < 4; ++r) img.view_projection[4 * c + r] = view_proj[c][r];
+    img.has_camera = true;
+  }
+  return img;
+}
 
 }  // namespace manimo::render

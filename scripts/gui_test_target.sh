@@ -3,8 +3,9 @@
 # (--target), solves it, and real mouse drags (xdotool, through XTEST) on the Target row's
 # X and Y fields move the target; each move re-solves, as the --log lines
 #   solve target=wrist_end=X,Y,Z point=A,B error=E
-# say, with a new point each time. Then a real F12 screenshot must show the plot with the
-# solved-point marker (yellow) and the synthesised skeleton.
+# say, with a new point each time. Then the gizmo: paused, a real drag of the target's marker
+# in the 3D view (where `gizmo x=X y=Y` says it is) raises the target and re-solves. A real F12
+# screenshot must then show the plot with the solved-point marker (yellow) and the skeleton.
 # Args: MANIMO GUI_PNG_CHECK OUT_DIR SOURCE_DIR
 set -euo pipefail
 manimo="$1" check="$2" out="$3" src="$4"
@@ -87,6 +88,28 @@ assert p1 != p0, "the solved point did not move"
 assert e0 < 8 and e1 < 8, (e0, e1)
 print("target moved", t0, "->", t1, "point", p0, "->", p1, "errors", e0, e1)
 PY
+# The gizmo in the 3D view: paused (Space), the editor logs where its marker is
+# (`gizmo x=X y=Y`); a real drag from there 40 px up raises the target (its y), re-solving.
+xdotool mousemove --window "$wid" 900 500; sleep 0.2
+xdotool keydown --window "$wid" space; sleep 0.3; xdotool keyup --window "$wid" space
+for _ in $(seq 1 50); do grep -q "^gizmo x=" "$log" && break; sleep 0.1; done
+gizmo=$(grep '^gizmo x=' "$log" | tail -1) || { echo "no gizmo line once paused; log was:"; cat "$log"; exit 1; }
+gx=$(echo "$gizmo" | sed -E 's/^gizmo x=(-?[0-9]+) y=(-?[0-9]+)$/\1/')
+gy=$(echo "$gizmo" | sed -E 's/^gizmo x=(-?[0-9]+) y=(-?[0-9]+)$/\2/')
+echo "gizmo:   $gizmo"
+before_gizmo=$(grep -c '^solve ' "$log")
+y_before=$(last_coord 1)
+xdotool mousemove --window "$wid" "$gx" "$gy"; sleep 0.3
+xdotool mousedown 1; sleep 0.2
+for step in $(seq 1 10); do
+  xdotool mousemove --window "$wid" "$gx" $((gy - 4 * step)); sleep 0.03
+done
+xdotool mouseup 1
+wait_moved 1 "$y_before" 1 || {
+  echo "dragging the gizmo did not raise the target; log was:"; cat "$log"; exit 1; }
+after_gizmo=$(grep -c '^solve ' "$log")
+echo "gizmo drag: $((after_gizmo - before_gizmo)) solves, target y $y_before -> $(last_coord 1)"
+grep '^solve ' "$log" | tail -1 | grep -Eq "$solve_re" || { echo "malformed solve line"; exit 1; }
 xdotool mousemove --window "$wid" 900 300 keydown --window "$wid" F12
 sleep 0.3
 xdotool keyup --window "$wid" F12

@@ -84,6 +84,10 @@ struct ViewportImage {
   int width_px = 0, height_px = 0;
   float uv0[2] = {0, 1};
   float uv1[2] = {1, 0};
+  // The camera the image was drawn with (projection * view, column-major, world cm to clip
+  // space), so the ui can place and drag things drawn in it (the target gizmo).
+  bool has_camera = false;
+  float view_projection[16] = {};
 };
 
 // A SkeletonPose from a skeleton and its forward-kinematics pose (copies positions).

@@ -4,12 +4,14 @@
 #include <doctest/doctest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <regex>
 
 #include "test_support.h"
 #include "ui/actions/editor_actions.h"
 #include "ui/actions/target_actions.h"
 #include "ui/engine/engine_core.h"
+#include "ui/model/target_gizmo.h"
 #include "ui_test_harness.h"
 
 using namespace manimo;
@@ -100,4 +102,96 @@ TEST_CASE("solving without a space or without the hook is one error, the state u
   CHECK(state.messages.errors.back() ==
         "no space is loaded: open a space file or build one from BVH clips");
   CHECK_FALSE(state.target.solved);
+}
+
+TEST_CASE("the target gizmo: a press on its marker in the 3D view drags the target and re-solves") {
+  test::HeadlessImGui imgui;
+  Engine engine = make_core_engine();
+  EditorState state;
+  state.options.preview_on_open = false;
+  REQUIRE(editor_open_space(state, engine, kSpaces + "grab.space"));
+  state.target.enabled = true;
+  state.target.quantity = 1;
+  state.target.value = {-25, 125, 40};
+  REQUIRE(editor_solve_target(state, engine));
+  state.playback.playing = false;
+  // An image drawn with an orthographic camera looking along -Z: 1 px = 0.5 cm across and up.
+  render::ViewportImage image;
+  image.texture_id = 1;
+  image.width_px = 400, image.height_px = 400;
+  image.has_camera = true;
+  const float m[16] = {1 / 100.0f,   0, 0, 0,     0, 1 / 100.0f, 0, 0, 0, 0,
+                       -1 / 1000.0f, 0, 0, -1.0f, 0, 1};  // x / 100, (y - 100) / 100, -z / 1000
+  std::copy(m, m + 16, image.view_projection);
+  auto frame = [&] {
+    ImGui::NewFrame();
+    SceneRequest r = editor_frame(state, engine, image, 1.0 / 60.0);
+    ImGui::Render();
+    return r;
+  };
+  test::mouse_at(-1, -1);
+  frame();
+  const SceneRequest before = frame();
+  // The marker is drawn (a cross of three lines and a ring) at the solved target.
+  int marker_lines = 0;
+  for (const render::Trail& tr : before.view.trails)
+    if (tr.points.size() == 2 &&
+        (tr.points[0] + tr.points[1])
+            .isApprox(2 * Eigen::Vector3d(state.target.world[0], state.target.world[1],
+                                          state.target.world[2])))
+      ++marker_lines;
+  CHECK(marker_lines == 3);
+  // Paused, the marker's window position is logged.
+  const auto logged =
+      std::find_if(state.log.lines.rbegin(), state.log.lines.rend(),
+                   [](const std::string& l) { return l.rfind("gizmo x=", 0) == 0; });
+  REQUIRE(logged != state.log.lines.rend());
+  const double gx = state.target.gizmo_screen[0], gy = state.target.gizmo_screen[1];
+  CHECK(*logged == "gizmo x=" + std::to_string(static_cast<int>(std::lround(gx))) +
+                       " y=" + std::to_string(static_cast<int>(std::lround(gy))));
+
+  // Press on it, move 20 px right and 10 px up, release: the target moves 10 cm along the
+  // world's x and 5 cm up (in the body frame: along its axes), and the point follows.
+  const std::array<double, 3> value = state.target.value;
+  const std::vector<double> point = state.target.point;
+  const int solves = state.target.solves;
+  const auto log_before = static_cast<std::ptrdiff_t>(state.log.lines.size());
+  test::mouse_at(std::floor(gx), std::floor(gy));
+  frame();
+  test::mouse_button(ImGuiMouseButton_Left, true);
+  frame();
+  CHECK(state.target.gizmo_dragging);
+  for (int i = 1; i <= 4; ++i) {
+    test::mouse_at(std::floor(gx) + 5 * i, std::floor(gy) - 2.5 * i);
+    frame();
+  }
+  test::mouse_button(ImGuiMouseButton_Left, false);
+  frame();
+  CHECK_FALSE(state.target.gizmo_dragging);
+  CHECK(state.target.solves > solves);
+  const std::array<double, 3> body =
+      body_move_of({10, 5, 0}, state.target.body_x_world, state.target.body_z_world);
+  for (int a = 0; a < 3; ++a)
+    CHECK(state.target.value[a] - value[a] == doctest::Approx(body[a]).epsilon(0.02));
+  CHECK(state.target.point != point);
+  // Each solve of the drag logged its line (the marker's new position may follow it).
+  CHECK(std::count_if(state.log.lines.begin() + log_before, state.log.lines.end(),
+                      [](const std::string& l) {
+                        return l.rfind("solve target=wrist_end=", 0) == 0;
+                      }) == state.target.solves - solves);
+  // The view did not turn while the gizmo was dragged.
+  CHECK(before.view.camera.orbit_dx_px == 0);
+
+  // A press away from the marker turns the view as before, the target stays.
+  const std::array<double, 3> kept = state.target.value;
+  test::mouse_at(std::floor(gx) + 100, std::floor(gy) + 100);
+  frame();
+  test::mouse_button(ImGuiMouseButton_Left, true);
+  frame();
+  test::mouse_at(std::floor(gx) + 130, std::floor(gy) + 100);
+  const SceneRequest turned = frame();
+  test::mouse_button(ImGuiMouseButton_Left, false);
+  frame();
+  CHECK(state.target.value == kept);
+  CHECK(turned.view.camera.orbit_dx_px != 0);
 }

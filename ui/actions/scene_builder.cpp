@@ -1,6 +1,7 @@
 #include "ui/actions/scene_builder.h"
 
 #include <algorithm>
+#include <cmath>
 
 #include "core/motion/kinematics.h"
 #include "core/motion/root_motion.h"
@@ -164,6 +165,28 @@ void fill_strip(const EditorState& state, const std::vector<MotionSceneCache>& c
   }
 }
 
+// The wrist target as a 3-D cross with a ring facing up (trails: lines the view already
+// draws), yellow, orange when the space cannot reach it.
+void add_target_marker(const TargetState& t, render::ViewRequest& req) {
+  if (!t.enabled || !t.solved) return;
+  const Eigen::Vector3d c(t.world[0], t.world[1], t.world[2]);
+  const render::Rgba colour =
+      t.outside ? render::Rgba{1.0f, 0.45f, 0.1f, 1.0f} : render::Rgba{1.0f, 0.9f, 0.2f, 1.0f};
+  constexpr double kArm = 7;  // cm
+  for (int a = 0; a < 3; ++a) {
+    Eigen::Vector3d d = Eigen::Vector3d::Zero();
+    d[a] = kArm;
+    req.trails.push_back(render::Trail{{c - d, c + d}, colour});
+  }
+  render::Trail ring{{}, colour};
+  for (int i = 0; i <= 24; ++i) {
+    const double a = 2 * 3.14159265358979323846 * i / 24;
+    ring.points.push_back(c +
+                          Eigen::Vector3d(0.6 * kArm * std::cos(a), 0, 0.6 * kArm * std::sin(a)));
+  }
+  req.trails.push_back(std::move(ring));
+}
+
 bool strip_shown(const EditorState& state) {
   return state.strip.active && !state.strip.motions.empty() &&
          state.strip.motions[0].frame_count > 0;
@@ -188,6 +211,7 @@ void fill_scene(EditorState& state, render::ViewRequest& req) {
     refresh_scene_cache(state.preview.scene, state.preview.motion, state.preview.motion_revision,
                         n.preview_tracks);
   fill_scene_from(state, n, state.synth.scene, state.preview.scene, req);
+  add_target_marker(state.target, req);
 }
 
 void fill_scene(const EditorState& state, render::ViewRequest& req) {
@@ -203,6 +227,7 @@ void fill_scene(const EditorState& state, render::ViewRequest& req) {
   if (n.synth) refresh_scene_cache(synth, state.synth.output.motion, 0, n.synth_tracks);
   if (n.preview) refresh_scene_cache(preview, state.preview.motion, 0, n.preview_tracks);
   fill_scene_from(state, n, synth, preview, req);
+  add_target_marker(state.target, req);
 }
 
 }  // namespace manimo::ui

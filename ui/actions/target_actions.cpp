@@ -41,6 +41,8 @@ bool editor_solve_target(EditorState& state, const Engine& engine) {
   t.max_joint_change_deg = r->max_joint_change_deg;
   t.outside = r->outside;
   t.world = r->target_world;
+  t.body_x_world = r->body_x_world;
+  t.body_z_world = r->body_z_world;
   std::string point;
   for (size_t i = 0; i < r->point.size(); ++i) point += (i ? "," : "") + log_number(r->point[i]);
   log_line(state.log,

@@ -51,10 +51,14 @@ Result<TargetSolveOutput> core_solve_target(const SpaceView& view, const std::st
     out.error = c->error_after_cm;
     out.max_joint_change_deg = c->max_joint_change_deg;
   }
+  const BodyStartFrame frame = body_start_frame(r->motion, q->joints);
   const Eigen::Vector3d world =
-      body_start_frame(r->motion, q->joints)
-          .to_world(Eigen::Vector3d(target->value[0], target->value[1], target->value[2]));
+      frame.to_world(Eigen::Vector3d(target->value[0], target->value[1], target->value[2]));
   out.target_world = {world.x(), world.y(), world.z()};
+  const Eigen::Vector3d x = frame.direction_to_world(Eigen::Vector3d::UnitX());
+  const Eigen::Vector3d z = frame.direction_to_world(Eigen::Vector3d::UnitZ());
+  out.body_x_world = {x.x(), x.y(), x.z()};
+  out.body_z_world = {z.x(), z.y(), z.z()};
   out.motion = std::move(r->motion);
   return out;
 }

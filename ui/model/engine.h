@@ -104,6 +104,9 @@ struct TargetSolveOutput {
   double max_joint_change_deg = 0;     // of the exact correction
   bool outside = false;
   std::array<double, 3> target_world{};  // the target in the motion's world space
+  // The body frame's x and z axes in that world space (its y is the world's up): a world
+  // move of the target is (d . x, d.y, d . z) in the body frame.
+  std::array<double, 3> body_x_world{1, 0, 0}, body_z_world{0, 0, 1};
 };
 
 // A BVH file listed by the library panel.

@@ -23,8 +23,12 @@ struct TargetState {
   double max_joint_change_deg = 0;
   bool outside = false;           // the space does not reach the target within 2 cm
   std::array<double, 3> world{};  // the target in the 3D view's world space (its marker)
-  int solves = 0;                 // tests count them
-  bool layout_logged = false;     // the fields' screen positions went to the log (`layout ...`)
+  std::array<double, 3> body_x_world{1, 0, 0}, body_z_world{0, 0, 1};  // TargetSolveOutput's
+  bool gizmo_dragging = false;           // the marker in the 3D view is being dragged
+  bool gizmo_logged = false;             // its screen position went to the log (`gizmo x=.. y=..`)
+  std::array<double, 2> gizmo_screen{};  // where the marker was drawn last (window pixels)
+  int solves = 0;                        // tests count them
+  bool layout_logged = false;  // the fields' screen positions went to the log (`layout ...`)
 };
 
 // "wrist_peak" or "wrist_end".

@@ -2,12 +2,15 @@
 
 #include <imgui.h>
 
+#include <cmath>
 #include <ctime>
 #include <filesystem>
 #include <random>
 
 #include "ui/actions/editor_actions.h"
 #include "ui/actions/scene_builder.h"
+#include "ui/actions/target_actions.h"
+#include "ui/model/target_gizmo.h"
 #include "ui/panels/panels.h"
 #include "ui/panels/plot_panel.h"
 #include "ui/panels/shortcut_input.h"
@@ -209,8 +212,45 @@ void menu_bar(EditorState& state, const Engine& engine) {
   ImGui::EndMainMenuBar();
 }
 
-void viewport_window(EditorState& state, const render::ViewportImage& viewport,
-                     render::ViewRequest& req) {
+// The wrist target's gizmo: a press on its marker drags the target in the plane facing the
+// camera, re-solving as it moves (instead of turning the view); while playback is paused the
+// marker's window position goes to the log when it moves (`gizmo x=.. y=..`, for scripts).
+// True while it is being dragged.
+bool target_gizmo(EditorState& state, const Engine& engine, const render::ViewportImage& viewport,
+                  ImVec2 p0) {
+  TargetState& t = state.target;
+  double gx = 0, gy = 0;
+  const bool shown = t.enabled && t.solved && gizmo_pixel_of(viewport, t.world, gx, gy);
+  if (!shown) {
+    t.gizmo_dragging = false;
+    return false;
+  }
+  const ImGuiIO& io = ImGui::GetIO();
+  const double sx = p0.x + gx, sy = p0.y + gy;
+  if (!state.playback.playing && (!t.gizmo_logged || std::abs(sx - t.gizmo_screen[0]) >= 1 ||
+                                  std::abs(sy - t.gizmo_screen[1]) >= 1)) {
+    log_line(state.log, "gizmo x=" + std::to_string(static_cast<int>(std::lround(sx))) +
+                            " y=" + std::to_string(static_cast<int>(std::lround(sy))));
+    t.gizmo_logged = true;
+  }
+  t.gizmo_screen = {sx, sy};
+  if (ImGui::IsItemActivated() && ImGui::IsMouseClicked(ImGuiMouseButton_Left) && !io.KeyShift &&
+      std::hypot(io.MousePos.x - sx, io.MousePos.y - sy) <= kGizmoPickPx)
+    t.gizmo_dragging = true;
+  if (!ImGui::IsMouseDown(ImGuiMouseButton_Left)) t.gizmo_dragging = false;
+  if (t.gizmo_dragging && (io.MouseDelta.x != 0 || io.MouseDelta.y != 0)) {
+    const double bx = io.MousePos.x - p0.x, by = io.MousePos.y - p0.y;
+    const std::array<double, 3> move = body_move_of(
+        gizmo_world_move(viewport, t.world, bx - io.MouseDelta.x, by - io.MouseDelta.y, bx, by),
+        t.body_x_world, t.body_z_world);
+    for (int a = 0; a < 3; ++a) t.value[a] += move[a];
+    editor_solve_target(state, engine);
+  }
+  return t.gizmo_dragging;
+}
+
+void viewport_window(EditorState& state, const Engine& engine,
+                     const render::ViewportImage& viewport, render::ViewRequest& req) {
   ImGui::PushStyleVar(ImGuiStyleVar_WindowPadding, ImVec2(0, 0));
   // No background fill: the image (or the placeholder) covers the content, and the strips
   // it leaves on the frame a resize takes effect get the background below. On a software
@@ -232,7 +272,8 @@ void viewport_window(EditorState& state, const render::ViewportImage& viewport,
     // Not on the frame the press starts: the cursor's move onto the view (a fast move and
     // press land in one frame, at a low frame rate always) is not a drag and turned the
     // view top-down.
-    if (ImGui::IsItemActive() && !ImGui::IsItemActivated()) {
+    const bool gizmo = target_gizmo(state, engine, viewport, p0);
+    if (!gizmo && ImGui::IsItemActive() && !ImGui::IsItemActivated()) {
       const bool pan = ImGui::IsMouseDown(ImGuiMouseButton_Middle) ||
                        ImGui::IsMouseDown(ImGuiMouseButton_Right) ||
                        (ImGui::IsMouseDown(ImGuiMouseButton_Left) && io.KeyShift);
@@ -365,7 +406,7 @@ SceneRequest editor_frame(EditorState& state, const Engine& engine,
   ImGui::End();
 
   place(l.view_pos, l.view_size, relayout);
-  viewport_window(state, viewport, req.view);
+  viewport_window(state, engine, viewport, req.view);
 
   place(l.tools_pos, l.tools_size, relayout);
   if (ImGui::Begin("Tools")) {
