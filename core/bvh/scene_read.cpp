@@ -159,6 +159,36 @@ Matrix4 global_of(const aiNode* node) {
   return m;
 }
 
+void find_mesh_holders(const aiNode* node, std::vector<const aiNode*>& holder) {
+  for (unsigned i = 0; i < node->mNumMeshes; ++i)
+    if (node->mMeshes[i] < holder.size() && !holder[node->mMeshes[i]])
+      holder[node->mMeshes[i]] = node;
+  for (unsigned i = 0; i < node->mNumChildren; ++i) find_mesh_holders(node->mChildren[i], holder);
+}
+
+// The bind pose: each skinned bone's world transform when the mesh was bound (the mesh
+// holder's transform times the inverse of the bone's offset matrix), by node. The first mesh
+// that binds a bone gives it.
+std::unordered_map<const aiNode*, Matrix4> bind_pose(const aiScene* scene) {
+  std::vector<const aiNode*> holder(scene->mNumMeshes, nullptr);
+  find_mesh_holders(scene->mRootNode, holder);
+  std::unordered_map<const aiNode*, Matrix4> bind;
+  for (unsigned m = 0; m < scene->mNumMeshes; ++m) {
+    const Matrix4 mesh_world = holder[m] ? global_of(holder[m]) : Matrix4::Identity();
+    for (unsigned b = 0; b < scene->mMeshes[m]->mNumBones; ++b) {
+      const aiBone* bone = scene->mMeshes[m]->mBones[b];
+      const aiNode* node = scene->mRootNode->FindNode(bone->mName);
+      const Matrix4 offset = to_eigen(bone->mOffsetMatrix);
+      if (!node || bind.count(node) || !offset.allFinite() ||
+          std::abs(offset.topLeftCorner<3, 3>().determinant()) < 1e-12)
+        continue;
+      const Matrix4 world = mesh_world * offset.inverse();
+      if (world.allFinite()) bind[node] = world;
+    }
+  }
+  return bind;
+}
+
 }  // namespace
 
 bool has_scene_extension(const std::string& path) {
@@ -300,25 +330,44 @@ Result<BvhReadResult> read_scene_clip(const std::string& path) {
       if (joints[j].parent < 0 && joints[j].node->mParent)
         above[j] = global_of(joints[j].node->mParent);
 
-    auto globals_at = [&](double t, bool rest, std::vector<Matrix4>& g) {
+    auto globals_at = [&](double t, std::vector<Matrix4>& g) {
       g.resize(joints.size());
       for (size_t j = 0; j < joints.size(); ++j) {
         const SceneJoint& sj = joints[j];
         Eigen::Vector3d tr = sj.rest_t, sc = sj.rest_s;
         Eigen::Quaterniond ro = sj.rest_r;
-        if (!rest) {
-          sj.track.position(t, tr);
-          sj.track.rotation(t, ro);
-          sj.track.scaling(t, sc);
-        }
+        sj.track.position(t, tr);
+        sj.track.rotation(t, ro);
+        sj.track.scaling(t, sc);
         const Matrix4 local = compose(tr, ro, sc);
         g[j] = (sj.parent < 0 ? above[j] : g[sj.parent]) * local;
       }
     };
 
+    // The rest pose: the bind pose where a mesh is skinned to the joint, otherwise the
+    // node's own transform on its parent's rest. FBX bone nodes hold the exporter's current
+    // frame (Blender writes them so), glTF and Collada nodes usually the rest; the bind pose
+    // is the rest in every format.
+    const std::unordered_map<const aiNode*, Matrix4> bind = bind_pose(scene);
+    std::vector<Matrix4> rest_g(joints.size());
+    int bound = 0;
+    for (size_t j = 0; j < joints.size(); ++j) {
+      auto it = bind.find(joints[j].node);
+      if (it != bind.end()) {
+        rest_g[j] = it->second;
+        ++bound;
+      } else {
+        const SceneJoint& sj = joints[j];
+        rest_g[j] = (sj.parent < 0 ? above[j] : rest_g[sj.parent]) *
+                    compose(sj.rest_t, sj.rest_r, sj.rest_s);
+      }
+    }
+    if (bound == 0 && lower(std::filesystem::path(path).extension().string()) == ".fbx")
+      out.warnings.push_back(path +
+                             ": no bind pose (no mesh is skinned to the skeleton): the rest pose "
+                             "is the bone nodes' transforms, which exporters such as Blender's "
+                             "write at the current frame; joint rotations are measured from it");
     // Skeleton: world-aligned rest frames.
-    std::vector<Matrix4> rest_g;
-    globals_at(0, true, rest_g);
     std::vector<Eigen::Quaterniond> rest_rot(joints.size());
     for (size_t j = 0; j < joints.size(); ++j) rest_rot[j] = rotation_of(rest_g[j]);
     Motion& m = out.motion;
@@ -363,7 +412,7 @@ Result<BvhReadResult> read_scene_clip(const std::string& path) {
     std::vector<Matrix4> g;
     std::vector<Eigen::Quaterniond> world(joints.size());
     for (int f = 0; f < m.frame_count; ++f) {
-      globals_at(sample_times[f], false, g);
+      globals_at(sample_times[f], g);
       for (int j = 0; j < n; ++j) {
         if (is_end[j]) continue;
         world[j] = (rotation_of(g[j]) * rest_rot[j].conjugate()).normalized();

@@ -132,14 +132,12 @@ TEST_CASE("Blender's Z-up metre BVH export of a Manimo clip reads upright in cen
   CHECK(worst < 0.01);
 }
 
-// Known open item (issue 13): the copies read onto the BVH within 0.002 cm in world space, but
-// their local rotations are measured against another rest pose, so the space built from them
-// does not match the BVH-built one yet (relative Procrustes error about 2.8). The check stays,
-// reported as an expected failure until the rest poses are matched.
+// The copies carry the bind pose (make_fixtures.py skins a small mesh to the armature), which
+// the reader takes as the rest pose, so their local rotations, Manimo's features, are the
+// BVH's and the space is the same.
 TEST_CASE(
     "Blender's FBX, glTF and Collada copies of the Bandai walks read onto the BVH and build its "
-    "space" *
-    doctest::may_fail()) {
+    "space") {
   MANIMO_REQUIRE_BLENDER();
   MANIMO_REQUIRE_BANDAI(bandai);
   const std::vector<std::string> walks = test::bandai_files("_walk_");
@@ -176,4 +174,30 @@ TEST_CASE(
   const double e = test::procrustes_error(a->clip_coords, b->clip_coords);
   MESSAGE("clip coordinates, copies vs BVH: relative Procrustes error " << e);
   CHECK(e < 1e-4);
+}
+
+TEST_CASE("an FBX of a bare armature reads onto the BVH in world space and says it has no rest") {
+  MANIMO_REQUIRE_BLENDER();
+  const std::string dir = test::temp_dir("blender_bare_fbx");
+  const std::string src = test::source_dir() + "/assets/demo/walk/walk_catwalk_1.bvh";
+  run_blender("make_fixtures.py", quoted(dir) + " fbx --frames 30 --no-skin " + quoted(src),
+              dir + "/log");
+  const std::string path = dir + "/walk_catwalk_1.fbx";
+  auto copy = read_clip_file(path);
+  REQUIRE_MESSAGE(copy.ok(), copy.error());
+  REQUIRE(copy->warnings.size() == 1);
+  CHECK(copy->warnings[0] ==
+        path +
+            ": no bind pose (no mesh is skinned to the skeleton): the rest pose is the bone "
+            "nodes' transforms, which exporters such as Blender's write at the current frame; "
+            "joint rotations are measured from it");
+  auto source = read_clip_file(src);
+  REQUIRE(source.ok());
+  Motion head = source->motion;
+  head.frame_count = 30;
+  head.rotations.resize(static_cast<size_t>(30) * head.joint_count());
+  head.translations.resize(static_cast<size_t>(30) * head.joint_count());
+  const double worst = worst_by_name(head, copy->motion);
+  MESSAGE("bare-armature FBX vs source: worst " << worst << " cm");
+  CHECK(worst < 0.01);
 }

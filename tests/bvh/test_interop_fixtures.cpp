@@ -8,7 +8,9 @@
 
 using namespace manimo;
 
-TEST_CASE("Blender's FBX, glTF, Collada and Z-up BVH copies read within 0.01 cm of the source") {
+TEST_CASE(
+    "Blender's FBX, glTF, Collada and Z-up BVH copies read within 0.01 cm of the source, on its "
+    "rest pose") {
   auto src = read_clip_file(test::source_dir() + "/assets/demo/walk/walk_catwalk_1.bvh");
   REQUIRE(src.ok());
   struct Case {
@@ -36,7 +38,23 @@ TEST_CASE("Blender's FBX, glTF, Collada and Z-up BVH copies read within 0.01 cm 
         worst = std::max(worst, (a.positions[j] - b.positions[k]).norm());
       }
     }
-    MESSAGE(c.file << ": worst world joint distance " << worst << " cm");
+    MESSAGE(std::string(c.file) << ": worst world joint distance " << worst << " cm");
     CHECK(worst < 0.01);
+    // The same rest pose as the BVH (the bind pose, identity rotations in world axes), so the
+    // local rotations, Manimo's features, are the BVH's too, not only the world positions.
+    double angle = 0, offset = 0;
+    for (int j = 0; j < src->motion.joint_count(); ++j) {
+      const int k = r->motion.skeleton().find(src->motion.skeleton().joints[j].name);
+      offset = std::max(
+          offset,
+          (src->motion.skeleton().joints[j].offset - r->motion.skeleton().joints[k].offset).norm());
+      for (int f = 0; f < r->motion.frame_count; ++f)
+        angle =
+            std::max(angle, src->motion.rotation(f, j).angularDistance(r->motion.rotation(f, k)));
+    }
+    MESSAGE(std::string(c.file) << ": worst local rotation " << angle << " rad, OFFSET " << offset
+                                << " cm");
+    CHECK(angle < 1e-5);
+    CHECK(offset < 1e-3);
   }
 }
