@@ -1,5 +1,6 @@
 // Reading and writing clips in every format through core/bvh/clip_file.h: several ROOT
-// hierarchies, glTF round trips, unevenly spaced keys, conventions and errors.
+// hierarchies, glTF round trips, the bind pose as the rest, unevenly spaced keys, conventions
+// and errors.
 #include <doctest/doctest.h>
 #include <tiny_gltf.h>
 
@@ -160,6 +161,154 @@ TEST_CASE("unevenly spaced keys are resampled at the median spacing") {
   const double expected_x[] = {0, 10, 20, 30};  // 0.2 s lies between the keys at 0.15 and 0.3
   for (int f = 0; f < 4; ++f)
     CHECK(r->motion.translation(f, 0).x() == doctest::Approx(expected_x[f]).epsilon(1e-6));
+}
+
+TEST_CASE("a skinned glTF's bind pose is the rest: its nodes in another pose change nothing") {
+  // A BVH-style truth: Hips at 1 m, Spine 0.5 m above it, local rotations L[f][j] in world
+  // axes. The file's bones have rolls R[j] in their rest (bind) pose, and its nodes' own
+  // transforms hold frame 0's pose, not the rest (as Blender's FBX bone nodes do): only the
+  // inverse bind matrices tell the rest.
+  using Eigen::AngleAxisd;
+  using Eigen::Quaterniond;
+  using Eigen::Vector3d;
+  const Quaterniond roll[2] = {Quaterniond(AngleAxisd(M_PI / 2, Vector3d::UnitZ())),
+                               Quaterniond(AngleAxisd(0.7, Vector3d(1, 2, 3).normalized()))};
+  const Quaterniond local[2][2] = {{Quaterniond(AngleAxisd(0.3, Vector3d::UnitY())),
+                                    Quaterniond(AngleAxisd(0.4, Vector3d::UnitZ()))},
+                                   {Quaterniond(AngleAxisd(0.5, Vector3d::UnitX())),
+                                    Quaterniond(AngleAxisd(-0.2, Vector3d(1, 1, 0).normalized()))}};
+  const Vector3d hips_at[2] = {{0, 1, 0}, {0.1, 1, 0.05}}, spine_offset(0, 0.5, 0);
+  const Vector3d rest_at[2] = {{0, 1, 0}, {0, 1.5, 0}};
+
+  // Node transforms (glTF's local TRS) per frame: hips = W_h R_h; spine on the hips node.
+  std::vector<float> times = {0.0f, 1.0f / 30}, hips_t, hips_r, spine_t, spine_r;
+  auto push = [](std::vector<float>& v, const Quaterniond& q) {
+    v.insert(v.end(), {float(q.x()), float(q.y()), float(q.z()), float(q.w())});
+  };
+  auto push3 = [](std::vector<float>& v, const Vector3d& t) {
+    v.insert(v.end(), {float(t.x()), float(t.y()), float(t.z())});
+  };
+  for (int f = 0; f < 2; ++f) {
+    push3(hips_t, hips_at[f]);
+    push(hips_r, local[f][0] * roll[0]);
+    push3(spine_t, roll[0].conjugate() * spine_offset);
+    push(spine_r, roll[0].conjugate() * local[f][1] * roll[1]);
+  }
+  std::vector<float> ibm;  // column-major 4x4, the inverse of each bone's rest world matrix
+  for (int j = 0; j < 2; ++j) {
+    Eigen::Matrix4d m = Eigen::Matrix4d::Identity();
+    m.topLeftCorner<3, 3>() = roll[j].toRotationMatrix();
+    m.topRightCorner<3, 1>() = rest_at[j];
+    const Eigen::Matrix4d inv = m.inverse();
+    for (int k = 0; k < 16; ++k) ibm.push_back(float(inv(k % 4, k / 4)));
+  }
+  // A triangle: vertex 0 bound to Hips, 1 and 2 to Spine.
+  const std::vector<float> positions = {0, 1, 0, 0.1f, 1.5f, 0, 0, 1.5f, 0.1f};
+  const std::vector<float> weights = {1, 0, 0, 0, 1, 0, 0, 0, 1, 0, 0, 0};
+  const std::vector<unsigned short> joint_ids = {0, 0, 0, 0, 1, 0, 0, 0, 1, 0, 0, 0};
+
+  tinygltf::Model model;
+  model.asset.version = "2.0";
+  model.buffers.emplace_back();
+  auto add = [&](const void* data, size_t bytes, int component, int type, size_t count) {
+    std::vector<unsigned char>& b = model.buffers[0].data;
+    while (b.size() % 4) b.push_back(0);
+    tinygltf::BufferView v;
+    v.buffer = 0;
+    v.byteOffset = b.size();
+    v.byteLength = bytes;
+    const auto* p = static_cast<const unsigned char*>(data);
+    b.insert(b.end(), p, p + bytes);
+    model.bufferViews.push_back(v);
+    tinygltf::Accessor a;
+    a.bufferView = static_cast<int>(model.bufferViews.size()) - 1;
+    a.componentType = component;
+    a.type = type;
+    a.count = count;
+    model.accessors.push_back(a);
+    return static_cast<int>(model.accessors.size()) - 1;
+  };
+  const int kFloat = TINYGLTF_COMPONENT_TYPE_FLOAT;
+  const int time_acc = add(times.data(), 8, kFloat, TINYGLTF_TYPE_SCALAR, 2);
+  model.accessors[time_acc].minValues = {0.0};
+  model.accessors[time_acc].maxValues = {1.0 / 30};
+  const int track[4] = {add(hips_t.data(), 24, kFloat, TINYGLTF_TYPE_VEC3, 2),
+                        add(hips_r.data(), 32, kFloat, TINYGLTF_TYPE_VEC4, 2),
+                        add(spine_t.data(), 24, kFloat, TINYGLTF_TYPE_VEC3, 2),
+                        add(spine_r.data(), 32, kFloat, TINYGLTF_TYPE_VEC4, 2)};
+  const int pos_acc = add(positions.data(), 36, kFloat, TINYGLTF_TYPE_VEC3, 3);
+  model.accessors[pos_acc].minValues = {0, 1, 0};
+  model.accessors[pos_acc].maxValues = {0.1, 1.5, 0.1};
+  const int weight_acc = add(weights.data(), 48, kFloat, TINYGLTF_TYPE_VEC4, 3);
+  const int joint_acc =
+      add(joint_ids.data(), 24, TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT, TINYGLTF_TYPE_VEC4, 3);
+  const int ibm_acc = add(ibm.data(), 128, kFloat, TINYGLTF_TYPE_MAT4, 2);
+  model.buffers[0].data.resize((model.buffers[0].data.size() + 3) / 4 * 4);
+
+  tinygltf::Primitive prim;
+  prim.attributes = {{"POSITION", pos_acc}, {"WEIGHTS_0", weight_acc}, {"JOINTS_0", joint_acc}};
+  prim.mode = TINYGLTF_MODE_TRIANGLES;
+  model.meshes.emplace_back();
+  model.meshes[0].primitives.push_back(prim);
+  model.nodes.resize(3);
+  model.nodes[0].name = "Hips";
+  model.nodes[0].children = {1};
+  model.nodes[1].name = "Spine";
+  model.nodes[2].name = "Body";
+  model.nodes[2].mesh = 0;
+  model.nodes[2].skin = 0;
+  // The nodes' own transforms: frame 0's pose.
+  for (int j = 0; j < 2; ++j) {
+    const std::vector<float>& t = j == 0 ? hips_t : spine_t;
+    const std::vector<float>& r = j == 0 ? hips_r : spine_r;
+    model.nodes[j].translation = {t[0], t[1], t[2]};
+    model.nodes[j].rotation = {r[0], r[1], r[2], r[3]};
+  }
+  model.skins.emplace_back();
+  model.skins[0].joints = {0, 1};
+  model.skins[0].skeleton = 0;
+  model.skins[0].inverseBindMatrices = ibm_acc;
+  model.scenes.emplace_back();
+  model.scenes[0].nodes = {0, 2};
+  model.defaultScene = 0;
+  tinygltf::Animation anim;
+  const char* paths[4] = {"translation", "rotation", "translation", "rotation"};
+  for (int i = 0; i < 4; ++i) {
+    tinygltf::AnimationSampler s;
+    s.input = time_acc;
+    s.output = track[i];
+    s.interpolation = "LINEAR";
+    anim.samplers.push_back(s);
+    tinygltf::AnimationChannel c;
+    c.sampler = i;
+    c.target_node = i / 2;
+    c.target_path = paths[i];
+    anim.channels.push_back(c);
+  }
+  model.animations.push_back(anim);
+  std::ostringstream stream;
+  tinygltf::TinyGLTF writer;
+  REQUIRE(writer.WriteGltfSceneToStream(&model, stream, false, true));
+  const std::string dir = test::temp_dir("clip_file_bind_pose");
+  const std::string path = write_temp(dir, "skinned.glb", stream.str());
+
+  auto r = read_clip_file(path, {UpAxis::Y, LengthUnit::Metre});
+  REQUIRE_MESSAGE(r.ok(), r.error());
+  const Motion& m = r->motion;
+  REQUIRE(m.joint_count() == 2);
+  REQUIRE(m.frame_count == 2);
+  CHECK(r->warnings.empty());
+  CHECK((m.skeleton().joints[0].offset - Vector3d(0, 100, 0)).norm() < 1e-4);
+  CHECK((m.skeleton().joints[1].offset - Vector3d(0, 50, 0)).norm() < 1e-4);
+  for (int f = 0; f < 2; ++f) {
+    CAPTURE(f);
+    CHECK(m.rotation(f, 0).angularDistance(local[f][0]) < 1e-6);
+    CHECK(m.rotation(f, 1).angularDistance(local[f][1]) < 1e-6);
+    CHECK((m.translation(f, 0) - 100 * hips_at[f]).norm() < 1e-4);
+    const WorldPose pose = forward_kinematics(m, f);
+    const Vector3d spine = 100 * (hips_at[f] + local[f][0] * spine_offset);
+    CHECK((pose.positions[1] - spine).norm() < 1e-4);
+  }
 }
 
 TEST_CASE("clip reading errors name the file and the cause") {
