@@ -1,6 +1,7 @@
 #include "ui/actions/scene_builder.h"
 
 #include <algorithm>
+#include <cmath>
 
 #include "core/motion/kinematics.h"
 #include "core/motion/root_motion.h"
@@ -147,9 +148,61 @@ void fill_scene_from(const EditorState& state, const SceneNeeds& needs,
   }
 }
 
+// A strip's motions side by side along +X, a body's width apart, in the synthesis colour:
+// they replace the synthesis and preview while the strip is shown.
+void fill_strip(const EditorState& state, const std::vector<MotionSceneCache>& caches,
+                render::ViewRequest& req) {
+  const StripState& s = state.strip;
+  if (s.motions.empty() || caches.size() != s.motions.size()) return;
+  const double step = caches[0].side_by_side_offset_cm;
+  for (size_t i = 0; i < s.motions.size(); ++i) {
+    const Eigen::Vector3d offset(step * static_cast<double>(i), 0, 0);
+    req.skeletons.push_back(
+        pose_at(s.motions[i], state.playback, render::kSynthesisedColor, false, offset, caches[i]));
+    req.skeletons.back().label = "strip " + std::to_string(i + 1);
+    if (state.options.show_trails)
+      add_trails(caches[i], state.playback, render::kSynthesisedColor, offset, req);
+  }
+}
+
+// The wrist target as a 3-D cross with a ring facing up (trails: lines the view already
+// draws), yellow, orange when the space cannot reach it.
+void add_target_marker(const TargetState& t, render::ViewRequest& req) {
+  if (!t.enabled || !t.solved) return;
+  const Eigen::Vector3d c(t.world[0], t.world[1], t.world[2]);
+  const render::Rgba colour =
+      t.outside ? render::Rgba{1.0f, 0.45f, 0.1f, 1.0f} : render::Rgba{1.0f, 0.9f, 0.2f, 1.0f};
+  constexpr double kArm = 7;  // cm
+  for (int a = 0; a < 3; ++a) {
+    Eigen::Vector3d d = Eigen::Vector3d::Zero();
+    d[a] = kArm;
+    req.trails.push_back(render::Trail{{c - d, c + d}, colour});
+  }
+  render::Trail ring{{}, colour};
+  for (int i = 0; i <= 24; ++i) {
+    const double a = 2 * 3.14159265358979323846 * i / 24;
+    ring.points.push_back(c +
+                          Eigen::Vector3d(0.6 * kArm * std::cos(a), 0, 0.6 * kArm * std::sin(a)));
+  }
+  req.trails.push_back(std::move(ring));
+}
+
+bool strip_shown(const EditorState& state) {
+  return state.strip.active && !state.strip.motions.empty() &&
+         state.strip.motions[0].frame_count > 0;
+}
+
 }  // namespace
 
 void fill_scene(EditorState& state, render::ViewRequest& req) {
+  if (strip_shown(state)) {
+    StripState& s = state.strip;
+    s.scene.resize(s.motions.size());
+    for (size_t i = 0; i < s.motions.size(); ++i)
+      refresh_scene_cache(s.scene[i], s.motions[i], s.revision, state.options.show_trails);
+    fill_strip(state, s.scene, req);
+    return;
+  }
   const SceneNeeds n = scene_needs(state);
   if (n.synth)
     refresh_scene_cache(state.synth.scene, state.synth.output.motion, state.synth.motion_revision,
@@ -158,14 +211,23 @@ void fill_scene(EditorState& state, render::ViewRequest& req) {
     refresh_scene_cache(state.preview.scene, state.preview.motion, state.preview.motion_revision,
                         n.preview_tracks);
   fill_scene_from(state, n, state.synth.scene, state.preview.scene, req);
+  add_target_marker(state.target, req);
 }
 
 void fill_scene(const EditorState& state, render::ViewRequest& req) {
+  if (strip_shown(state)) {
+    std::vector<MotionSceneCache> caches(state.strip.motions.size());
+    for (size_t i = 0; i < caches.size(); ++i)
+      refresh_scene_cache(caches[i], state.strip.motions[i], 0, state.options.show_trails);
+    fill_strip(state, caches, req);
+    return;
+  }
   const SceneNeeds n = scene_needs(state);
   MotionSceneCache synth, preview;
   if (n.synth) refresh_scene_cache(synth, state.synth.output.motion, 0, n.synth_tracks);
   if (n.preview) refresh_scene_cache(preview, state.preview.motion, 0, n.preview_tracks);
   fill_scene_from(state, n, synth, preview, req);
+  add_target_marker(state.target, req);
 }
 
 }  // namespace manimo::ui
