@@ -11,11 +11,11 @@
 //      order it was made (the build's samples first): sample i is kept when its point (where
 //      resampling made it) is at least tau * r_i from every clip and every sample kept
 //      before it, until N samples are kept. tau = lambda * s_N as in resample.h;
-//      r_i = min(1, m_i / tau_built), m_i its distance to the nearest earlier sample in
-//      the build: the 10 % shrinks of tau the build went through, scaled to the new tau,
-//      so the space's own lambda and N keep exactly its samples. When the made samples run
-//      out before N, tau shrinks by 10 % (up to kLiveMaxShrinks times) and the rest are
-//      filtered again, as resampling shrinks it; the kept samples keep their build order;
+//      r_i = min(1, m_i / tau_built), m_i its distance to the nearest sample made before it
+//      (clips, built, extra): the 10 % shrinks of tau the build went through, scaled to the new
+//      tau, so the space's own lambda and N keep exactly its samples. When the made samples run out
+//      before N, tau shrinks by 10 % (up to kLiveMaxShrinks times) and the rest are filtered again,
+//      as resampling shrinks it; the kept samples keep their build order;
 //   2. runs ISOMAP of the clips and of the kept samples on the cached distances with the
 //      new k or epsilon, aligns the dense set onto the clips (align_to_clips), makes the
 //      projection terms and fills the hull's holes (fill_hull_holes), as build_space does.
