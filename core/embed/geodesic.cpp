@@ -99,22 +99,24 @@ NeighborGraph renumbered(const NeighborGraph& g, const std::vector<int>& order,
 }
 
 struct Scratch {
-  std::vector<double> dist;  // best length known, from edges or from a known row
-  std::vector<double> edge;  // length of the live heap entry; -1 once settled
+  std::vector<double> edge;  // length of the live heap entry; -1 once settled; +inf untouched
+  std::vector<int> touched;  // nodes whose `edge` is not +inf
   MinHeap heap;
 };
 
-// Distances from source p to the nodes after it, into g(v, p) for v > p. Known rows: nodes
-// below `known_end` and nodes in [own_begin, p); their distances to later nodes sit in
-// g(v, u), v > u (the lower triangle).
-void distances_after(const NeighborGraph& graph, int p, int known_end, int own_begin,
-                     Eigen::MatrixXd& g, Scratch& sc) {
+// Distances from source p to the nodes after it, into g(v, p) for v > p. Column p serves as
+// the search's distance array (its rows <= p are scratch, overwritten by the mirror later).
+// Known rows: nodes below `known_end`; their distances to later nodes sit in g(v, u), v > u
+// (the lower triangle).
+void distances_after(const NeighborGraph& graph, int p, int known_end, Eigen::MatrixXd& g,
+                     Scratch& sc) {
   const int n = graph.node_count;
-  sc.dist.assign(n, kInf);
-  sc.edge.assign(n, kInf);
-  double* dist = sc.dist.data();
+  double* dist = g.col(p).data();  // best length known, from edges or from a known row
+  std::fill(dist, dist + n, kInf);
+  if (static_cast<int>(sc.edge.size()) != n) sc.edge.assign(n, kInf);
   double* edge = sc.edge.data();
   dist[p] = edge[p] = 0.0;
+  sc.touched.push_back(p);
   sc.heap.clear();
   sc.heap.push({0.0, p});
   while (!sc.heap.empty()) {
@@ -123,7 +125,7 @@ void distances_after(const NeighborGraph& graph, int p, int known_end, int own_b
     if (top.key != edge[u]) continue;  // stale or settled
     edge[u] = -1.0;
     const double du = top.key;
-    if (u < known_end || (u >= own_begin && u < p)) {
+    if (u < known_end) {
       // d(p, u) is known exactly. Clearly shorter than this path: u lies behind another
       // known node, which has covered everything beyond u. (The 1e-12 margin keeps a path
       // summed in another order from passing for a shorter one.)
@@ -138,12 +140,14 @@ void distances_after(const NeighborGraph& graph, int p, int known_end, int own_b
       const int v = graph.targets[e];
       const double nd = du + graph.weights[e];
       if (nd < dist[v]) {
+        if (edge[v] == kInf) sc.touched.push_back(v);
         dist[v] = edge[v] = nd;
         sc.heap.push({nd, v});
       }
     }
   }
-  std::copy(dist + p + 1, dist + n, g.col(p).data() + p + 1);
+  for (int v : sc.touched) edge[v] = kInf;
+  sc.touched.clear();
 }
 
 // Renames rows and columns back: result(i, j) = g(position[i], position[j]), in place.
@@ -231,21 +235,28 @@ Eigen::MatrixXd geodesic_distances(const NeighborGraph& graph, CancelFlag cancel
 
   Eigen::MatrixXd d(n, n);
   advise_huge_pages(d.data(), sizeof(double) * d.size());
-  constexpr int kHalf = 32;  // sources per half-block; fixed, so results never depend on threads
+  // Blocks of sources that reuse the rows of the blocks before them only, so a block's
+  // sources are independent: handed out to the threads in chunks as they come free, with a
+  // result that never depends on which thread ran what. Blocks start small, while few rows
+  // are known, and grow to 64.
+  constexpr int kChunk = 8;
   constexpr int kThreadedGeodesicsFrom = 256;  // points
-  for (int block = 0; block < n; block += 2 * kHalf) {
+  for (int block = 0; block < n;) {
     if (cancel_requested(cancel)) return d;
-    // Two threads only when a block is worth a thread start (about 50 us); the halves are
-    // fixed, so one thread gives the same result.
-    parallel_for(
-        2,
-        [&](int half) {
-          Scratch sc;
-          const int begin = std::min(n, block + half * kHalf), end = std::min(n, begin + kHalf);
-          for (int p = begin; p < end && !cancel_requested(cancel); ++p)
-            distances_after(g, p, block, begin, d, sc);
-        },
-        n >= kThreadedGeodesicsFrom ? default_thread_count() : 1);
+    const int size = std::clamp(block / 2 / kChunk * kChunk, kChunk, 8 * kChunk);
+    const int end = std::min(n, block + size);
+    // Threads only when a block is worth a thread start (about 50 us); the chunks are
+    // independent, so one thread gives the same result.
+    parallel_for((end - block + kChunk - 1) / kChunk,
+                 [&](int chunk) {
+                   Scratch sc;
+                   const int begin = block + chunk * kChunk;
+                   for (int p = begin;
+                        p < std::min(end, begin + kChunk) && !cancel_requested(cancel); ++p)
+                     distances_after(g, p, block, d, sc);
+                 },
+                 n >= kThreadedGeodesicsFrom ? default_thread_count() : 1);
+    block = end;
   }
   if (cancel_requested(cancel)) return d;
   constexpr int kTile = 64;  // mirror the lower triangle, tile by tile for the cache
