@@ -105,7 +105,7 @@ int run_embed_matrix(const EmbedMatrixArgs& a) {
     io.dims = a.dims;
     io.neighbors = a.neighbors;
     io.epsilon = a.epsilon;
-    auto r = isomap(distances, io);
+    auto r = isomap(std::move(distances), io);  // its memory then holds the geodesics
     if (!r) return fail("embed: " + input + ": " + r.error());
     for (const auto& note : r->notes) std::fprintf(stderr, "embed: %s\n", note.c_str());
     const IsomapTimings& t = r->timings;

@@ -227,14 +227,25 @@ Eigen::VectorXd geodesic_from_sources(const NeighborGraph& graph, const std::vec
 }
 
 Eigen::MatrixXd geodesic_distances(const NeighborGraph& graph, CancelFlag cancel) {
+  return geodesic_distances(graph, Eigen::MatrixXd(), cancel);
+}
+
+Eigen::MatrixXd geodesic_distances(const NeighborGraph& graph, Eigen::MatrixXd&& storage,
+                                   CancelFlag cancel) {
   const int n = graph.node_count;
   const std::vector<int> order = source_order(n);
   std::vector<int> position(n);
   for (int p = 0; p < n; ++p) position[order[p]] = p;
   const NeighborGraph g = renumbered(graph, order, position);
 
-  Eigen::MatrixXd d(n, n);
-  advise_huge_pages(d.data(), sizeof(double) * d.size());
+  Eigen::MatrixXd d = std::move(storage);
+  if (d.size() == Eigen::Index{n} * n) {
+    d.resize(n, n);  // the same storage: every entry is written below
+  } else {
+    d = Eigen::MatrixXd();
+    d.resize(n, n);
+    advise_huge_pages(d.data(), sizeof(double) * d.size());
+  }
   // Blocks of sources that reuse the rows of the blocks before them only, so a block's
   // sources are independent: handed out to the threads in chunks as they come free, with a
   // result that never depends on which thread ran what. Blocks start small, while few rows

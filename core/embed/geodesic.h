@@ -26,6 +26,13 @@ namespace manimo {
 // caller checks the flag and discards it).
 Eigen::MatrixXd geodesic_distances(const NeighborGraph& graph, CancelFlag cancel = nullptr);
 
+// The same, written over `storage` when it holds n x n entries (a matrix no longer needed,
+// such as the feature distances the graph was built from): memory already touched costs
+// nothing to fault in again, while a fresh 128 MB matrix (n = 4000) costs 0.1-0.3 s of page
+// zeroing on a busy machine. Otherwise a fresh matrix.
+Eigen::MatrixXd geodesic_distances(const NeighborGraph& graph, Eigen::MatrixXd&& storage,
+                                   CancelFlag cancel = nullptr);
+
 // Shortest-path lengths from `source` to every node (plain Dijkstra; +infinity when
 // unreachable). One row of geodesic_distances; used for landmarks and as its reference.
 Eigen::VectorXd geodesic_row(const NeighborGraph& graph, int source);

@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <ctime>
 #include <string>
+#include <utility>
 
 #include "core/base/number_text.h"
 #include "core/embed/geodesic.h"
@@ -120,7 +121,10 @@ struct StageClock {
 };
 }  // namespace
 
-Result<IsomapResult> isomap(const Eigen::MatrixXd& distances, const IsomapOptions& options) {
+namespace {
+// `reuse`: when set, it is `distances` itself, whose storage becomes the geodesic matrix.
+Result<IsomapResult> run_isomap(const Eigen::MatrixXd& distances, const IsomapOptions& options,
+                                Eigen::MatrixXd* reuse) {
   const int n = static_cast<int>(distances.rows());
   if (options.dims < 1)
     return Error{"ISOMAP needs at least 1 dimension, got " + std::to_string(options.dims)};
@@ -152,7 +156,9 @@ Result<IsomapResult> isomap(const Eigen::MatrixXd& distances, const IsomapOption
 
   clock.lap(timings.graph_s, timings.graph_cpu_s);
   if (cancel_requested(options.cancel)) return Error{kCancelledError};
-  r.geodesic = geodesic_distances(graph, options.cancel);
+  // (`distances` is not read after this point: with `reuse` it is gone.)
+  r.geodesic = reuse ? geodesic_distances(graph, std::move(*reuse), options.cancel)
+                     : geodesic_distances(graph, options.cancel);
   if (cancel_requested(options.cancel)) return Error{kCancelledError};
   clock.lap(timings.geodesic_s, timings.geodesic_cpu_s);
   auto mds = classical_mds(r.geodesic, options.dims, 5);
@@ -174,6 +180,15 @@ Result<IsomapResult> isomap(const Eigen::MatrixXd& distances, const IsomapOption
   clock.lap(timings.mds_s, timings.mds_cpu_s);
   r.timings = timings;
   return r;
+}
+}  // namespace
+
+Result<IsomapResult> isomap(const Eigen::MatrixXd& distances, const IsomapOptions& options) {
+  return run_isomap(distances, options, nullptr);
+}
+
+Result<IsomapResult> isomap(Eigen::MatrixXd&& distances, const IsomapOptions& options) {
+  return run_isomap(distances, options, &distances);
 }
 
 }  // namespace manimo

@@ -52,6 +52,12 @@ struct IsomapResult {
 // graph that is disconnected when raise_k_until_connected is false.
 Result<IsomapResult> isomap(const Eigen::MatrixXd& distances, const IsomapOptions& options);
 
+// The same, taking the matrix over: once the neighbour graph is built, its memory holds the
+// geodesic distances (one n x n matrix less, and no fresh pages to fault in). `distances` is
+// left empty once the geodesics start, also when a later step fails (and when cancelled
+// before them, it may still hold the matrix: do not read it after the call).
+Result<IsomapResult> isomap(Eigen::MatrixXd&& distances, const IsomapOptions& options);
+
 // 1 - R^2 between the pairwise entries (i < j) of `geodesic` and of the Euclidean distances
 // between the rows of `coords`. 1 when either has no variance.
 double residual_variance(const Eigen::MatrixXd& geodesic, const Eigen::MatrixXd& coords);

@@ -155,6 +155,23 @@ TEST_CASE("knn_graph_of_points equals knn_graph of the Euclidean distances") {
     REQUIRE(b.weights[e] == doctest::Approx(a.weights[e]).epsilon(1e-14));
 }
 
+TEST_CASE("ISOMAP taking its distance matrix over gives bitwise the same result") {
+  Eigen::MatrixXd d = swiss_roll_distances(300, 5);
+  const NeighborGraph g = knn_graph(d, 8);
+  CHECK(geodesic_distances(g, Eigen::MatrixXd(d)) == geodesic_distances(g));
+  CHECK(geodesic_distances(g, Eigen::MatrixXd(7, 3)) == geodesic_distances(g));  // wrong size
+  IsomapOptions o;
+  o.neighbors = 8;
+  auto copied = isomap(d, o);
+  auto taken = isomap(std::move(d), o);
+  REQUIRE(copied);
+  REQUIRE(taken);
+  CHECK(d.size() == 0);  // its storage now holds the geodesics
+  CHECK(taken->geodesic == copied->geodesic);
+  CHECK(taken->coords == copied->coords);
+  CHECK(taken->residual_variance == copied->residual_variance);
+}
+
 TEST_CASE("classical_mds without a stored Gram matrix equals a dense eigen-decomposition") {
   const Eigen::MatrixXd g = geodesic_distances(knn_graph(swiss_roll_distances(500, 4), 8));
   auto r = classical_mds(g, 2, 5);
