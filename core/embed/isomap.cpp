@@ -9,6 +9,7 @@
 #include <utility>
 
 #include "core/base/number_text.h"
+#include "core/base/parallel_for.h"
 #include "core/embed/geodesic.h"
 #include "core/embed/isomap_graph.h"
 #include "core/embed/mds.h"
@@ -48,46 +49,71 @@ std::vector<double> residual_variances(const Eigen::MatrixXd& geodesic,
                                        const Eigen::MatrixXd& coords) {
   const Eigen::Index n = geodesic.rows();
   const int dims = static_cast<int>(coords.cols());
-  // Pearson correlation accumulated in one pass, shifted by the first pair for stability;
-  // the distance in the first d coordinates grows from the first d - 1.
-  struct Sums {
-    double sx = 0, sy = 0, sxx = 0, syy = 0, sxy = 0, y0 = 0;
-  };
-  std::vector<Sums> sums(dims);
-  std::vector<double> y(dims);
-  double x0 = 0;
-  long long count = 0;
-  for (Eigen::Index j = 0; j < n; ++j)
-    for (Eigen::Index i = j + 1; i < n; ++i) {
-      double sq = 0;
-      for (int k = 0; k < dims; ++k) {
-        const double diff = coords(i, k) - coords(j, k);
-        sq += diff * diff;
-        y[k] = std::sqrt(sq);
-      }
-      if (count == 0) {
-        x0 = geodesic(i, j);
-        for (int k = 0; k < dims; ++k) sums[k].y0 = y[k];
-      }
-      const double x = geodesic(i, j) - x0;
-      for (int k = 0; k < dims; ++k) {
-        Sums& s = sums[k];
-        const double yk = y[k] - s.y0;
-        s.sx += x;
-        s.sy += yk;
-        s.sxx += x * x;
-        s.syy += yk * yk;
-        s.sxy += x * yk;
-      }
-      ++count;
-    }
   std::vector<double> out(dims, 1.0);
-  if (count < 2) return out;
-  const double c = static_cast<double>(count);
+  if (n < 3 || dims == 0) return out;
+  // Pearson correlation accumulated in one pass over the pairs i > j, column by column, each
+  // column's sums vectorised; shifted by the first pair (1, 0) for stability. The distance in
+  // the first d coordinates grows from the first d - 1. Two fixed halves of the columns (equal
+  // numbers of pairs) are summed separately and added in a fixed order, so the result does
+  // not depend on the threads.
+  struct Sums {
+    double sx = 0, sxx = 0;
+    std::vector<double> sy, syy, sxy;
+  };
+  const double x0 = geodesic(1, 0);
+  Eigen::ArrayXd y0(dims);
+  {
+    double sq = 0;
+    for (int k = 0; k < dims; ++k) {
+      const double diff = coords(1, k) - coords(0, k);
+      sq += diff * diff;
+      y0[k] = std::sqrt(sq);
+    }
+  }
+  const Eigen::Index split =
+      std::lround(static_cast<double>(n) * (1.0 - std::sqrt(0.5)));  // half the triangle
+  Sums sums[2];
+  constexpr Eigen::Index kThreadedFrom = 512;  // points; below, a thread start costs more
+  parallel_for(
+      2,
+      [&](int half) {
+        Sums& s = sums[half];
+        s.sy.assign(dims, 0.0);
+        s.syy.assign(dims, 0.0);
+        s.sxy.assign(dims, 0.0);
+        Eigen::ArrayXd sq_buf(n), x_buf(n), y_buf(n);
+        const Eigen::Index begin = half == 0 ? 0 : split, end = half == 0 ? split : n;
+        for (Eigen::Index j = begin; j < end; ++j) {
+          const Eigen::Index m = n - 1 - j;
+          if (m == 0) continue;
+          auto x = x_buf.head(m);
+          auto sq = sq_buf.head(m);
+          auto y = y_buf.head(m);
+          x = geodesic.col(j).tail(m).array() - x0;
+          s.sx += x.sum();
+          s.sxx += x.square().sum();
+          for (int k = 0; k < dims; ++k) {
+            const auto diff = coords.col(k).tail(m).array() - coords(j, k);
+            if (k == 0) {
+              sq = diff.square();
+              y = diff.abs() - y0[k];
+            } else {
+              sq += diff.square();
+              y = sq.sqrt() - y0[k];
+            }
+            s.sy[k] += y.sum();
+            s.syy[k] += y.square().sum();
+            s.sxy[k] += (x * y).sum();
+          }
+        }
+      },
+      n >= kThreadedFrom ? default_thread_count() : 1);
+  const double c = static_cast<double>(n) * static_cast<double>(n - 1) / 2;
+  const double sx = sums[0].sx + sums[1].sx, sxx = sums[0].sxx + sums[1].sxx;
   for (int k = 0; k < dims; ++k) {
-    const Sums& s = sums[k];
-    const double vx = s.sxx - s.sx * s.sx / c, vy = s.syy - s.sy * s.sy / c,
-                 cov = s.sxy - s.sx * s.sy / c;
+    const double sy = sums[0].sy[k] + sums[1].sy[k], syy = sums[0].syy[k] + sums[1].syy[k],
+                 sxy = sums[0].sxy[k] + sums[1].sxy[k];
+    const double vx = sxx - sx * sx / c, vy = syy - sy * sy / c, cov = sxy - sx * sy / c;
     if (!(vx > 0) || !(vy > 0)) continue;
     out[k] = 1.0 - std::min(1.0, cov * cov / (vx * vy));
   }
