@@ -5,6 +5,8 @@
 #include <numeric>
 #include <utility>
 
+#include "core/base/parallel_for.h"
+
 namespace manimo {
 
 namespace {
@@ -14,28 +16,56 @@ NeighborGraph from_lists(const Eigen::MatrixXd& distances,
 }
 }  // namespace
 
+namespace {
+// The k nearest of node `self` in one pass over its column (= its row: the matrix is
+// symmetric, and a column is contiguous), as indices into `out`. `best` stays sorted by
+// (distance, index); a later index never displaces an equal distance, so ties go to the
+// lower index.
+void k_nearest(const double* col, int n, int self, int k, std::vector<std::pair<double, int>>& best,
+               std::vector<int>& out) {
+  best.clear();
+  auto offer = [&](int j) {
+    if (j == self) return;
+    const double dj = col[j];
+    if (static_cast<int>(best.size()) == k) {
+      if (!(dj < best.back().first)) return;
+      best.pop_back();
+    }
+    best.insert(std::upper_bound(best.begin(), best.end(), std::make_pair(dj, j)), {dj, j});
+  };
+  int j = 0;
+  for (; j < n && static_cast<int>(best.size()) < k; ++j) offer(j);
+  // Once k are held, a block of entries is offered one by one only when one of them beats
+  // the k-th (a vectorised test; most blocks of a large column have none): the same offers
+  // that change `best`, in the same order.
+  constexpr int kBlock = 8;
+  for (; j + kBlock <= n; j += kBlock) {
+    const double worst = best.back().first;
+    bool any = false;
+    for (int t = 0; t < kBlock; ++t) any |= col[j + t] < worst;
+    if (any)
+      for (int t = 0; t < kBlock; ++t) offer(j + t);
+  }
+  for (; j < n; ++j) offer(j);
+  for (const auto& b : best) out.push_back(b.second);
+}
+}  // namespace
+
 NeighborGraph knn_graph(const Eigen::MatrixXd& distances, int k) {
   const int n = static_cast<int>(distances.rows());
   k = std::min(std::max(k, 1), n - 1);  // 0 for a single node: no edges
   std::vector<std::vector<int>> lists(n);
-  // The k nearest of each node in one pass over its column (= its row: the matrix is
-  // symmetric, and a column is contiguous). `best` stays sorted by (distance, index); a later
-  // index never displaces an equal distance, so ties go to the lower index.
-  std::vector<std::pair<double, int>> best;
-  for (int i = 0; i < n && k > 0; ++i) {
-    const double* col = distances.col(i).data();
-    best.clear();
-    for (int j = 0; j < n; ++j) {
-      if (j == i) continue;
-      const double dj = col[j];
-      if (static_cast<int>(best.size()) == k) {
-        if (!(dj < best.back().first)) continue;
-        best.pop_back();
-      }
-      auto at = std::upper_bound(best.begin(), best.end(), std::make_pair(dj, j));
-      best.insert(at, {dj, j});
-    }
-    for (const auto& b : best) lists[i].push_back(b.second);
+  if (k > 0) {
+    // Columns in stripes, each node's list written by one task: the same lists on any
+    // number of threads. Threads from 512 nodes, where a stripe is worth a thread start.
+    constexpr int kStripe = 64, kThreadedFrom = 512;
+    parallel_for((n + kStripe - 1) / kStripe,
+                 [&](int stripe) {
+                   std::vector<std::pair<double, int>> best;
+                   for (int i = stripe * kStripe; i < std::min(n, (stripe + 1) * kStripe); ++i)
+                     k_nearest(distances.col(i).data(), n, i, k, best, lists[i]);
+                 },
+                 n >= kThreadedFrom ? default_thread_count() : 1);
   }
   return from_lists(distances, lists);
 }

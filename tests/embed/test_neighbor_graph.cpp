@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <set>
 #include <utility>
+#include <vector>
 
 #include "core/embed/neighbor_graph.h"
 #include "point_sets.h"
@@ -70,6 +71,26 @@ TEST_CASE("k-NN ties go to the lower index; k is clamped to [1, n - 1]") {
   CHECK(edges(g) == std::set<std::pair<int, int>>{{0, 1}, {1, 2}, {2, 3}});
   CHECK(knn_graph(euclidean(p), 0).edge_count() == g.edge_count());  // k = 0 acts as 1
   CHECK(knn_graph(euclidean(p), 99).edge_count() == 6);              // complete on 4 nodes
+}
+
+TEST_CASE("k-NN of 700 points on a coarse grid (many ties, threads) equals sorting each row") {
+  // Integer coordinates: most distances tie, so the order of the offers matters.
+  Eigen::MatrixXd p(700, 2);
+  for (int i = 0; i < 700; ++i) p.row(i) << (i * 37) % 11, (i * 53) % 7;
+  const Eigen::MatrixXd d = euclidean(p);
+  for (int k : {1, 5, 12}) {
+    CAPTURE(k);
+    std::set<std::pair<int, int>> expected;
+    for (int i = 0; i < 700; ++i) {
+      std::vector<std::pair<double, int>> row;
+      for (int j = 0; j < 700; ++j)
+        if (j != i) row.push_back({d(i, j), j});
+      std::sort(row.begin(), row.end());  // by distance, then the lower index
+      for (int t = 0; t < k; ++t)
+        expected.insert({std::min(i, row[t].second), std::max(i, row[t].second)});
+    }
+    CHECK(edges(knn_graph(d, k)) == expected);
+  }
 }
 
 TEST_CASE("an epsilon graph joins exactly the pairs within epsilon") {
