@@ -118,8 +118,10 @@ Result<MdsResult> classical_mds(const Eigen::MatrixXd& distances, int dims, int 
   // when B has exact zero eigenvalues beyond the Krylov space, e.g. points exactly in a plane.
   // B and B + shift * I have the same eigenvectors; with shift = |B|_F no eigenvalue of the
   // shifted matrix is zero (trace B >= 0 rules out lambda = -|B|_F), and the order is kept.
-  // Spectra: nev < ncv <= n. A generous Krylov space converges in few restarts.
-  const int ncv = std::min(n, std::max(2 * nev + 1, 20));
+  // Spectra: nev < ncv <= n. A Krylov space of 6 nev vectors converges before the first
+  // restart: for 5 pairs, 31 products on swiss rolls of 500 to 4000 points (k = 6 to 12), a
+  // noisy roll and an S-curve, against 33 to 36 with 20 vectors (one or two restarts).
+  const int ncv = std::min(n, std::max(6 * nev, 20));
   CentredGramProduct op(distances);
   op.shift = b_norm;
   Spectra::SymEigsSolver<CentredGramProduct> eigs(op, nev, ncv);
