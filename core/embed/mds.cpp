@@ -73,6 +73,38 @@ struct CentredGramProduct {
     Eigen::Map<Eigen::VectorXd>(y_out, n) = partial.col(0) + partial.col(1);
   }
 
+  // Y = A X for all columns of X in one pass over the lower triangle (the final check of
+  // the eigenpairs: one read of D instead of one per pair). Two fixed halves, as above.
+  void squared_block_product(const Eigen::MatrixXd& x, Eigen::MatrixXd& y) const {
+    const int n = static_cast<int>(d.rows());
+    Eigen::MatrixXd part[2];
+    parallel_for(
+        2,
+        [&](int half) {
+          Eigen::MatrixXd& p = part[half];
+          p.setZero(n, x.cols());
+          Eigen::VectorXd a(n);
+          const int begin = half == 0 ? 0 : split, end = half == 0 ? split : n;
+          for (int j = begin; j < end; ++j) {
+            const int m = n - 1 - j;
+            auto c = a.head(m);
+            c = d.col(j).tail(m).array().square().matrix();
+            p.bottomRows(m).noalias() += c * x.row(j);
+            p.row(j).noalias() += c.transpose() * x.bottomRows(m);
+          }
+        },
+        n >= kThreadedProductFrom ? default_thread_count() : 1);
+    y = part[0] + part[1];
+  }
+
+  // B X, column by column as perform_op with shift 0.
+  Eigen::MatrixXd centred_block_product(const Eigen::MatrixXd& x) const {
+    const Eigen::MatrixXd c = x.rowwise() - x.colwise().mean();
+    Eigen::MatrixXd y;
+    squared_block_product(c, y);
+    return -0.5 * (y.rowwise() - y.colwise().mean());
+  }
+
   void perform_op(const double* x_in, double* y_out) const {
     const Eigen::Index n = d.rows();
     Eigen::Map<const Eigen::VectorXd> x(x_in, n);
@@ -131,15 +163,7 @@ Result<MdsResult> classical_mds(const Eigen::MatrixXd& distances, int dims, int 
   const Eigen::VectorXd lambda = eigs.eigenvalues().array() - b_norm;
   // Never trust a result blindly: the pairs must be orthonormal and satisfy B v = lambda v.
   double residual = 0;
-  if (v.cols() == nev) {
-    op.shift = 0;
-    Eigen::VectorXd bv(n);
-    for (int k = 0; k < nev; ++k) {
-      op.perform_op(v.col(k).data(), bv.data());
-      residual += (bv - lambda[k] * v.col(k)).squaredNorm();
-    }
-    residual = std::sqrt(residual);
-  }
+  if (v.cols() == nev) residual = (op.centred_block_product(v) - v * lambda.asDiagonal()).norm();
   const double ortho =
       v.cols() == nev ? (v.transpose() * v - Eigen::MatrixXd::Identity(nev, nev)).norm() : 1.0;
   if (eigs.info() != Spectra::CompInfo::Successful || v.cols() != nev ||
