@@ -1,8 +1,11 @@
 #include "core/embed/geodesic.h"
 
 #include <algorithm>
+#include <atomic>
+#include <condition_variable>
 #include <cstdint>
 #include <limits>
+#include <mutex>
 #include <random>
 #include <utility>
 #include <vector>
@@ -106,10 +109,11 @@ struct Scratch {
 
 // Distances from source p to the nodes after it, into g(v, p) for v > p. Column p serves as
 // the search's distance array (its rows <= p are scratch, overwritten by the mirror later).
-// Known rows: nodes below `known_end`; their distances to later nodes sit in g(v, u), v > u
-// (the lower triangle).
-void distances_after(const NeighborGraph& graph, int p, int known_end, Eigen::MatrixXd& g,
-                     Scratch& sc) {
+// Known rows: nodes below `known_end` and nodes in [own_begin, p); their distances to later
+// nodes sit in g(v, u), v > u (the lower triangle).
+void distances_after(const NeighborGraph& graph, int p, int known_end, int own_begin,
+                     Eigen::MatrixXd& g, Scratch& sc) {
+  auto known = [&](int u) { return u < known_end || (u >= own_begin && u < p); };
   const int n = graph.node_count;
   double* dist = g.col(p).data();  // best length known, from edges or from a known row
   std::fill(dist, dist + n, kInf);
@@ -125,7 +129,7 @@ void distances_after(const NeighborGraph& graph, int p, int known_end, Eigen::Ma
     if (top.key != edge[u]) continue;  // stale or settled
     edge[u] = -1.0;
     const double du = top.key;
-    if (u < known_end) {
+    if (known(u)) {
       // d(p, u) is known exactly. Clearly shorter than this path: u lies behind another
       // known node, which has covered everything beyond u. (The 1e-12 margin keeps a path
       // summed in another order from passing for a shorter one.)
@@ -144,7 +148,7 @@ void distances_after(const NeighborGraph& graph, int p, int known_end, Eigen::Ma
           sc.touched.push_back(v);
           // A known node's d(p, v) sits far off in column v: fetch it while v waits in the
           // heap (a cache miss each otherwise, 14 % of the search at n = 4000).
-          if (v < known_end) __builtin_prefetch(g.col(v).data() + p);
+          if (known(v)) __builtin_prefetch(g.col(v).data() + p);
         }
         dist[v] = edge[v] = nd;
         sc.heap.push({nd, v});
@@ -154,6 +158,41 @@ void distances_after(const NeighborGraph& graph, int p, int known_end, Eigen::Ma
   for (int v : sc.touched) edge[v] = kInf;
   sc.touched.clear();
 }
+
+// Which chunks of sources are finished, for chunks that wait on earlier ones. Completion is
+// published under the mutex, so a row written by one thread is seen whole by the others.
+class ChunkProgress {
+ public:
+  explicit ChunkProgress(int chunks) : done_(chunks, 0) {}
+  // Blocks until chunks [0, end) are all done; false when another thread failed.
+  bool wait_for_chunks_below(int end) {
+    std::unique_lock<std::mutex> lock(mutex_);
+    changed_.wait(lock, [&] { return failed_ || prefix_ >= end; });
+    return !failed_;
+  }
+  void finish(int chunk) {
+    {
+      const std::lock_guard<std::mutex> lock(mutex_);
+      done_[chunk] = 1;
+      while (prefix_ < static_cast<int>(done_.size()) && done_[prefix_]) ++prefix_;
+    }
+    changed_.notify_all();
+  }
+  void fail() {
+    {
+      const std::lock_guard<std::mutex> lock(mutex_);
+      failed_ = true;
+    }
+    changed_.notify_all();
+  }
+
+ private:
+  std::mutex mutex_;
+  std::condition_variable changed_;
+  std::vector<char> done_;
+  int prefix_ = 0;  // chunks [0, prefix_) are done
+  bool failed_ = false;
+};
 
 // Renames rows and columns back: result(i, j) = g(position[i], position[j]), in place.
 void permute_back(Eigen::MatrixXd& g, const std::vector<int>& position) {
@@ -251,29 +290,36 @@ Eigen::MatrixXd geodesic_distances(const NeighborGraph& graph, Eigen::MatrixXd&&
     d.resize(n, n);
     advise_huge_pages(d.data(), sizeof(double) * d.size());
   }
-  // Blocks of sources that reuse the rows of the blocks before them only, so a block's
-  // sources are independent: handed out to the threads in chunks as they come free, with a
-  // result that never depends on which thread ran what. Blocks start small, while few rows
-  // are known, and grow to 64.
-  constexpr int kChunk = 8;
-  constexpr int kThreadedGeodesicsFrom = 256;  // points
-  for (int block = 0; block < n;) {
-    if (cancel_requested(cancel)) return d;
-    const int size = std::clamp(block / 2 / kChunk * kChunk, kChunk, 8 * kChunk);
-    const int end = std::min(n, block + size);
-    // Threads only when a block is worth a thread start (about 50 us); the chunks are
-    // independent, so one thread gives the same result.
-    parallel_for((end - block + kChunk - 1) / kChunk,
-                 [&](int chunk) {
-                   Scratch sc;
-                   const int begin = block + chunk * kChunk;
-                   for (int p = begin;
-                        p < std::min(end, begin + kChunk) && !cancel_requested(cancel); ++p)
-                     distances_after(g, p, block, d, sc);
-                 },
-                 n >= kThreadedGeodesicsFrom ? default_thread_count() : 1);
-    block = end;
-  }
+  // Chunks of kChunk sources, each run by one thread in order: a source reuses the rows of
+  // the sources before it in its chunk and of every chunk more than kLag chunks back, never
+  // of the kLag chunks just before its own, which may still be running on other threads. So
+  // what a source reuses depends on its index alone, never on the threads; a chunk waits
+  // only when a chunk it needs is still running (kLag + 1 threads run without waiting).
+  constexpr int kChunk = 8, kLag = 3;
+  constexpr int kThreadedGeodesicsFrom = 256;  // points; below, a thread start costs more
+  const int chunks = (n + kChunk - 1) / kChunk;
+  ChunkProgress progress(chunks);
+  std::atomic<int> next{0};
+  const int threads = n >= kThreadedGeodesicsFrom ? default_thread_count() : 1;
+  parallel_for(
+      threads,
+      [&](int) {
+        Scratch sc;
+        for (int c = next.fetch_add(1); c < chunks; c = next.fetch_add(1)) {
+          const int known_end = std::max(0, c - kLag) * kChunk;
+          if (!progress.wait_for_chunks_below(c - kLag)) return;
+          const int begin = c * kChunk, end = std::min(n, begin + kChunk);
+          try {
+            for (int p = begin; p < end && !cancel_requested(cancel); ++p)
+              distances_after(g, p, known_end, begin, d, sc);
+          } catch (...) {
+            progress.fail();  // no thread waits for this chunk forever
+            throw;
+          }
+          progress.finish(c);
+        }
+      },
+      threads);
   if (cancel_requested(cancel)) return d;
   constexpr int kTile = 64;  // mirror the lower triangle, tile by tile for the cache
   for (int jb = 0; jb < n; jb += kTile)

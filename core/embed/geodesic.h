@@ -8,9 +8,9 @@
 // is expanded: only the nodes whose paths avoid all known sources go through the heap. Once a
 // few hundred rows are known that is a small neighbourhood of s. Each pair is computed once,
 // in the source that comes first, so the matrix is symmetric by construction.
-// Deterministic: the sources run in blocks (8 sources at first, growing to 64) whose sources
-// reuse the rows of earlier blocks only, so a block's sources are independent and go to
-// whichever thread is free; the result never depends on the threads.
+// Deterministic: the sources run in chunks of 8, each on one thread in order; a source reuses
+// the rows of the sources before it in its chunk and of all chunks but the 3 before its own
+// (which may still be running elsewhere), so the result never depends on the threads.
 #pragma once
 #include <Eigen/Core>
 

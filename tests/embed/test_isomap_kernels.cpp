@@ -70,8 +70,9 @@ Eigen::MatrixXd swiss_roll_distances(int n, unsigned seed) {
 }  // namespace
 
 TEST_CASE("geodesic_distances equals Floyd-Warshall on tie-heavy integer graphs") {
-  // Sizes across the 64-source blocks and their two halves; 3 parts = disconnected.
-  for (int n : {1, 2, 7, 63, 64, 65, 150, 200})
+  // Sizes across the chunks of 8 sources and the 3 chunks a chunk does not wait for; 300 on
+  // threads; 3 parts = disconnected.
+  for (int n : {1, 2, 7, 8, 9, 31, 32, 33, 63, 64, 65, 150, 200, 300})
     for (int parts : {1, 3}) {
       CAPTURE(n);
       CAPTURE(parts);
