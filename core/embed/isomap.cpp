@@ -53,9 +53,9 @@ std::vector<double> residual_variances(const Eigen::MatrixXd& geodesic,
   if (n < 3 || dims == 0) return out;
   // Pearson correlation accumulated in one pass over the pairs i > j, column by column, each
   // column's sums vectorised; shifted by the first pair (1, 0) for stability. The distance in
-  // the first d coordinates grows from the first d - 1. Two fixed halves of the columns (equal
-  // numbers of pairs) are summed separately and added in a fixed order, so the result does
-  // not depend on the threads.
+  // the first d coordinates grows from the first d - 1. Eight fixed pieces of the columns (equal
+  // numbers of pairs), handed to the threads as they come free, are summed separately and
+  // added in a fixed order, so the result does not depend on the threads.
   struct Sums {
     double sx = 0, sxx = 0;
     std::vector<double> sy, syy, sxy;
@@ -70,19 +70,23 @@ std::vector<double> residual_variances(const Eigen::MatrixXd& geodesic,
       y0[k] = std::sqrt(sq);
     }
   }
-  const Eigen::Index split =
-      std::lround(static_cast<double>(n) * (1.0 - std::sqrt(0.5)));  // half the triangle
-  Sums sums[2];
+  // Columns [0, j) hold a share 1 - (1 - j / n)^2 of the pairs.
+  constexpr int kPieces = 8;
+  auto bound = [&](int k) {
+    return static_cast<Eigen::Index>(std::lround(
+        static_cast<double>(n) * (1.0 - std::sqrt(1.0 - static_cast<double>(k) / kPieces))));
+  };
+  Sums sums[kPieces];
   constexpr Eigen::Index kThreadedFrom = 512;  // points; below, a thread start costs more
   parallel_for(
-      2,
-      [&](int half) {
-        Sums& s = sums[half];
+      kPieces,
+      [&](int piece) {
+        Sums& s = sums[piece];
         s.sy.assign(dims, 0.0);
         s.syy.assign(dims, 0.0);
         s.sxy.assign(dims, 0.0);
         Eigen::ArrayXd sq_buf(n), x_buf(n), y_buf(n);
-        const Eigen::Index begin = half == 0 ? 0 : split, end = half == 0 ? split : n;
+        const Eigen::Index begin = bound(piece), end = bound(piece + 1);
         for (Eigen::Index j = begin; j < end; ++j) {
           const Eigen::Index m = n - 1 - j;
           if (m == 0) continue;
@@ -109,10 +113,18 @@ std::vector<double> residual_variances(const Eigen::MatrixXd& geodesic,
       },
       n >= kThreadedFrom ? default_thread_count() : 1);
   const double c = static_cast<double>(n) * static_cast<double>(n - 1) / 2;
-  const double sx = sums[0].sx + sums[1].sx, sxx = sums[0].sxx + sums[1].sxx;
+  double sx = 0, sxx = 0;
+  for (const Sums& s : sums) {
+    sx += s.sx;
+    sxx += s.sxx;
+  }
   for (int k = 0; k < dims; ++k) {
-    const double sy = sums[0].sy[k] + sums[1].sy[k], syy = sums[0].syy[k] + sums[1].syy[k],
-                 sxy = sums[0].sxy[k] + sums[1].sxy[k];
+    double sy = 0, syy = 0, sxy = 0;
+    for (const Sums& s : sums) {
+      sy += s.sy[k];
+      syy += s.syy[k];
+      sxy += s.sxy[k];
+    }
     const double vx = sxx - sx * sx / c, vy = syy - sy * sy / c, cov = sxy - sx * sy / c;
     if (!(vx > 0) || !(vy > 0)) continue;
     out[k] = 1.0 - std::min(1.0, cov * cov / (vx * vy));

@@ -33,59 +33,65 @@ namespace {
 
 // Products with B = -1/2 J A J, A = D∘D, without forming A or B: each product reads the lower
 // triangle of D once (half the memory traffic of a stored B), squaring on the fly. The
-// columns are split in two fixed halves of equal work whose partial sums are added in a fixed
-// order, so the result does not depend on the threads.
+// columns are split in kPieces fixed pieces of equal work, handed to the threads as they come
+// free (a thread the machine has descheduled holds up at most one piece), whose partial sums
+// are added in a fixed order, so the result does not depend on the threads.
 struct CentredGramProduct {
   using Scalar = double;
+  static constexpr int kPieces = 8;
   const Eigen::MatrixXd& d;
   double shift = 0.0;               // the solver sees B + shift I
-  int split = 0;                    // columns [0, split) and [split, n) are the two halves
-  mutable Eigen::MatrixXd partial;  // n x 2
+  int bounds[kPieces + 1] = {};     // piece k is columns [bounds[k], bounds[k + 1])
+  mutable Eigen::MatrixXd partial;  // n x kPieces; piece k writes rows >= bounds[k] only
   mutable Eigen::VectorXd centred;
 
   explicit CentredGramProduct(const Eigen::MatrixXd& distances) : d(distances) {
     const Eigen::Index n = d.rows();
-    // Column j of the lower triangle has n - 1 - j entries: split the triangle's area evenly.
-    split = static_cast<int>(std::lround(static_cast<double>(n) * (1.0 - std::sqrt(0.5))));
-    partial.resize(n, 2);
+    // Column j of the lower triangle has n - 1 - j entries: columns [0, j) hold a share
+    // 1 - (1 - j / n)^2 of the triangle's area, so equal shares start at n (1 - sqrt(1 - k / K)).
+    for (int k = 0; k <= kPieces; ++k)
+      bounds[k] = static_cast<int>(std::lround(
+          static_cast<double>(n) * (1.0 - std::sqrt(1.0 - static_cast<double>(k) / kPieces))));
+    partial.resize(n, kPieces);
     centred.resize(n);
   }
   Eigen::Index rows() const { return d.rows(); }
   Eigen::Index cols() const { return d.cols(); }
+  // Threads only when a product is worth a thread start (about 50 us here): at n = 35 the 33
+  // products' thread starts made ISOMAP 20 times slower than its arithmetic. The pieces and
+  // their sum are the same either way, so the result does not change.
+  int threads() const { return d.rows() >= kThreadedProductFrom ? default_thread_count() : 1; }
 
   // y = A x (A symmetric, from the lower triangle of D).
   void squared_product(const double* x_in, double* y_out) const {
     const int n = static_cast<int>(d.rows());
-    // Two threads only when a product is worth a thread start (about 50 us here): at n = 35
-    // the 33 products' thread starts made ISOMAP 20 times slower than its arithmetic. The
-    // halves and their sum are the same either way, so the result does not change.
     parallel_for(
-        2,
-        [&](int half) {
-          double* y = partial.col(half).data();
-          std::fill(y, y + n, 0.0);
-          const int begin = half == 0 ? 0 : split, end = half == 0 ? split : n;
-          for (int j = begin; j < end; ++j)
+        kPieces,
+        [&](int k) {
+          double* y = partial.col(k).data();
+          std::fill(y + bounds[k], y + n, 0.0);
+          for (int j = bounds[k]; j < bounds[k + 1]; ++j)
             y[j] += squared_column_product(d.col(j).data() + j + 1, x_in + j + 1, y + j + 1,
                                            n - 1 - j, x_in[j]);
         },
-        n >= kThreadedProductFrom ? default_thread_count() : 1);
-    Eigen::Map<Eigen::VectorXd>(y_out, n) = partial.col(0) + partial.col(1);
+        threads());
+    Eigen::Map<Eigen::VectorXd> y(y_out, n);
+    y = partial.col(0);
+    for (int k = 1; k < kPieces; ++k) y.tail(n - bounds[k]) += partial.col(k).tail(n - bounds[k]);
   }
 
   // Y = A X for all columns of X in one pass over the lower triangle (the final check of
-  // the eigenpairs: one read of D instead of one per pair). Two fixed halves, as above.
+  // the eigenpairs: one read of D instead of one per pair). The same pieces as above.
   void squared_block_product(const Eigen::MatrixXd& x, Eigen::MatrixXd& y) const {
     const int n = static_cast<int>(d.rows());
-    Eigen::MatrixXd part[2];
+    Eigen::MatrixXd part[kPieces];
     parallel_for(
-        2,
-        [&](int half) {
-          Eigen::MatrixXd& p = part[half];
+        kPieces,
+        [&](int k) {
+          Eigen::MatrixXd& p = part[k];
           p.setZero(n, x.cols());
           Eigen::VectorXd a(n);
-          const int begin = half == 0 ? 0 : split, end = half == 0 ? split : n;
-          for (int j = begin; j < end; ++j) {
+          for (int j = bounds[k]; j < bounds[k + 1]; ++j) {
             const int m = n - 1 - j;
             auto c = a.head(m);
             c = d.col(j).tail(m).array().square().matrix();
@@ -93,8 +99,9 @@ struct CentredGramProduct {
             p.row(j).noalias() += c.transpose() * x.bottomRows(m);
           }
         },
-        n >= kThreadedProductFrom ? default_thread_count() : 1);
-    y = part[0] + part[1];
+        threads());
+    y = part[0];
+    for (int k = 1; k < kPieces; ++k) y += part[k];
   }
 
   // B X, column by column as perform_op with shift 0.

@@ -191,7 +191,7 @@ TEST_CASE("classical_mds without a stored Gram matrix equals a dense eigen-decom
 TEST_CASE("residual_variances in one pass equals residual_variance for each dimension") {
   int n = 200;
   SUBCASE("one thread") {}
-  SUBCASE("the two halves on two threads") { n = 600; }
+  SUBCASE("the pieces on threads") { n = 600; }
   CAPTURE(n);
   const Eigen::MatrixXd g = geodesic_distances(knn_graph(swiss_roll_distances(n, 6), 6));
   auto r = classical_mds(g, 4, 4);
