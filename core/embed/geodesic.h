@@ -13,6 +13,7 @@
 // (which may still be running elsewhere), so the result never depends on the threads.
 #pragma once
 #include <Eigen/Core>
+#include <vector>
 
 #include "core/base/progress.h"
 #include "core/embed/neighbor_graph.h"
@@ -36,6 +37,26 @@ Eigen::MatrixXd geodesic_distances(const NeighborGraph& graph, Eigen::MatrixXd&&
 // Shortest-path lengths from `source` to every node (plain Dijkstra; +infinity when
 // unreachable). One row of geodesic_distances; used for landmarks and as its reference.
 Eigen::VectorXd geodesic_row(const NeighborGraph& graph, int source);
+
+// The same lengths when some nodes' rows are already known (landmark ISOMAP's earlier
+// landmarks): known_row[u] points at u's distances to every node, or is null. As in
+// geodesic_distances, settling such a node hands its row on at once (d(source, u) + d(u, v),
+// one vectorised pass) and the nodes it reaches first are not expanded. Equal to
+// geodesic_row up to rounding (a length may be summed through the known node instead of
+// along the path: under 1e-12 relative).
+Eigen::VectorXd geodesic_row_reusing(const NeighborGraph& graph, int source,
+                                     const std::vector<const double*>& known_row);
+
+// The graph with its nodes renumbered in breadth-first order (from node 0, then from the
+// lowest node not reached yet), so a search's neighbours of neighbours sit close in memory:
+// on samples in random order (dense resampling makes them so) Dijkstra runs faster on it.
+// order[p] is the original node numbered p, position its inverse. The shortest-path lengths
+// are the same numbers (a Dijkstra result does not depend on the numbering).
+struct RenumberedGraph {
+  NeighborGraph graph;
+  std::vector<int> order, position;
+};
+RenumberedGraph breadth_first_renumbered(const NeighborGraph& graph);
 
 // Shortest-path lengths from a point outside the graph joined to node sources[i] by an edge
 // of length start[i]: min over i of start[i] + d(sources[i], t), in one Dijkstra run (the

@@ -7,7 +7,9 @@
 #include <limits>
 #include <string>
 
+#include "core/base/huge_pages.h"
 #include "core/embed/geodesic.h"
+#include "core/embed/top_eigenpairs.h"
 
 namespace manimo {
 
@@ -37,18 +39,33 @@ Result<LandmarkIsomapResult> landmark_isomap(const NeighborGraph& graph, int lan
   const auto t0 = std::chrono::steady_clock::now();
 
   LandmarkIsomapResult r;
-  r.landmark_geodesic.resize(m, n);
+  // The searches run on a breadth-first numbering (about 1.4x faster on samples in random
+  // order, the same numbers), and each reuses the earlier landmarks' rows (kept there as
+  // columns); rows and the MaxMin choice stay in the caller's numbering.
+  const RenumberedGraph local = breadth_first_renumbered(graph);
+  Eigen::MatrixXd local_rows(n, m);
+  advise_huge_pages(local_rows.data(), sizeof(double) * local_rows.size());
+  std::vector<const double*> known(n, nullptr);
   Eigen::VectorXd nearest = Eigen::VectorXd::Constant(n, std::numeric_limits<double>::infinity());
+  Eigen::VectorXd row(n);
   int next = 0;
   for (int l = 0; l < m; ++l) {
     r.landmarks.push_back(next);
-    const Eigen::VectorXd row = geodesic_row(graph, next);
+    const int source = local.position[next];
+    local_rows.col(l) = geodesic_row_reusing(local.graph, source, known);
+    known[source] = local_rows.col(l).data();
+    const double* local_row = local_rows.col(l).data();
+    for (int p = 0; p < n; ++p) row[local.order[p]] = local_row[p];
     if (l == 0 && !row.allFinite())
       return Error{"landmark ISOMAP: the neighbour graph is not connected; use a larger k"};
-    r.landmark_geodesic.row(l) = row.transpose();
     nearest = nearest.cwiseMin(row);
     nearest.maxCoeff(&next);  // MaxMin: the point farthest from every landmark so far
   }
+  r.landmark_geodesic.resize(m, n);  // M x n in the caller's numbering
+  advise_huge_pages(r.landmark_geodesic.data(), sizeof(double) * r.landmark_geodesic.size());
+  for (int p = 0; p < n; ++p)
+    r.landmark_geodesic.col(local.order[p]) = local_rows.row(p).transpose();
+  local_rows.resize(0, 0);
   r.geodesic_s = seconds_since(t0);
   const auto t1 = std::chrono::steady_clock::now();
 
@@ -62,9 +79,9 @@ Result<LandmarkIsomapResult> landmark_isomap(const NeighborGraph& graph, int lan
   b.rowwise() -= mean.transpose();
   b.colwise() -= mean;
   b.array() = -0.5 * (b.array() + mean.mean());
-  const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig(b);
-  if (eig.info() != Eigen::Success) return Error{"landmark ISOMAP: the eigen-solver failed"};
-  r.eigenvalues = eig.eigenvalues().reverse();
+  Eigen::MatrixXd vectors;  // the top `dims` eigenvectors, by column
+  if (!top_eigenpairs(b, dims, r.eigenvalues, vectors))
+    return Error{"landmark ISOMAP: the eigen-solver failed"};
   for (int k = 0; k < dims; ++k)
     if (!(r.eigenvalues[k] > 0))
       return Error{"landmark ISOMAP: only " + std::to_string(k) + " positive eigenvalues with " +
@@ -73,8 +90,10 @@ Result<LandmarkIsomapResult> landmark_isomap(const NeighborGraph& graph, int lan
   // Triangulation: y(x) = -1/2 L# (delta_x - mean), L# row k = v_k / sqrt(lambda_k).
   Eigen::MatrixXd pinv(dims, m);
   for (int k = 0; k < dims; ++k)
-    pinv.row(k) = eig.eigenvectors().col(m - 1 - k).transpose() / std::sqrt(r.eigenvalues[k]);
-  Eigen::MatrixXd sq = r.landmark_geodesic.array().square().matrix();  // M x n
+    pinv.row(k) = vectors.col(k).transpose() / std::sqrt(r.eigenvalues[k]);
+  Eigen::MatrixXd sq(m, n);  // M x n
+  advise_huge_pages(sq.data(), sizeof(double) * sq.size());
+  sq = r.landmark_geodesic.array().square().matrix();
   sq.colwise() -= mean;
   r.coords = (-0.5 * (pinv * sq)).transpose();  // n x dims
 
