@@ -8,8 +8,9 @@
 // is expanded: only the nodes whose paths avoid all known sources go through the heap. Once a
 // few hundred rows are known that is a small neighbourhood of s. Each pair is computed once,
 // in the source that comes first, so the matrix is symmetric by construction.
-// Deterministic: the sources run in blocks of two fixed halves (one per thread); a source
-// reuses the rows of earlier blocks and of its own half, never of the other half in flight.
+// Deterministic: the sources run in chunks of 8, each on one thread in order; a source reuses
+// the rows of the sources before it in its chunk and of all chunks but the 3 before its own
+// (which may still be running elsewhere), so the result never depends on the threads.
 #pragma once
 #include <Eigen/Core>
 #include <vector>
@@ -25,6 +26,13 @@ namespace manimo {
 // With `cancel` set the remaining sources are skipped (the matrix is then incomplete: the
 // caller checks the flag and discards it).
 Eigen::MatrixXd geodesic_distances(const NeighborGraph& graph, CancelFlag cancel = nullptr);
+
+// The same, written over `storage` when it holds n x n entries (a matrix no longer needed,
+// such as the feature distances the graph was built from): memory already touched costs
+// nothing to fault in again, while a fresh 128 MB matrix (n = 4000) costs 0.1-0.3 s of page
+// zeroing on a busy machine. Otherwise a fresh matrix.
+Eigen::MatrixXd geodesic_distances(const NeighborGraph& graph, Eigen::MatrixXd&& storage,
+                                   CancelFlag cancel = nullptr);
 
 // Shortest-path lengths from `source` to every node (plain Dijkstra; +infinity when
 // unreachable). One row of geodesic_distances; used for landmarks and as its reference.

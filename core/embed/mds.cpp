@@ -33,44 +33,83 @@ namespace {
 
 // Products with B = -1/2 J A J, A = D∘D, without forming A or B: each product reads the lower
 // triangle of D once (half the memory traffic of a stored B), squaring on the fly. The
-// columns are split in two fixed halves of equal work whose partial sums are added in a fixed
-// order, so the result does not depend on the threads.
+// columns are split in kPieces fixed pieces of equal work, handed to the threads as they come
+// free (a thread the machine has descheduled holds up at most one piece), whose partial sums
+// are added in a fixed order, so the result does not depend on the threads.
 struct CentredGramProduct {
   using Scalar = double;
+  static constexpr int kPieces = 8;
   const Eigen::MatrixXd& d;
   double shift = 0.0;               // the solver sees B + shift I
-  int split = 0;                    // columns [0, split) and [split, n) are the two halves
-  mutable Eigen::MatrixXd partial;  // n x 2
+  int bounds[kPieces + 1] = {};     // piece k is columns [bounds[k], bounds[k + 1])
+  mutable Eigen::MatrixXd partial;  // n x kPieces; piece k writes rows >= bounds[k] only
   mutable Eigen::VectorXd centred;
 
   explicit CentredGramProduct(const Eigen::MatrixXd& distances) : d(distances) {
     const Eigen::Index n = d.rows();
-    // Column j of the lower triangle has n - 1 - j entries: split the triangle's area evenly.
-    split = static_cast<int>(std::lround(static_cast<double>(n) * (1.0 - std::sqrt(0.5))));
-    partial.resize(n, 2);
+    // Column j of the lower triangle has n - 1 - j entries: columns [0, j) hold a share
+    // 1 - (1 - j / n)^2 of the triangle's area, so equal shares start at n (1 - sqrt(1 - k / K)).
+    for (int k = 0; k <= kPieces; ++k)
+      bounds[k] = static_cast<int>(std::lround(
+          static_cast<double>(n) * (1.0 - std::sqrt(1.0 - static_cast<double>(k) / kPieces))));
+    partial.resize(n, kPieces);
     centred.resize(n);
   }
   Eigen::Index rows() const { return d.rows(); }
   Eigen::Index cols() const { return d.cols(); }
+  // Threads only when a product is worth a thread start (about 50 us here): at n = 35 the 33
+  // products' thread starts made ISOMAP 20 times slower than its arithmetic. The pieces and
+  // their sum are the same either way, so the result does not change.
+  int threads() const { return d.rows() >= kThreadedProductFrom ? default_thread_count() : 1; }
 
   // y = A x (A symmetric, from the lower triangle of D).
   void squared_product(const double* x_in, double* y_out) const {
     const int n = static_cast<int>(d.rows());
-    // Two threads only when a product is worth a thread start (about 50 us here): at n = 35
-    // the 33 products' thread starts made ISOMAP 20 times slower than its arithmetic. The
-    // halves and their sum are the same either way, so the result does not change.
     parallel_for(
-        2,
-        [&](int half) {
-          double* y = partial.col(half).data();
-          std::fill(y, y + n, 0.0);
-          const int begin = half == 0 ? 0 : split, end = half == 0 ? split : n;
-          for (int j = begin; j < end; ++j)
+        kPieces,
+        [&](int k) {
+          double* y = partial.col(k).data();
+          std::fill(y + bounds[k], y + n, 0.0);
+          for (int j = bounds[k]; j < bounds[k + 1]; ++j)
             y[j] += squared_column_product(d.col(j).data() + j + 1, x_in + j + 1, y + j + 1,
                                            n - 1 - j, x_in[j]);
         },
-        n >= kThreadedProductFrom ? default_thread_count() : 1);
-    Eigen::Map<Eigen::VectorXd>(y_out, n) = partial.col(0) + partial.col(1);
+        threads());
+    Eigen::Map<Eigen::VectorXd> y(y_out, n);
+    y = partial.col(0);
+    for (int k = 1; k < kPieces; ++k) y.tail(n - bounds[k]) += partial.col(k).tail(n - bounds[k]);
+  }
+
+  // Y = A X for all columns of X in one pass over the lower triangle (the final check of
+  // the eigenpairs: one read of D instead of one per pair). The same pieces as above.
+  void squared_block_product(const Eigen::MatrixXd& x, Eigen::MatrixXd& y) const {
+    const int n = static_cast<int>(d.rows());
+    Eigen::MatrixXd part[kPieces];
+    parallel_for(
+        kPieces,
+        [&](int k) {
+          Eigen::MatrixXd& p = part[k];
+          p.setZero(n, x.cols());
+          Eigen::VectorXd a(n);
+          for (int j = bounds[k]; j < bounds[k + 1]; ++j) {
+            const int m = n - 1 - j;
+            auto c = a.head(m);
+            c = d.col(j).tail(m).array().square().matrix();
+            p.bottomRows(m).noalias() += c * x.row(j);
+            p.row(j).noalias() += c.transpose() * x.bottomRows(m);
+          }
+        },
+        threads());
+    y = part[0];
+    for (int k = 1; k < kPieces; ++k) y += part[k];
+  }
+
+  // B X, column by column as perform_op with shift 0.
+  Eigen::MatrixXd centred_block_product(const Eigen::MatrixXd& x) const {
+    const Eigen::MatrixXd c = x.rowwise() - x.colwise().mean();
+    Eigen::MatrixXd y;
+    squared_block_product(c, y);
+    return -0.5 * (y.rowwise() - y.colwise().mean());
   }
 
   void perform_op(const double* x_in, double* y_out) const {
@@ -118,8 +157,10 @@ Result<MdsResult> classical_mds(const Eigen::MatrixXd& distances, int dims, int 
   // when B has exact zero eigenvalues beyond the Krylov space, e.g. points exactly in a plane.
   // B and B + shift * I have the same eigenvectors; with shift = |B|_F no eigenvalue of the
   // shifted matrix is zero (trace B >= 0 rules out lambda = -|B|_F), and the order is kept.
-  // Spectra: nev < ncv <= n. A generous Krylov space converges in few restarts.
-  const int ncv = std::min(n, std::max(2 * nev + 1, 20));
+  // Spectra: nev < ncv <= n. A Krylov space of 6 nev vectors converges before the first
+  // restart: for 5 pairs, 31 products on swiss rolls of 500 to 4000 points (k = 6 to 12), a
+  // noisy roll and an S-curve, against 33 to 36 with 20 vectors (one or two restarts).
+  const int ncv = std::min(n, std::max(6 * nev, 20));
   CentredGramProduct op(distances);
   op.shift = b_norm;
   Spectra::SymEigsSolver<CentredGramProduct> eigs(op, nev, ncv);
@@ -129,15 +170,7 @@ Result<MdsResult> classical_mds(const Eigen::MatrixXd& distances, int dims, int 
   const Eigen::VectorXd lambda = eigs.eigenvalues().array() - b_norm;
   // Never trust a result blindly: the pairs must be orthonormal and satisfy B v = lambda v.
   double residual = 0;
-  if (v.cols() == nev) {
-    op.shift = 0;
-    Eigen::VectorXd bv(n);
-    for (int k = 0; k < nev; ++k) {
-      op.perform_op(v.col(k).data(), bv.data());
-      residual += (bv - lambda[k] * v.col(k)).squaredNorm();
-    }
-    residual = std::sqrt(residual);
-  }
+  if (v.cols() == nev) residual = (op.centred_block_product(v) - v * lambda.asDiagonal()).norm();
   const double ortho =
       v.cols() == nev ? (v.transpose() * v - Eigen::MatrixXd::Identity(nev, nev)).norm() : 1.0;
   if (eigs.info() != Spectra::CompInfo::Successful || v.cols() != nev ||

@@ -70,8 +70,9 @@ Eigen::MatrixXd swiss_roll_distances(int n, unsigned seed) {
 }  // namespace
 
 TEST_CASE("geodesic_distances equals Floyd-Warshall on tie-heavy integer graphs") {
-  // Sizes across the 64-source blocks and their two halves; 3 parts = disconnected.
-  for (int n : {1, 2, 7, 63, 64, 65, 150, 200})
+  // Sizes across the chunks of 8 sources and the 3 chunks a chunk does not wait for; 300 on
+  // threads; 3 parts = disconnected.
+  for (int n : {1, 2, 7, 8, 9, 31, 32, 33, 63, 64, 65, 150, 200, 300})
     for (int parts : {1, 3}) {
       CAPTURE(n);
       CAPTURE(parts);
@@ -155,6 +156,23 @@ TEST_CASE("knn_graph_of_points equals knn_graph of the Euclidean distances") {
     REQUIRE(b.weights[e] == doctest::Approx(a.weights[e]).epsilon(1e-14));
 }
 
+TEST_CASE("ISOMAP taking its distance matrix over gives bitwise the same result") {
+  Eigen::MatrixXd d = swiss_roll_distances(300, 5);
+  const NeighborGraph g = knn_graph(d, 8);
+  CHECK(geodesic_distances(g, Eigen::MatrixXd(d)) == geodesic_distances(g));
+  CHECK(geodesic_distances(g, Eigen::MatrixXd(7, 3)) == geodesic_distances(g));  // wrong size
+  IsomapOptions o;
+  o.neighbors = 8;
+  auto copied = isomap(d, o);
+  auto taken = isomap(std::move(d), o);
+  REQUIRE(copied);
+  REQUIRE(taken);
+  CHECK(d.size() == 0);  // its storage now holds the geodesics
+  CHECK(taken->geodesic == copied->geodesic);
+  CHECK(taken->coords == copied->coords);
+  CHECK(taken->residual_variance == copied->residual_variance);
+}
+
 TEST_CASE("classical_mds without a stored Gram matrix equals a dense eigen-decomposition") {
   const Eigen::MatrixXd g = geodesic_distances(knn_graph(swiss_roll_distances(500, 4), 8));
   auto r = classical_mds(g, 2, 5);
@@ -171,7 +189,11 @@ TEST_CASE("classical_mds without a stored Gram matrix equals a dense eigen-decom
 }
 
 TEST_CASE("residual_variances in one pass equals residual_variance for each dimension") {
-  const Eigen::MatrixXd g = geodesic_distances(knn_graph(swiss_roll_distances(200, 6), 6));
+  int n = 200;
+  SUBCASE("one thread") {}
+  SUBCASE("the pieces on threads") { n = 600; }
+  CAPTURE(n);
+  const Eigen::MatrixXd g = geodesic_distances(knn_graph(swiss_roll_distances(n, 6), 6));
   auto r = classical_mds(g, 4, 4);
   REQUIRE(r);
   const std::vector<double> all = residual_variances(g, r->coords);
