@@ -246,25 +246,7 @@ RenumberedGraph breadth_first_renumbered(const NeighborGraph& graph) {
 }
 
 Eigen::VectorXd geodesic_row(const NeighborGraph& graph, int source) {
-  const int n = graph.node_count;
-  Eigen::VectorXd dist = Eigen::VectorXd::Constant(n, kInf);
-  MinHeap heap;
-  dist[source] = 0.0;
-  heap.push({0.0, source});
-  while (!heap.empty()) {
-    const HeapEntry top = heap.pop();
-    const int u = top.node;
-    if (top.key != dist[u]) continue;
-    for (int e = graph.offsets[u]; e < graph.offsets[u + 1]; ++e) {
-      const int v = graph.targets[e];
-      const double nd = top.key + graph.weights[e];
-      if (nd < dist[v]) {
-        dist[v] = nd;
-        heap.push({nd, v});
-      }
-    }
-  }
-  return dist;
+  return geodesic_from_sources(graph, {source}, {0.0});  // one source at distance 0
 }
 
 Eigen::VectorXd geodesic_row_reusing(const NeighborGraph& graph, int source,
