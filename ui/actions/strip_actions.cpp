@@ -3,6 +3,7 @@
 #include <filesystem>
 #include <string>
 
+#include "core/control/semantic_directions.h"
 #include "ui/actions/editor_actions.h"
 
 namespace manimo::ui {
@@ -22,10 +23,10 @@ bool editor_make_strip(EditorState& state, const Engine& engine, Vec2d from, Vec
   const int count = std::clamp(state.strip.count, 2, kMaxStripMotions);
   std::vector<std::vector<double>> points;
   std::vector<Motion> motions;
-  for (int i = 0; i < count; ++i) {
-    const double t = static_cast<double>(i) / (count - 1);
-    const Vec2d at{from.x + t * (to.x - from.x), from.y + t * (to.y - from.y)};
-    std::vector<double> point = space_point_at(space->view, space->plot.axes, at);
+  // The line's points as `manimo strip` takes them, in the plotted plane.
+  for (const Eigen::VectorXd& at :
+       strip_points(Eigen::Vector2d(from.x, from.y), Eigen::Vector2d(to.x, to.y), count)) {
+    std::vector<double> point = space_point_at(space->view, space->plot.axes, {at[0], at[1]});
     Result<SynthesisResult> r =
         engine_synthesize(engine, space->view, point, std::max(1, state.options.neighbors_k));
     if (!r) {
