@@ -184,19 +184,34 @@ Result<IsomapResult> run_isomap(const Eigen::MatrixXd& distances, const IsomapOp
                  " clips have identical features; nothing to embed"};
 
   clock.lap(timings.check_s, timings.check_cpu_s);
-  IsomapResult r;
   auto chosen = isomap_graph(
       n, options, [&](int k) { return knn_graph(distances, k); },
       [&] { return epsilon_graph(distances, options.epsilon); });
   if (!chosen) return Error{chosen.error()};
-  const NeighborGraph& graph = chosen->graph;
-  record_graph_choice(*chosen, r);
 
   clock.lap(timings.graph_s, timings.graph_cpu_s);
   if (cancel_requested(options.cancel)) return Error{kCancelledError};
   // (`distances` is not read after this point: with `reuse` it is gone.)
-  r.geodesic = reuse ? geodesic_distances(graph, std::move(*reuse), options.cancel)
-                     : geodesic_distances(graph, options.cancel);
+  auto r = reuse ? isomap_of_graph(*chosen, options, std::move(*reuse))
+                 : isomap_of_graph(*chosen, options);
+  if (!r) return r;
+  r->timings.check_s = timings.check_s;
+  r->timings.check_cpu_s = timings.check_cpu_s;
+  r->timings.graph_s = timings.graph_s;
+  r->timings.graph_cpu_s = timings.graph_cpu_s;
+  return r;
+}
+}  // namespace
+
+Result<IsomapResult> isomap_of_graph(const IsomapGraph& chosen, const IsomapOptions& options,
+                                     Eigen::MatrixXd&& storage) {
+  StageClock clock;
+  IsomapTimings timings;
+  IsomapResult r;
+  record_graph_choice(chosen, r);
+  const NeighborGraph& graph = chosen.graph;
+  const int n = graph.node_count;
+  r.geodesic = geodesic_distances(graph, std::move(storage), options.cancel);
   if (cancel_requested(options.cancel)) return Error{kCancelledError};
   clock.lap(timings.geodesic_s, timings.geodesic_cpu_s);
   auto mds = classical_mds(r.geodesic, options.dims, 5);
@@ -219,7 +234,6 @@ Result<IsomapResult> run_isomap(const Eigen::MatrixXd& distances, const IsomapOp
   r.timings = timings;
   return r;
 }
-}  // namespace
 
 Result<IsomapResult> isomap(const Eigen::MatrixXd& distances, const IsomapOptions& options) {
   return run_isomap(distances, options, nullptr);

@@ -1,7 +1,8 @@
-// The neighbour graph both ISOMAP forms build on (exact: core/embed/isomap.h, from a distance
+// The neighbour graph all ISOMAP forms build on (exact: core/embed/isomap.h, from a distance
 // matrix; landmark: core/embed/large_isomap.h, from feature rows): the epsilon ball, or the
 // k-NN graph with k raised until connected, and the notes and errors that go with it.
 #pragma once
+#include <Eigen/Core>
 #include <functional>
 #include <string>
 #include <vector>
@@ -26,6 +27,12 @@ struct IsomapGraph {
 Result<IsomapGraph> isomap_graph(int n, const IsomapOptions& options,
                                  const std::function<NeighborGraph(int k)>& knn,
                                  const std::function<NeighborGraph()>& epsilon_ball);
+
+// Steps 2-4 of ISOMAP (isomap.h) on a chosen graph: geodesics (written over `storage` when it
+// holds n x n entries, as geodesic_distances), classical MDS, residual variances; the choice's
+// k, epsilon and notes. The timings have the geodesic and MDS stages only.
+Result<IsomapResult> isomap_of_graph(const IsomapGraph& chosen, const IsomapOptions& options,
+                                     Eigen::MatrixXd&& storage = Eigen::MatrixXd());
 
 // Copies the choice (k or epsilon used, components at start, notes) into an ISOMAP result.
 void record_graph_choice(const IsomapGraph& chosen, IsomapResult& r);

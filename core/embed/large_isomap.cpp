@@ -177,27 +177,12 @@ NeighborGraph graph_of_row_lists(const Eigen::MatrixXd& rows,
   return graph_of_column_lists(rows.transpose(), lists, k);
 }
 
-Result<IsomapResult> landmark_isomap_of_rows(const Eigen::MatrixXd& rows,
-                                             const IsomapOptions& options, int landmarks) {
-  return landmark_isomap_of_columns(rows.transpose(), options, landmarks);
-}
-
-Result<IsomapResult> landmark_isomap_of_columns(Eigen::MatrixXd by_column,
-                                                const IsomapOptions& options, int landmarks) {
-  const int n = static_cast<int>(by_column.cols());
-  if (options.dims < 1)
-    return Error{"ISOMAP needs at least 1 dimension, got " + std::to_string(options.dims)};
-  const int min_n = std::max(3, options.dims + 1);
-  if (n < min_n)
-    return Error{"ISOMAP in " + std::to_string(options.dims) + " dimensions needs at least " +
-                 std::to_string(min_n) + " samples, got " + std::to_string(n)};
-  if (!by_column.allFinite()) return Error{"ISOMAP: the features are not finite"};
-  IsomapResult r;
-  // Rows near a low-dimensional subspace (dense samples: blends of a few clips) get their
-  // lists through a projection (projected_neighbors.h), cheap enough to redo when k is raised;
+Result<IsomapGraph> isomap_graph_of_columns(const RowProjection& plan,
+                                            const IsomapOptions& options) {
+  const int n = static_cast<int>(plan.by_column.cols());
+  // Through the projection when it has a basis, cheap enough to redo when k is raised;
   // otherwise from all-pairs tiles, long enough for k four times over so that raising k rarely
   // needs another pass over the rows.
-  const RowProjection plan = projected_neighbors_plan(std::move(by_column));
   const bool projected = plan.basis.cols() > 0;
   // The all-pairs tiles read rows: turned back only when no projection pays.
   const Eigen::MatrixXd rows =
@@ -216,11 +201,33 @@ Result<IsomapResult> landmark_isomap_of_columns(Eigen::MatrixXd by_column,
       lists = nearest_rows_by_tiles(rows, std::min(n - 1, 4 * k), options.cancel);
     return lists.empty() ? NeighborGraph{} : graph_of(lists, k);
   };
-  auto chosen = isomap_graph(n, options, knn, [&] {
+  return isomap_graph(n, options, knn, [&] {
     return graph_of(projected ? rows_within_projected(plan, options.epsilon, options.cancel)
                               : rows_within_by_tiles(rows, options.epsilon, options.cancel),
                     n);
   });
+}
+
+Result<IsomapResult> landmark_isomap_of_rows(const Eigen::MatrixXd& rows,
+                                             const IsomapOptions& options, int landmarks) {
+  return landmark_isomap_of_columns(rows.transpose(), options, landmarks);
+}
+
+Result<IsomapResult> landmark_isomap_of_columns(Eigen::MatrixXd by_column,
+                                                const IsomapOptions& options, int landmarks) {
+  const int n = static_cast<int>(by_column.cols());
+  if (options.dims < 1)
+    return Error{"ISOMAP needs at least 1 dimension, got " + std::to_string(options.dims)};
+  const int min_n = std::max(3, options.dims + 1);
+  if (n < min_n)
+    return Error{"ISOMAP in " + std::to_string(options.dims) + " dimensions needs at least " +
+                 std::to_string(min_n) + " samples, got " + std::to_string(n)};
+  if (!by_column.allFinite()) return Error{"ISOMAP: the features are not finite"};
+  IsomapResult r;
+  // Rows near a low-dimensional subspace (dense samples: blends of a few clips) get their
+  // lists through a projection (projected_neighbors.h).
+  const RowProjection plan = projected_neighbors_plan(std::move(by_column));
+  auto chosen = isomap_graph_of_columns(plan, options);
   if (!chosen) return Error{chosen.error()};
   const NeighborGraph& graph = chosen->graph;
   record_graph_choice(*chosen, r);

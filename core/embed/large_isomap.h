@@ -12,7 +12,9 @@
 #include "core/base/progress.h"
 #include "core/base/result.h"
 #include "core/embed/isomap.h"
+#include "core/embed/isomap_graph.h"
 #include "core/embed/neighbor_graph.h"
+#include "core/embed/projected_neighbors.h"
 
 namespace manimo {
 
@@ -35,6 +37,12 @@ NeighborGraph graph_of_row_lists(const Eigen::MatrixXd& rows,
 NeighborGraph graph_of_column_lists(const Eigen::MatrixXd& by_column,
                                     const std::vector<std::vector<int>>& lists, int k,
                                     const std::vector<std::vector<double>>* squared = nullptr);
+
+// The ISOMAP graph (isomap_graph.h: k raised until connected, or the epsilon ball) of the
+// rows given as columns in `plan` (projected_neighbors.h): lists through the projection when
+// it has a basis, else from all-pairs tiles; weights are direct distances.
+Result<IsomapGraph> isomap_graph_of_columns(const RowProjection& plan,
+                                            const IsomapOptions& options);
 
 // isomap(pairwise_distances(rows), options) computed as above with `landmarks` landmarks:
 // the same options, notes, k raising and errors; `geodesic` is left empty (0 x 0) and the

@@ -6,6 +6,7 @@
 #include <string>
 #include <utility>
 
+#include "core/base/parallel_for.h"
 #include "core/embed/features.h"
 #include "core/space/space_projection.h"
 
@@ -37,13 +38,51 @@ ProjectionPivots choose_projection_pivots(const Eigen::MatrixXd& features,
   return out;
 }
 
+ProjectionPivots choose_projection_pivots_of_columns(const Eigen::MatrixXd& by_column,
+                                                     int clip_count) {
+  ProjectionPivots out;
+  const int n = static_cast<int>(by_column.cols());
+  const int clips = std::clamp(clip_count, 1, std::max(n, 1));
+  auto distance = [&](int a, int b) { return (by_column.col(a) - by_column.col(b)).norm(); };
+  std::vector<double> nearest_pivot(clips, std::numeric_limits<double>::infinity());
+  for (int next = 0;
+       n > 0 && static_cast<int>(out.pivots.size()) < std::min(clips, kMaxProjectionPivots);) {
+    out.pivots.push_back(next);
+    int far = -1;
+    for (int c = 0; c < clips; ++c) {
+      nearest_pivot[c] = std::min(nearest_pivot[c], distance(next, c));
+      if (std::find(out.pivots.begin(), out.pivots.end(), c) == out.pivots.end() &&
+          (far < 0 || nearest_pivot[c] > nearest_pivot[far]))
+        far = c;
+    }
+    if (far < 0) break;
+    next = far;
+  }
+  // Pivot by pivot (rows of the result), each column read once per pivot, contiguously.
+  out.distances.resize(static_cast<Eigen::Index>(out.pivots.size()), n);
+  parallel_for(
+      static_cast<int>(out.pivots.size()),
+      [&](int p) {
+        for (int i = 0; i < n; ++i) out.distances(p, i) = distance(out.pivots[p], i);
+      },
+      n >= 256 ? default_thread_count() : 1);
+  return out;
+}
+
 ProjectionTerms make_projection_terms(const IsomapResult& iso, const Eigen::MatrixXd& distances,
+                                      const Eigen::MatrixXd& coords, ProjectionPivots pivots) {
+  return make_projection_terms(iso,
+                               iso.epsilon_used > 0 ? epsilon_graph(distances, iso.epsilon_used)
+                                                    : knn_graph(distances, iso.neighbors_used),
+                               coords, std::move(pivots));
+}
+
+ProjectionTerms make_projection_terms(const IsomapResult& iso, NeighborGraph graph,
                                       const Eigen::MatrixXd& coords, ProjectionPivots pivots) {
   ProjectionTerms t;
   const int n = static_cast<int>(iso.coords.rows());
   t.samples = n;
-  t.graph = iso.epsilon_used > 0 ? epsilon_graph(distances, iso.epsilon_used)
-                                 : knn_graph(distances, iso.neighbors_used);
+  t.graph = std::move(graph);
   t.mean_sq_geodesic = iso.geodesic.array().square().colwise().mean().transpose();
   const Eigen::Index dims = iso.coords.cols();
   Eigen::MatrixXd a = Eigen::MatrixXd::Zero(n, dims);

@@ -55,9 +55,17 @@ struct ProjectionPivots {
 ProjectionPivots choose_projection_pivots(const Eigen::MatrixXd& features,
                                           const Eigen::MatrixXd& distances, int clip_count);
 
+// The same from the features as columns (D x n, feature_columns), every distance computed
+// directly (choose_projection_pivots takes the clips' distances from `distances`).
+ProjectionPivots choose_projection_pivots_of_columns(const Eigen::MatrixXd& by_column,
+                                                     int clip_count);
+
 // The terms of an ISOMAP run on `distances` whose coordinates were then mapped rigidly onto
 // `coords` (the space's coordinates of those samples).
 ProjectionTerms make_projection_terms(const IsomapResult& iso, const Eigen::MatrixXd& distances,
+                                      const Eigen::MatrixXd& coords, ProjectionPivots pivots);
+// The same with the ISOMAP's graph given (the graph `distances` would give).
+ProjectionTerms make_projection_terms(const IsomapResult& iso, NeighborGraph graph,
                                       const Eigen::MatrixXd& coords, ProjectionPivots pivots);
 
 // Ok when `terms` is valid (see above) for a space of `clip_count` clips, `embedded`

@@ -9,9 +9,11 @@
 #include <utility>
 
 #include "core/base/number_text.h"
+#include "core/embed/column_isomap.h"
 #include "core/embed/features.h"
 #include "core/embed/isomap.h"
 #include "core/embed/large_isomap.h"
+#include "core/embed/projected_neighbors.h"
 #include "core/space/projection_terms.h"
 #include "core/space/resample.h"
 #include "core/space/space_coverage.h"
@@ -58,12 +60,55 @@ std::optional<SampleDistances> sample_distances(const std::vector<Motion>& sampl
   return d;
 }
 
+// A re-embedding of the dense set, with what its projection terms need (exact only).
+struct Reembedding {
+  IsomapResult iso;
+  NeighborGraph graph;
+  ProjectionPivots pivots;
+};
+
+// Exact ISOMAP of the samples. Rows near a low-dimensional subspace (a large dense set)
+// get their neighbour graph without the n x n feature distances (column_isomap.h); others
+// (few samples, or far from any subspace) from the distance matrix.
+Result<Reembedding> reembed_exact(const std::vector<Motion>& samples, int clip_count,
+                                  const FeatureBasis& basis, const IsomapOptions& options) {
+  Reembedding r;
+  const int n = static_cast<int>(samples.size());
+  if (projection_may_pay(n, basis.feature_size(samples.empty() ? 0 : samples[0].frame_count))) {
+    RowProjection plan =
+        projected_neighbors_plan(feature_columns(motion_pointers(samples), basis, options.cancel));
+    if (cancel_requested(options.cancel)) return Error{kCancelledError};
+    if (plan.basis.cols() > 0) {
+      r.pivots = choose_projection_pivots_of_columns(plan.by_column, clip_count);
+      auto iso = isomap_of_columns(std::move(plan), options);
+      if (!iso) return Error{iso.error()};
+      r.iso = std::move(iso->iso);
+      r.graph = std::move(iso->graph);
+      return r;
+    }
+  }
+  std::optional<SampleDistances> distances =
+      sample_distances(samples, clip_count, basis, options.cancel);
+  if (!distances) return Error{kCancelledError};
+  auto iso = isomap(distances->distances, options);
+  if (!iso) return Error{iso.error()};
+  r.iso = std::move(*iso);
+  r.graph = r.iso.epsilon_used > 0 ? epsilon_graph(distances->distances, r.iso.epsilon_used)
+                                   : knn_graph(distances->distances, r.iso.neighbors_used);
+  r.pivots = std::move(distances->pivots);
+  return r;
+}
+
 // Landmark ISOMAP of the samples' feature rows, for dense sets too large for exact ISOMAP.
-Result<IsomapResult> reembed_large(const std::vector<Motion>& samples, const FeatureBasis& basis,
-                                   const IsomapOptions& options) {
+Result<Reembedding> reembed_large(const std::vector<Motion>& samples, const FeatureBasis& basis,
+                                  const IsomapOptions& options) {
   Eigen::MatrixXd by_column = feature_columns(motion_pointers(samples), basis, options.cancel);
   if (cancel_requested(options.cancel)) return Error{kCancelledError};
-  return landmark_isomap_of_columns(std::move(by_column), options, kReembedLandmarks);
+  auto iso = landmark_isomap_of_columns(std::move(by_column), options, kReembedLandmarks);
+  if (!iso) return Error{iso.error()};
+  Reembedding r;
+  r.iso = std::move(*iso);
+  return r;
 }
 
 }  // namespace
@@ -258,22 +303,17 @@ Result<Space> build_space(const std::vector<SourceClip>& clips, const SpaceParam
       // (core/embed/large_isomap.h). Such a space has no all-pairs geodesics to make
       // projection terms of.
       const bool exact = s.sample_count() <= kMaxExactReembedSamples;
-      std::optional<SampleDistances> distances;
-      if (exact) {
-        distances = sample_distances(s.samples, n0, basis, cancel);
-        if (!distances) return Error{kCancelledError};
-      }
-      auto dense = exact ? isomap(distances->distances, isomap_options(p, cancel))
+      auto dense = exact ? reembed_exact(s.samples, n0, basis, isomap_options(p, cancel))
                          : reembed_large(s.samples, basis, isomap_options(p, cancel));
       if (!dense) return Error{dense.error()};
       if (cancelled()) return Error{kCancelledError};
-      for (const std::string& n : dense->notes) s.notes.push_back("dense set: " + n);
-      current = align_to_clips(dense->coords, s.clip_coords);
-      s.projection = exact ? make_projection_terms(*dense, distances->distances, current,
-                                                   std::move(distances->pivots))
+      for (const std::string& n : dense->iso.notes) s.notes.push_back("dense set: " + n);
+      current = align_to_clips(dense->iso.coords, s.clip_coords);
+      s.projection = exact ? make_projection_terms(dense->iso, std::move(dense->graph), current,
+                                                   std::move(dense->pivots))
                            : ProjectionTerms{};
-      s.residual_variance = dense->residual_variance;
-      s.neighbors_used = dense->neighbors_used;
+      s.residual_variance = dense->iso.residual_variance;
+      s.neighbors_used = dense->iso.neighbors_used;
       stats.reembed_s += since(t_re);
       if (rs->stalled || rs->hit_time_limit) break;
     }
