@@ -67,7 +67,8 @@ int run_build(BuildArgs a) {
     }
   };
   BuildStats stats;
-  auto space = build_space(*clips, a.p, progress, nullptr, &stats);
+  // Only saved: the dense samples' motions are never made (the file holds their recipes).
+  auto space = build_space(*clips, a.p, progress, nullptr, &stats, DenseSamples::OnDemand);
   if (!space) return fail(space.error());
   for (const std::string& n : space->notes) std::fprintf(stderr, "build: note: %s\n", n.c_str());
   if (auto saved = save_space(a.output, *space); !saved) return fail(saved.error());

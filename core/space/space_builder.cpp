@@ -8,6 +8,7 @@
 #include <string>
 #include <utility>
 
+#include "core/base/huge_pages.h"
 #include "core/base/number_text.h"
 #include "core/embed/column_isomap.h"
 #include "core/embed/features.h"
@@ -16,6 +17,7 @@
 #include "core/embed/projected_neighbors.h"
 #include "core/space/projection_terms.h"
 #include "core/space/resample.h"
+#include "core/space/sample_features.h"
 #include "core/space/space_coverage.h"
 #include "core/space/space_limits.h"
 
@@ -70,14 +72,14 @@ struct Reembedding {
 // Exact ISOMAP of the samples. Rows near a low-dimensional subspace (a large dense set)
 // get their neighbour graph without the n x n feature distances (column_isomap.h); others
 // (few samples, or far from any subspace) from the distance matrix.
-Result<Reembedding> reembed_exact(const std::vector<Motion>& samples, int clip_count,
-                                  const FeatureBasis& basis, const IsomapOptions& options) {
+Result<Reembedding> reembed_exact(Space& s, const FeatureBasis& basis,
+                                  const IsomapOptions& options) {
   Reembedding r;
-  const int n = static_cast<int>(samples.size());
-  if (projection_may_pay(n, basis.feature_size(samples.empty() ? 0 : samples[0].frame_count))) {
-    RowProjection plan =
-        projected_neighbors_plan(feature_columns(motion_pointers(samples), basis, options.cancel));
-    if (cancel_requested(options.cancel)) return Error{kCancelledError};
+  const int clip_count = s.clip_count();
+  Eigen::MatrixXd by_column = sample_feature_columns(s, basis, options.cancel);
+  if (cancel_requested(options.cancel)) return Error{kCancelledError};
+  if (projection_may_pay(by_column.cols(), by_column.rows())) {
+    RowProjection plan = projected_neighbors_plan(std::move(by_column));
     if (plan.basis.cols() > 0) {
       r.pivots = choose_projection_pivots_of_columns(plan.by_column, clip_count);
       auto iso = isomap_of_columns(std::move(plan), options);
@@ -86,23 +88,29 @@ Result<Reembedding> reembed_exact(const std::vector<Motion>& samples, int clip_c
       r.graph = std::move(iso->graph);
       return r;
     }
+    by_column = std::move(plan.by_column);
   }
-  std::optional<SampleDistances> distances =
-      sample_distances(samples, clip_count, basis, options.cancel);
-  if (!distances) return Error{kCancelledError};
-  auto iso = isomap(distances->distances, options);
+  // Turned once (feature_matrix's rows): a column-major row strides by n.
+  Eigen::MatrixXd features(by_column.cols(), by_column.rows());
+  advise_huge_pages(features.data(), sizeof(double) * features.size());
+  features = by_column.transpose();
+  by_column = Eigen::MatrixXd();
+  const Eigen::MatrixXd distances = pairwise_distances(features, options.cancel);
+  if (cancel_requested(options.cancel)) return Error{kCancelledError};
+  r.pivots = choose_projection_pivots(features, distances, clip_count);
+  features = Eigen::MatrixXd();
+  auto iso = isomap(distances, options);
   if (!iso) return Error{iso.error()};
   r.iso = std::move(*iso);
-  r.graph = r.iso.epsilon_used > 0 ? epsilon_graph(distances->distances, r.iso.epsilon_used)
-                                   : knn_graph(distances->distances, r.iso.neighbors_used);
-  r.pivots = std::move(distances->pivots);
+  r.graph = r.iso.epsilon_used > 0 ? epsilon_graph(distances, r.iso.epsilon_used)
+                                   : knn_graph(distances, r.iso.neighbors_used);
   return r;
 }
 
 // Landmark ISOMAP of the samples' feature rows, for dense sets too large for exact ISOMAP.
-Result<Reembedding> reembed_large(const std::vector<Motion>& samples, const FeatureBasis& basis,
+Result<Reembedding> reembed_large(Space& s, const FeatureBasis& basis,
                                   const IsomapOptions& options) {
-  Eigen::MatrixXd by_column = feature_columns(motion_pointers(samples), basis, options.cancel);
+  Eigen::MatrixXd by_column = sample_feature_columns(s, basis, options.cancel);
   if (cancel_requested(options.cancel)) return Error{kCancelledError};
   auto iso = landmark_isomap_of_columns(std::move(by_column), options, kReembedLandmarks);
   if (!iso) return Error{iso.error()};
@@ -159,7 +167,7 @@ Status validate_space_parameters(const SpaceParameters& p) {
 
 Result<Space> build_space(const std::vector<SourceClip>& clips, const SpaceParameters& p,
                           const ProgressFn& progress, const std::atomic<bool>* cancel,
-                          BuildStats* stats_out) {
+                          BuildStats* stats_out, DenseSamples dense) {
   if (auto v = validate_space_parameters(p); !v) return Error{v.error()};
   const auto t0 = Clock::now();
   BuildStats stats;
@@ -262,6 +270,7 @@ Result<Space> build_space(const std::vector<SourceClip>& clips, const SpaceParam
     const int n0 = s.clip_count();
     Eigen::MatrixXd current = s.clip_coords;
     Eigen::MatrixXd made = s.clip_coords;  // each sample's point when it was made
+    const bool on_demand = dense == DenseSamples::OnDemand;
     for (int pass = 1; pass <= p.passes; ++pass) {
       const auto t_res = Clock::now();
       ResampleOptions ro;
@@ -273,7 +282,9 @@ Result<Space> build_space(const std::vector<SourceClip>& clips, const SpaceParam
       const double span = (1.0 - embed_end) / p.passes;
       const double lo = embed_end + span * (pass - 1);
       const int before = static_cast<int>(current.rows());
-      auto rs = dense_resample(current, s.samples, s.recipes, s.body(), ro,
+      // On demand: the points and recipes only; the motions are never made.
+      std::vector<Motion> no_motions;
+      auto rs = dense_resample(current, on_demand ? no_motions : s.samples, s.recipes, s.body(), ro,
                                report(lo, lo + span * 0.4), cancel);
       if (!rs) return Error{rs.error()};
       if (rs->cancelled) return Error{kCancelledError};
@@ -284,6 +295,11 @@ Result<Space> build_space(const std::vector<SourceClip>& clips, const SpaceParam
       stats.shrinks += rs->shrinks;
       stats.hit_time_limit = stats.hit_time_limit || rs->hit_time_limit;
       stats.stalled = stats.stalled || rs->stalled;
+      if (on_demand) {
+        if (s.pending.empty()) s.pending.assign(s.samples.size(), false);
+        s.samples.resize(static_cast<size_t>(current.rows()));
+        s.pending.resize(static_cast<size_t>(current.rows()), true);
+      }
       made.conservativeResize(current.rows(), current.cols());
       made.bottomRows(current.rows() - before) = current.bottomRows(current.rows() - before);
       if (rs->hit_time_limit)
@@ -303,17 +319,17 @@ Result<Space> build_space(const std::vector<SourceClip>& clips, const SpaceParam
       // (core/embed/large_isomap.h). Such a space has no all-pairs geodesics to make
       // projection terms of.
       const bool exact = s.sample_count() <= kMaxExactReembedSamples;
-      auto dense = exact ? reembed_exact(s.samples, n0, basis, isomap_options(p, cancel))
-                         : reembed_large(s.samples, basis, isomap_options(p, cancel));
-      if (!dense) return Error{dense.error()};
+      auto embedded = exact ? reembed_exact(s, basis, isomap_options(p, cancel))
+                            : reembed_large(s, basis, isomap_options(p, cancel));
+      if (!embedded) return Error{embedded.error()};
       if (cancelled()) return Error{kCancelledError};
-      for (const std::string& n : dense->iso.notes) s.notes.push_back("dense set: " + n);
-      current = align_to_clips(dense->iso.coords, s.clip_coords);
-      s.projection = exact ? make_projection_terms(dense->iso, std::move(dense->graph), current,
-                                                   std::move(dense->pivots))
+      for (const std::string& n : embedded->iso.notes) s.notes.push_back("dense set: " + n);
+      current = align_to_clips(embedded->iso.coords, s.clip_coords);
+      s.projection = exact ? make_projection_terms(embedded->iso, std::move(embedded->graph),
+                                                   current, std::move(embedded->pivots))
                            : ProjectionTerms{};
-      s.residual_variance = dense->iso.residual_variance;
-      s.neighbors_used = dense->iso.neighbors_used;
+      s.residual_variance = embedded->iso.residual_variance;
+      s.neighbors_used = embedded->iso.neighbors_used;
       stats.reembed_s += since(t_re);
       if (rs->stalled || rs->hit_time_limit) break;
     }

@@ -12,6 +12,7 @@
 #include "core/embed/features.h"
 #include "core/prep/preprocess.h"
 #include "core/space/space.h"
+#include "core/space/space_file.h"
 
 namespace manimo {
 
@@ -35,9 +36,14 @@ constexpr int kSpaceBuilderRevision = 3;
 
 // Errors: bad parameters (validate_space_parameters), anything preprocessing or ISOMAP
 // reports (too few clips, mismatched skeletons, a disconnected epsilon graph...), cancel.
+// `dense`: DenseSamples::OnDemand leaves the dense samples' motions pending (Space::pending,
+// as a space loaded that way; sample_replay.h makes them), for callers that only save the
+// space: their features are taken from blends that are not kept (sample_features.h). The
+// space is otherwise the same, and so is its file, byte for byte.
 Result<Space> build_space(const std::vector<SourceClip>& clips, const SpaceParameters& parameters,
                           const ProgressFn& progress = {},
-                          const std::atomic<bool>* cancel = nullptr, BuildStats* stats = nullptr);
+                          const std::atomic<bool>* cancel = nullptr, BuildStats* stats = nullptr,
+                          DenseSamples dense = DenseSamples::Replay);
 
 // The feature basis of a space: joint weights and per-joint reference rotations of its
 // source clips (the same basis serves clips, dense samples and out-of-sample clips).

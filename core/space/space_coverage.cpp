@@ -9,6 +9,7 @@
 #include <string>
 
 #include "core/motion/motion_blend.h"
+#include "core/space/sample_replay.h"
 #include "core/space/space_limits.h"
 #include "core/space/synthesis.h"
 
@@ -124,16 +125,18 @@ int fill_coverage_holes(Space& space, int neighbors, int grid, int max_added) {
       nearest_samples(space.coords, at, neighbors, idx, dist);
       const std::vector<double> w = interpolation_weights(dist);
       SampleRecipe recipe;
-      std::vector<const Motion*> sources;
       for (size_t i = 0; i < idx.size(); ++i)
         if (w[i] > 0.0) {
           recipe.sources.push_back(idx[i]);
           recipe.weights.push_back(w[i]);
-          sources.push_back(&space.samples[idx[i]]);
         }
+      replay_samples(space, recipe.sources);  // a space built with its samples on demand
+      std::vector<const Motion*> sources;
+      for (int i : recipe.sources) sources.push_back(&space.samples[i]);
       Motion m;
       blend_motions(sources, recipe.weights, space.body(), m);
       space.samples.push_back(std::move(m));
+      if (!space.pending.empty()) space.pending.push_back(false);
       space.recipes.push_back(std::move(recipe));
       const Eigen::Index row = space.coords.rows();
       space.coords.conservativeResize(row + 1, Eigen::NoChange);

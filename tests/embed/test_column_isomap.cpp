@@ -22,8 +22,8 @@ Eigen::MatrixXd embedded_roll(int n, double noise) {
   std::normal_distribution<double> g(0.0, 1.0);
   Eigen::MatrixXd m(120, 3);
   for (int i = 0; i < m.size(); ++i) m.data()[i] = g(rng);
-  const Eigen::MatrixXd q = Eigen::HouseholderQR<Eigen::MatrixXd>(m).householderQ() *
-                            Eigen::MatrixXd::Identity(120, 3);
+  const Eigen::MatrixXd q =
+      Eigen::HouseholderQR<Eigen::MatrixXd>(m).householderQ() * Eigen::MatrixXd::Identity(120, 3);
   Eigen::MatrixXd rows = roll * q.transpose();
   for (int i = 0; i < rows.size(); ++i) rows.data()[i] += noise * g(rng);
   return rows;

@@ -8,8 +8,10 @@
 #include <cmath>
 #include <set>
 
+#include "core/space/sample_replay.h"
 #include "core/space/space_builder.h"
 #include "core/space/space_coverage.h"
+#include "core/space/space_file.h"
 #include "read_clips.h"
 
 using namespace manimo;
@@ -170,4 +172,34 @@ TEST_CASE("too few clips is an error from preprocessing, not a crash") {
   auto s = build_space(clips, p);
   REQUIRE_FALSE(s.ok());
   CHECK_FALSE(s.error().empty());
+}
+
+TEST_CASE("dense samples on demand: the same space and file, with the motions left pending") {
+  const auto clips = demo_grab_clips();
+  SpaceParameters p;
+  p.cycle = CycleMode::None;
+  p.samples = 300;
+  p.seed = 5;
+  for (int passes : {1, 2}) {
+    CAPTURE(passes);
+    p.passes = passes;
+    auto made = build_space(clips, p);
+    auto pending = build_space(clips, p, {}, nullptr, nullptr, DenseSamples::OnDemand);
+    REQUIRE_MESSAGE(made.ok(), made.error());
+    REQUIRE_MESSAGE(pending.ok(), pending.error());
+    CHECK(made->pending.empty());
+    REQUIRE(pending->pending.size() == static_cast<size_t>(pending->sample_count()));
+    int left = 0;
+    for (int i = 0; i < pending->sample_count(); ++i) left += !pending->sample_ready(i);
+    // The holes' samples are made (from replayed sources); most dense samples never are.
+    CHECK(left > (passes == 1 ? 200 : 100));
+    for (int i = 0; i < pending->clip_count(); ++i) CHECK(pending->sample_ready(i));
+    CHECK(encode_space(*pending) == encode_space(*made));
+    replay_all_samples(*pending);
+    REQUIRE(pending->sample_count() == made->sample_count());
+    for (int i = 0; i < made->sample_count(); ++i) {
+      CHECK(pending->samples[i].rotations == made->samples[i].rotations);
+      CHECK(pending->samples[i].translations == made->samples[i].translations);
+    }
+  }
 }
