@@ -9,6 +9,7 @@
 #include <nanoflann.hpp>
 #include <random>
 #include <string>
+#include <unordered_map>
 
 #include "core/base/number_text.h"
 #include "core/base/parallel_for.h"
@@ -202,6 +203,19 @@ Result<ResampleStats> dense_resample(Eigen::MatrixXd& coords, std::vector<Motion
   PointCloud cloud{&pts, d, static_cast<size_t>(n0)};
   DynamicTree tree(d, cloud, nanoflann::KDTreeSingleIndexAdaptorParams(10),
                    static_cast<size_t>(target));
+  // The test of a simplex, once per simplex: the candidates land in the same few hundred
+  // simplices of the starting samples again and again (430,000 candidates for the 2000-sample
+  // walk space). Keyed by the ordered vertices (the test's rounding depends on their order).
+  std::unordered_map<std::uint64_t, bool> known_simplices;
+  const bool keyed = m <= 4 && starts <= 0xFFFF;
+  auto delaunay = [&](const std::vector<int>& simplex) {
+    if (!keyed) return is_delaunay_simplex(start, start_tree, simplex);
+    std::uint64_t key = 0;
+    for (int v : simplex) key = key << 16 | static_cast<std::uint64_t>(v);
+    const auto [at, inserted] = known_simplices.try_emplace(key, false);
+    if (inserted) at->second = is_delaunay_simplex(start, start_tree, simplex);
+    return at->second;
+  };
   samples.reserve(target);
   int n = n0;
   long idle = 0;
@@ -234,7 +248,7 @@ Result<ResampleStats> dense_resample(Eigen::MatrixXd& coords, std::vector<Motion
     // simplex of them (see the header).
     start_tree.query(p.data(), static_cast<size_t>(m), nn_index.data(), nd.data());
     for (int k = 0; k < m; ++k) nn[k] = static_cast<int>(nn_index[k]);
-    if (!is_delaunay_simplex(start, start_tree, nn)) continue;
+    if (!delaunay(nn)) continue;
     double total = 0.0;
     for (int k = 0; k < m; ++k) total += (w[k] = expo(rng));
     for (int k = 0; k < m; ++k) w[k] /= total;

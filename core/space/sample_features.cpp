@@ -12,8 +12,7 @@
 
 namespace manimo {
 
-Eigen::MatrixXd sample_feature_columns(Space& space, const FeatureBasis& basis,
-                                       CancelFlag cancel) {
+Eigen::MatrixXd sample_feature_columns(Space& space, const FeatureBasis& basis, CancelFlag cancel) {
   const int n = space.sample_count(), n0 = space.clip_count();
   if (n == 0) return Eigen::MatrixXd(0, 0);
   std::vector<int> pending_sources;
