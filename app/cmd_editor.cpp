@@ -200,13 +200,14 @@ int run(const EditorOptions& o) {
         ui::editor_frame(state, engine, render::view_renderer_image(view), dt_s);
     if (o.bench_frames > 0 && request.view.skeletons.size() < 2)
       bench_scene_fill(bench, dt_s, request.view);
-    render::view_renderer_draw(view, request.view);
+    const bool view_changed = render::view_renderer_draw(view, request.view);
     ImGui::Render();
     if (o.full_redraw) {
       window_render_imgui(window);
     } else {
+      // A view texture that was not rendered again shows what the window already holds.
       ui_compositor_draw(compositor, ImGui::GetDrawData(),
-                         render::view_renderer_image(view).texture_id);
+                         view_changed ? render::view_renderer_image(view).texture_id : 0);
     }
 
     // --screenshot waits for the start-up builds (the plot would be empty), then lets the

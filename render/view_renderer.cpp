@@ -59,8 +59,8 @@ void view_renderer_destroy(ViewRenderer& v) {
   viewport_destroy(v.viewport);
 }
 
-void view_renderer_draw(ViewRenderer& v, const ViewRequest& request) {
-  if (request.width_px <= 0 || request.height_px <= 0) return;
+bool view_renderer_draw(ViewRenderer& v, const ViewRequest& request) {
+  if (request.width_px <= 0 || request.height_px <= 0) return false;
   viewport_resize(v.viewport, request.width_px, request.height_px);
 
   if (!v.camera_framed && !request.skeletons.empty()) {
@@ -76,7 +76,7 @@ void view_renderer_draw(ViewRenderer& v, const ViewRequest& request) {
   // An unchanged scene seen from an unchanged camera (paused playback, idle editor) is
   // not drawn again: the texture still holds it.
   const std::uint64_t key = view_request_key(request, v.camera, v.viewport);
-  if (key == v.last_drawn_key) return;
+  if (key == v.last_drawn_key) return false;
   v.last_drawn_key = key;
 
   float scale = 0;
@@ -137,6 +137,7 @@ void view_renderer_draw(ViewRenderer& v, const ViewRequest& request) {
   glDisable(GL_CULL_FACE);
   glDisable(GL_DEPTH_TEST);
   glBindFramebuffer(GL_FRAMEBUFFER, 0);
+  return true;
 }
 
 ViewportImage view_renderer_image(const ViewRenderer& v) {

@@ -40,9 +40,10 @@ Status view_renderer_create(ViewRenderer& v, int width_px, int height_px);
 void view_renderer_destroy(ViewRenderer& v);
 
 // Applies the request's camera input, resizes the viewport to the requested size and
-// renders the scene into it, unless the texture already shows exactly that. Leaves the
-// default framebuffer bound.
-void view_renderer_draw(ViewRenderer& v, const ViewRequest& request);
+// renders the scene into it, unless the texture already shows exactly that. Returns true
+// when it rendered (the texture's pixels may have changed), so the ui compositor can leave
+// the view's part of the window alone otherwise. Leaves the default framebuffer bound.
+bool view_renderer_draw(ViewRenderer& v, const ViewRequest& request);
 
 ViewportImage view_renderer_image(const ViewRenderer& v);
 

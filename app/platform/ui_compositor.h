@@ -1,12 +1,13 @@
 // Redraws only what changed in the ImGui frame. ImGui's output is kept in an offscreen
 // canvas; each frame the draw lists are hashed, and only the screen rectangles of lists that
-// changed (or that show a live texture, like the 3D view) are cleared and redrawn, with every
-// list clipped to them so the stacking order stays right. The canvas is then copied to the
-// window, or, where the back buffer survives a swap (probed at start-up), the dirty
-// rectangles are drawn straight into it and nothing is copied. On a software rasteriser
-// (Mesa llvmpipe) this keeps a static plot of thousands of points from being re-rasterised
-// every frame. Only the ImGui and GL side lives here: what is dirty is decided by
-// render/frame_damage.h and its rectangle maths is render/dirty_rects.h, both unit-tested.
+// changed (or that show a live texture drawn again this frame, like the 3D view) are cleared
+// and redrawn, with every list clipped to them so the stacking order stays right. The canvas
+// is then copied to the window, or, where the back buffer survives a swap (probed at
+// start-up), the dirty rectangles are drawn straight into it and nothing is copied. On a
+// software rasteriser (Mesa llvmpipe) this keeps a static plot of thousands of points from
+// being re-rasterised every frame. Only the ImGui and GL side lives here: what is dirty is
+// decided by render/frame_damage.h and its rectangle maths is render/dirty_rects.h, both
+// unit-tested.
 #pragma once
 #include <glad/gl.h>
 
@@ -35,7 +36,8 @@ struct UiCompositor {
 };
 
 // Draws `draw_data` to the default framebuffer via the canvas. Lists with a command using
-// `live_texture` are redrawn every frame (their pixels change without their vertices changing).
+// `live_texture` are redrawn (its pixels changed this frame without their vertices changing);
+// 0 when no texture changed, as on the frames the 3D view is not rendered again.
 void ui_compositor_draw(UiCompositor& c, ImDrawData* draw_data, std::uintptr_t live_texture);
 void ui_compositor_destroy(UiCompositor& c);
 
