@@ -13,39 +13,43 @@ namespace {
 constexpr double kPi = 3.14159265358979323846;
 constexpr int kDiscSides = 32;
 
+// The grid's coordinates in cells and the polygon's unit coordinates are linear in the
+// plane's xz, so they are interpolated exactly and the fragment shader divides by neither.
 const char* const kGridVertex = R"(#version 330 core
-layout(location = 0) in vec2 a_xz;
+layout(location = 0) in vec2 a_xz;  // around the unit circle
 uniform mat4 u_view_proj;
 uniform vec2 u_center;
 uniform float u_extent;
 uniform float u_y;
-out vec2 v_xz;
+uniform float u_cell;
+out vec2 v_cells;
+out vec2 v_unit;
 void main() {
-  v_xz = u_center + a_xz * u_extent;
-  gl_Position = u_view_proj * vec4(v_xz.x, u_y, v_xz.y, 1.0);
+  vec2 xz = u_center + a_xz * u_extent;
+  v_cells = xz / u_cell;
+  v_unit = a_xz;
+  gl_Position = u_view_proj * vec4(xz.x, u_y, xz.y, 1.0);
 }
 )";
 
+// Run for every ground pixel of every frame the view is drawn: on a software rasteriser
+// its cost is the view's, so it keeps to one reciprocal and no square root.
 const char* const kGridFragment = R"(#version 330 core
-in vec2 v_xz;
-uniform vec2 u_center;
-uniform float u_extent;
-uniform float u_cell;
+in vec2 v_cells;
+in vec2 v_unit;
 uniform vec3 u_ground;
 uniform vec3 u_minor;
 uniform vec3 u_major;
 uniform vec3 u_background;
 out vec4 o_color;
 void main() {
-  // One derivative for both line sets: major lines are every 5th minor line.
-  vec2 q = v_xz / u_cell;
-  vec2 fw = max(fwidth(q), vec2(1e-6));
-  vec2 minor = abs(fract(q - 0.5) - 0.5) / fw;
-  vec2 major = abs(fract(q * 0.2 - 0.5) - 0.5) * 5.0 / fw;
-  vec3 c = mix(u_ground, u_minor, 1.0 - min(min(minor.x, minor.y), 1.0));
-  c = mix(c, u_major, 1.0 - min(min(major.x, major.y), 1.0));
-  vec2 d = v_xz - u_center;
-  float fade = smoothstep(0.1225, 1.0, dot(d, d) / (u_extent * u_extent));  // squared: no sqrt
+  // Distances to the nearest lines in pixels; major lines are every 5th minor line.
+  vec2 per_px = 1.0 / max(fwidth(v_cells), vec2(1e-6));
+  vec2 minor = abs(fract(v_cells - 0.5) - 0.5) * per_px;
+  vec2 major = abs(fract(v_cells * 0.2 - 0.5) - 0.5) * (5.0 * per_px);
+  vec3 c = mix(u_ground, u_minor, clamp(1.0 - min(minor.x, minor.y), 0.0, 1.0));
+  c = mix(c, u_major, clamp(1.0 - min(major.x, major.y), 0.0, 1.0));
+  float fade = smoothstep(0.1225, 1.0, dot(v_unit, v_unit));  // squared: no sqrt
   o_color = vec4(mix(c, u_background, fade), 1.0);
 }
 )";
