@@ -1,5 +1,5 @@
-// `manimo [PATHS...] [--log] [--screenshot PATH] [--bench-frames N [--bench-build]]
-//  [--width W --height H]`:
+// `manimo [PATHS...] [--log] [--screenshot PATH] [--bench-frames N [--bench-step S]
+//  [--bench-build]] [--width W --height H]`:
 // the editor's window and main loop. Each frame: poll events, let the ui draw its panels
 // and say what the 3D view shows, render that into the offscreen viewport, render ImGui,
 // write a screenshot if one was asked for (F12 or --screenshot), swap.
@@ -48,6 +48,9 @@ struct EditorOptions {
   int bench_frames = 0;
   int bench_points = 5000;
   bool bench_build = false;  // keep a space building on the worker while frames are timed
+  // The skeletons' clip advances by this each frame (0: by the wall clock). One clip frame
+  // (1/60 s) makes every frame draw the 3D view anew, whatever the frame rate.
+  double bench_step_s = 0;
   int width_px = 1280, height_px = 720;
   bool size_given = false;
   bool vsync = true;
@@ -199,7 +202,7 @@ int run(const EditorOptions& o) {
     ui::SceneRequest request =
         ui::editor_frame(state, engine, render::view_renderer_image(view), dt_s);
     if (o.bench_frames > 0 && request.view.skeletons.size() < 2)
-      bench_scene_fill(bench, dt_s, request.view);
+      bench_scene_fill(bench, o.bench_step_s > 0 ? o.bench_step_s : dt_s, request.view);
     const bool view_changed = render::view_renderer_draw(view, request.view);
     ImGui::Render();
     if (o.full_redraw) {
@@ -207,7 +210,7 @@ int run(const EditorOptions& o) {
     } else {
       // A view texture that was not rendered again shows what the window already holds.
       ui_compositor_draw(compositor, ImGui::GetDrawData(),
-                         view_changed ? render::view_renderer_image(view).texture_id : 0);
+                         render::view_renderer_image(view).texture_id, view_changed);
     }
 
     // --screenshot waits for the start-up builds (the plot would be empty), then lets the
@@ -279,6 +282,10 @@ int run_editor(int argc, char** argv) {
       ->check(CLI::Range(1, 10000000));
   cli.add_option("--bench-points", o.bench_points, "plot points for --bench-frames")
       ->check(CLI::Range(1, 1000000));
+  cli.add_option("--bench-step", o.bench_step_s,
+                 "with --bench-frames: advance the skeletons by S seconds a frame, not by the "
+                 "clock (1/60 s: every frame draws the 3D view anew)")
+      ->check(CLI::Range(0.0, 10.0));
   cli.add_flag("--bench-build", o.bench_build,
                "with --bench-frames: keep a space building in the background while timing");
   auto* w = cli.add_option("--width", o.width_px, "window width in pixels")

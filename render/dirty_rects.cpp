@@ -67,6 +67,31 @@ DirtyRect rect_display_to_pixels(const DirtyRect& r, float origin_x, float origi
   return rect_intersection(px, DirtyRect{0, 0, float(width_px), float(height_px)});
 }
 
+std::vector<DirtyRect> rect_subtract(const DirtyRect& a, const DirtyRect& b) {
+  if (rect_is_empty(a)) return {};
+  const DirtyRect cut = rect_intersection(a, b);
+  if (rect_is_empty(cut)) return {a};
+  std::vector<DirtyRect> out;
+  for (const DirtyRect& r :
+       {DirtyRect{a.x0, a.y0, a.x1, cut.y0}, DirtyRect{a.x0, cut.y1, a.x1, a.y1},
+        DirtyRect{a.x0, cut.y0, cut.x0, cut.y1}, DirtyRect{cut.x1, cut.y0, a.x1, cut.y1}})
+    if (!rect_is_empty(r)) out.push_back(r);
+  return out;
+}
+
+DirtyRect quad_covered_pixels(const DirtyRect& quad, const DirtyRect& clip, int fb_h) {
+  if (rect_is_empty(quad) || rect_is_empty(clip)) return {};
+  // ImGui_ImplOpenGL3_RenderDrawData: glScissor((int)x0, (int)(fb_h - y1), (int)(x1 - x0),
+  // (int)(y1 - y0)), GL rows counted from the bottom.
+  const int sx = int(clip.x0), sw = int(clip.x1 - clip.x0);
+  const int sy_gl = int(float(fb_h) - clip.y1), sh = int(clip.y1 - clip.y0);
+  const DirtyRect scissor{float(sx), float(fb_h - (sy_gl + sh)), float(sx + sw),
+                          float(fb_h - sy_gl)};
+  const DirtyRect inner{std::ceil(quad.x0), std::ceil(quad.y0), std::floor(quad.x1),
+                        std::floor(quad.y1)};
+  return rect_intersection(inner, scissor);
+}
+
 ScissorBox scissor_box(const DirtyRect& r, int framebuffer_height_px) {
   if (rect_is_empty(r)) return {};
   return {int(r.x0), framebuffer_height_px - int(r.y1), int(r.x1 - r.x0), int(r.y1 - r.y0)};

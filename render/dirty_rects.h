@@ -39,6 +39,17 @@ std::vector<DirtyRect> merge_dirty_rects(std::vector<DirtyRect> rects, int max_r
 DirtyRect rect_display_to_pixels(const DirtyRect& display_rect, float origin_x, float origin_y,
                                  float scale_x, float scale_y, int width_px, int height_px);
 
+// `a` minus `b` as at most four disjoint rectangles (the bands above and below `b`, then
+// left and right of it), covering exactly the pixels of `a` outside `b`.
+std::vector<DirtyRect> rect_subtract(const DirtyRect& a, const DirtyRect& b);
+
+// The whole framebuffer pixels (y down) a quad at `quad_px` certainly paints when the ImGui
+// OpenGL backend draws it clipped to `clip_px` (its clip rectangle in framebuffer pixels):
+// the quad rounded inwards, cut to the scissor box the backend makes of the clip, to the int
+// as it computes it. An opaque image paints these whatever lay under it.
+DirtyRect quad_covered_pixels(const DirtyRect& quad_px, const DirtyRect& clip_px,
+                              int framebuffer_height_px);
+
 // glScissor's arguments for a pixel rectangle: GL counts y upwards from the bottom.
 struct ScissorBox {
   int x = 0, y = 0, width = 0, height = 0;

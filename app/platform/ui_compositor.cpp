@@ -72,6 +72,40 @@ render::DrawListSummary summarize(const ImDrawList* list, const ImDrawData* dd,
   return s;
 }
 
+// An opaque image's draw command: its quad and clip rectangle in display units.
+struct OpaqueQuad {
+  render::DirtyRect quad, clip;
+};
+
+// The commands drawing `texture` as an axis-aligned quad of full vertex alpha (as
+// ImDrawList::AddImage makes it: corners a, b, c, d, indices 0 1 2 0 2 3). With an opaque
+// texture they paint every pixel they cover, whatever lay under it.
+std::vector<OpaqueQuad> opaque_quads(const ImDrawData* dd, std::uintptr_t texture) {
+  std::vector<OpaqueQuad> out;
+  if (!texture) return out;
+  for (int l = 0; l < dd->CmdListsCount; ++l) {
+    const ImDrawList* list = dd->CmdLists[l];
+    for (const ImDrawCmd& cmd : list->CmdBuffer) {
+      if (cmd.UserCallback || reinterpret_cast<std::uintptr_t>(cmd.TextureId) != texture ||
+          cmd.ElemCount != 6)
+        continue;
+      const ImDrawIdx* i = list->IdxBuffer.Data + cmd.IdxOffset;
+      const ImDrawVert* v = list->VtxBuffer.Data + cmd.VtxOffset;
+      if (i[3] != i[0] || i[4] != i[2]) continue;
+      const ImDrawVert &a = v[i[0]], &b = v[i[1]], &c = v[i[2]], &d = v[i[5]];
+      bool opaque = true;
+      for (const ImDrawVert* p : {&a, &b, &c, &d})
+        opaque &= (p->col & IM_COL32_A_MASK) == IM_COL32_A_MASK;
+      if (!opaque || b.pos.x != c.pos.x || b.pos.y != a.pos.y || d.pos.x != a.pos.x ||
+          d.pos.y != c.pos.y || !(a.pos.x < c.pos.x && a.pos.y < c.pos.y))
+        continue;
+      out.push_back({{a.pos.x, a.pos.y, c.pos.x, c.pos.y},
+                     {cmd.ClipRect.x, cmd.ClipRect.y, cmd.ClipRect.z, cmd.ClipRect.w}});
+    }
+  }
+  return out;
+}
+
 void ensure_canvas(UiCompositor& c, int w, int h) {
   if (c.framebuffer && c.width_px == w && c.height_px == h) return;
   if (!c.framebuffer) {
@@ -91,7 +125,8 @@ void ensure_canvas(UiCompositor& c, int w, int h) {
 }
 }  // namespace
 
-void ui_compositor_draw(UiCompositor& c, ImDrawData* dd, std::uintptr_t live_texture) {
+void ui_compositor_draw(UiCompositor& c, ImDrawData* dd, std::uintptr_t live_texture,
+                        bool live_changed) {
   const int w = int(dd->DisplaySize.x * dd->FramebufferScale.x),
             h = int(dd->DisplaySize.y * dd->FramebufferScale.y);
   if (w <= 0 || h <= 0) return;
@@ -102,7 +137,7 @@ void ui_compositor_draw(UiCompositor& c, ImDrawData* dd, std::uintptr_t live_tex
   std::vector<render::DrawListSummary> lists;
   lists.reserve(size_t(dd->CmdListsCount));
   for (int i = 0; i < dd->CmdListsCount; ++i)
-    lists.push_back(summarize(dd->CmdLists[i], dd, live_texture, w, h));
+    lists.push_back(summarize(dd->CmdLists[i], dd, live_changed ? live_texture : 0, w, h));
   const render::FrameDamage damage = render::frame_damage_next(c.history, std::move(lists), w, h);
   const std::vector<DirtyRect>& dirty = damage.dirty_px;
   c.dirty = dirty;
@@ -117,15 +152,31 @@ void ui_compositor_draw(UiCompositor& c, ImDrawData* dd, std::uintptr_t live_tex
     std::vector<ImVec4> clips;
     for (int i = 0; i < dd->CmdListsCount; ++i)
       for (const ImDrawCmd& cmd : dd->CmdLists[i]->CmdBuffer) clips.push_back(cmd.ClipRect);
+    const std::vector<OpaqueQuad> opaque = opaque_quads(dd, live_texture);
+    auto to_px = [&](const DirtyRect& u) {
+      return DirtyRect{(u.x0 - off.x) * sx, (u.y0 - off.y) * sy, (u.x1 - off.x) * sx,
+                       (u.y1 - off.y) * sy};
+    };
     for (const DirtyRect& r : dirty) {
-      glEnable(GL_SCISSOR_TEST);
-      const render::ScissorBox box = render::scissor_box(r, h);
-      glScissor(box.x, box.y, box.width, box.height);
-      glClearColor(0.08f, 0.08f, 0.09f, 1.0f);
-      glClear(GL_COLOR_BUFFER_BIT);
-      glDisable(GL_SCISSOR_TEST);
       // The dirty rectangle in ImGui's coordinates.
       const DirtyRect d{r.x0 / sx + off.x, r.y0 / sy + off.y, r.x1 / sx + off.x, r.y1 / sy + off.y};
+      // What the 3D view's image paints anyway needs no clear: on a software rasteriser a
+      // scissored clear is a pass over every pixel of it.
+      std::vector<DirtyRect> to_clear{r};
+      if (!opaque.empty()) {
+        const OpaqueQuad& q = opaque.front();
+        const DirtyRect covered = render::quad_covered_pixels(
+            to_px(q.quad), to_px(render::rect_intersection(q.clip, d)), h);
+        to_clear = render::rect_subtract(r, covered);
+      }
+      glEnable(GL_SCISSOR_TEST);
+      glClearColor(0.08f, 0.08f, 0.09f, 1.0f);
+      for (const DirtyRect& part : to_clear) {
+        const render::ScissorBox box = render::scissor_box(part, h);
+        glScissor(box.x, box.y, box.width, box.height);
+        glClear(GL_COLOR_BUFFER_BIT);
+      }
+      glDisable(GL_SCISSOR_TEST);
       size_t k = 0;
       for (int i = 0; i < dd->CmdListsCount; ++i)
         for (ImDrawCmd& cmd : dd->CmdLists[i]->CmdBuffer) {

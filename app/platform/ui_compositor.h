@@ -35,10 +35,12 @@ struct UiCompositor {
   double redrawn_fraction_sum = 0;  // mean fraction of the window redrawn, for the benchmark
 };
 
-// Draws `draw_data` to the default framebuffer via the canvas. Lists with a command using
-// `live_texture` are redrawn (its pixels changed this frame without their vertices changing);
-// 0 when no texture changed, as on the frames the 3D view is not rendered again.
-void ui_compositor_draw(UiCompositor& c, ImDrawData* draw_data, std::uintptr_t live_texture);
+// Draws `draw_data` to the default framebuffer via the canvas. `live_texture` is the 3D
+// view's (0: none), opaque everywhere; lists showing it are redrawn when `live_changed` (its
+// pixels changed without their vertices changing). A dirty rectangle is not cleared where an
+// untinted quad of it covers the pixels anyway.
+void ui_compositor_draw(UiCompositor& c, ImDrawData* draw_data, std::uintptr_t live_texture,
+                        bool live_changed);
 void ui_compositor_destroy(UiCompositor& c);
 
 // True when the default framebuffer's back buffer keeps its contents across `swap` (as

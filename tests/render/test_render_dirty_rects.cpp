@@ -142,3 +142,47 @@ TEST_CASE("scissor boxes count y from the bottom") {
   const ScissorBox none = scissor_box({5, 5, 5, 9}, 720);
   CHECK((none.width == 0 && none.height == 0));
 }
+
+TEST_CASE("subtracting: the bands above, below, left and right of the hole") {
+  // A 100 x 100 rectangle with a hole at (20..60, 30..70).
+  CHECK(rect_subtract({0, 0, 100, 100}, {20, 30, 60, 70}) ==
+        Rects{{0, 0, 100, 30}, {0, 70, 100, 100}, {0, 30, 20, 70}, {60, 30, 100, 70}});
+  // The hole reaching three edges leaves one band.
+  CHECK(rect_subtract({0, 0, 100, 100}, {-5, 40, 105, 120}) == Rects{{0, 0, 100, 40}});
+  // A hole larger than the rectangle leaves nothing; one that misses it leaves it whole.
+  CHECK(rect_subtract({10, 10, 20, 20}, {0, 0, 50, 50}).empty());
+  CHECK(rect_subtract({10, 10, 20, 20}, {30, 30, 50, 50}) == Rects{{10, 10, 20, 20}});
+  CHECK(rect_subtract({10, 10, 20, 20}, DirtyRect{}) == Rects{{10, 10, 20, 20}});
+  CHECK(rect_subtract(DirtyRect{}, {0, 0, 5, 5}).empty());
+}
+
+TEST_CASE("subtracting: the pieces are disjoint and with the hole make up the rectangle") {
+  const DirtyRect a{3, 4, 97, 61}, hole{40, 0, 55, 30};
+  const Rects parts = rect_subtract(a, hole);
+  float area = rect_area(rect_intersection(a, hole));
+  for (size_t i = 0; i < parts.size(); ++i) {
+    area += rect_area(parts[i]);
+    CHECK(rect_is_empty(rect_intersection(parts[i], hole)));
+    for (size_t j = i + 1; j < parts.size(); ++j)
+      CHECK(rect_is_empty(rect_intersection(parts[i], parts[j])));
+  }
+  CHECK(area == rect_area(a));
+}
+
+TEST_CASE("a quad's surely painted pixels: rounded inwards and cut to the backend's scissor") {
+  // Whole-pixel quad and clip: exactly their intersection.
+  CHECK(quad_covered_pixels({100, 50, 500, 350}, {0, 0, 1280, 720}, 720) ==
+        DirtyRect{100, 50, 500, 350});
+  CHECK(quad_covered_pixels({100, 50, 500, 350}, {200, 100, 300, 200}, 720) ==
+        DirtyRect{200, 100, 300, 200});
+  // A quad on half pixels paints only the pixels wholly inside it.
+  CHECK(quad_covered_pixels({10.5f, 20.5f, 30.5f, 40.5f}, {0, 0, 1280, 720}, 720) ==
+        DirtyRect{11, 21, 30, 40});
+  // Clip (10.7, 30.5)-(20.2, 40.9): the backend's scissor is x = int(10.7) = 10, width
+  // int(9.5) = 9, so columns 10..19; GL y = int(720 - 40.9) = 679, height int(10.4) = 10,
+  // so rows 720 - 689 = 31 up to 720 - 679 = 41 counted from the top.
+  CHECK(quad_covered_pixels({0, 0, 400, 300}, {10.7f, 30.5f, 20.2f, 40.9f}, 720) ==
+        DirtyRect{10, 31, 19, 41});
+  CHECK(quad_covered_pixels({0, 0, 400, 300}, {500, 0, 600, 100}, 720) == DirtyRect{});
+  CHECK(quad_covered_pixels({0, 0, 400, 300}, DirtyRect{}, 720) == DirtyRect{});
+}
