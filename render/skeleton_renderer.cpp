@@ -57,8 +57,13 @@ void main() {
   vec3 l = normalize(u_light_dir);
   float diffuse = max(dot(n, l), 0.0);
   float sky = 0.5 + 0.5 * n.y;  // hemisphere ambient: lighter from above
-  float spec = pow(max(dot(n, normalize(l + v)), 0.0), 40.0) * 0.22;
-  float rim = pow(1.0 - max(dot(n, v), 0.0), 3.0) * 0.12;
+  // Powers by multiplication: a software rasteriser makes pow() an exp2 of a log2.
+  float h = max(dot(n, normalize(l + v)), 0.0);
+  float h2 = h * h, h8 = h2 * h2 * h2 * h2;
+  float h32 = h8 * h8 * h8 * h8;
+  float spec = h32 * h8 * 0.22;  // h^40
+  float r = 1.0 - max(dot(n, v), 0.0);
+  float rim = r * r * r * 0.12;
   vec3 c = v_color.rgb * (0.22 + 0.23 * sky + 0.62 * diffuse) + vec3(spec + rim);
   o_color = vec4(c, v_color.a);
 }

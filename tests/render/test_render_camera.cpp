@@ -234,6 +234,20 @@ TEST_CASE("the view is redrawn exactly when the scene, camera or size changes") 
   Viewport wider = vp;
   wider.width_px = 321;
   CHECK(view_request_key(req, cam, wider) != key);
+  // The ui composites the view again only when the key changes (view_renderer_draw's
+  // result), so every other input that changes the image must change it too.
+  ViewRequest ghosted = req;
+  ghosted.skeletons[0].ghost = true;
+  CHECK(view_request_key(ghosted, cam, vp) != key);
+  ViewRequest fewer = req;
+  fewer.skeletons.clear();
+  CHECK(view_request_key(fewer, cam, vp) != key);
+  OrbitCamera closer = cam;
+  camera_zoom(closer, 1);
+  CHECK(view_request_key(req, closer, vp) != key);
+  OrbitCamera panned = cam;
+  camera_pan(panned, 5, 0, 200);
+  CHECK(view_request_key(req, panned, vp) != key);
 }
 
 TEST_CASE("follow with a preview beside the synthesis keeps both walkers in view") {
