@@ -1,12 +1,13 @@
 // Redraws only what changed in the ImGui frame. ImGui's output is kept in an offscreen
 // canvas; each frame the draw lists are hashed, and only the screen rectangles of lists that
-// changed (or that show a live texture, like the 3D view) are cleared and redrawn, with every
-// list clipped to them so the stacking order stays right. The canvas is then copied to the
-// window, or, where the back buffer survives a swap (probed at start-up), the dirty
-// rectangles are drawn straight into it and nothing is copied. On a software rasteriser
-// (Mesa llvmpipe) this keeps a static plot of thousands of points from being re-rasterised
-// every frame. Only the ImGui and GL side lives here: what is dirty is decided by
-// render/frame_damage.h and its rectangle maths is render/dirty_rects.h, both unit-tested.
+// changed (or that show a live texture drawn again this frame, like the 3D view) are cleared
+// and redrawn, with every list clipped to them so the stacking order stays right. The canvas
+// is then copied to the window, or, where the back buffer survives a swap (probed at
+// start-up), the dirty rectangles are drawn straight into it and nothing is copied. On a
+// software rasteriser (Mesa llvmpipe) this keeps a static plot of thousands of points from
+// being re-rasterised every frame. Only the ImGui and GL side lives here: what is dirty is
+// decided by render/frame_damage.h and its rectangle maths is render/dirty_rects.h, both
+// unit-tested.
 #pragma once
 #include <glad/gl.h>
 
@@ -34,9 +35,12 @@ struct UiCompositor {
   double redrawn_fraction_sum = 0;  // mean fraction of the window redrawn, for the benchmark
 };
 
-// Draws `draw_data` to the default framebuffer via the canvas. Lists with a command using
-// `live_texture` are redrawn every frame (their pixels change without their vertices changing).
-void ui_compositor_draw(UiCompositor& c, ImDrawData* draw_data, std::uintptr_t live_texture);
+// Draws `draw_data` to the default framebuffer via the canvas. `live_texture` is the 3D
+// view's (0: none), opaque everywhere; lists showing it are redrawn when `live_changed` (its
+// pixels changed without their vertices changing). A dirty rectangle is not cleared where an
+// untinted quad of it covers the pixels anyway.
+void ui_compositor_draw(UiCompositor& c, ImDrawData* draw_data, std::uintptr_t live_texture,
+                        bool live_changed);
 void ui_compositor_destroy(UiCompositor& c);
 
 // True when the default framebuffer's back buffer keeps its contents across `swap` (as
