@@ -1,5 +1,6 @@
 // `manimo build INPUT... -o SPACE [--dims 2] [--neighbors K | --epsilon E] [--samples N]
-//  [--lambda 1.0] [--time-limit SECONDS] [--frames L] [--cycle auto|none] [--seed S] [--passes P]`
+//  [--lambda 1.0] [--time-limit SECONDS] [--frames L] [--cycle auto|none] [--seed S] [--passes P]
+//  [--keep-effector JOINT]`
 // Progress and notes go to stderr; the result is one JSON line on stdout.
 #include <algorithm>
 #include <cmath>
@@ -129,6 +130,9 @@ void add_build_command(CLI::App& cli, Action& action) {
   c->add_option("--seed", args->p.seed, "Random seed of the resampling")->capture_default_str();
   c->add_option("--passes", args->p.passes, "Resampling passes (re-embedding between them)")
       ->capture_default_str();
+  c->add_option("--keep-effector", args->p.keep_effector,
+                "Blends keep this joint (e.g. RightHand) on its sources' blended path "
+                "(two-bone IK on its limb; docs/control.md)");
   add_convention_options(c, args->convention);
   c->callback([args, &action] { action = [args] { return run_build(*args); }; });
 }

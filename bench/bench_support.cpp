@@ -101,12 +101,9 @@ const Space* bandai_walk_space(std::string& why) {
 }
 
 const Space* demo_space(const std::string& group, std::string& why) {
-  // ui/actions/demo_library.cpp demo_build_params: 600 samples, 1 s limit, cycles cut for walks.
-  SpaceParameters p;
-  p.samples = 600;
-  p.time_limit_s = 1.0;
-  p.cycle = group == "walk" ? CycleMode::Auto : CycleMode::None;
-  p.seed = 1;
+  // The editor's demo parameters (600 samples, 1 s limit, cycles cut for walks, the grabs'
+  // kept wrist).
+  const SpaceParameters p = demo_space_parameters(group == "step_over" ? "step-over" : group);
   return cached_build("demo " + group,
                       bvh_files(std::string(MANIMO_SOURCE_DIR) + "/assets/demo/" + group), p, why);
 }

@@ -45,6 +45,20 @@ void BM_Synthesis_DemoGrabs(benchmark::State& state) {
   synthesis_latency(state, s, why);
 }
 
+// The same grab samples blended by eqs. (4)-(5) alone, without the space's kept wrist
+// (core/space/effector_blend.h): the difference to DemoGrabs is that pass's cost.
+void BM_Synthesis_DemoGrabsEq5Only(benchmark::State& state) {
+  std::string why;
+  const Space* s = demo_space("grab", why);
+  static Space plain;
+  if (s && !plain.effector.enabled() && plain.samples.empty()) {
+    plain = *s;
+    plain.effector = EffectorChain{};
+    plain.effector_tracks.clear();
+  }
+  synthesis_latency(state, s ? &plain : nullptr, why);
+}
+
 void BM_Synthesis_DemoWalks(benchmark::State& state) {
   std::string why;
   const Space* s = demo_space("walk", why);
@@ -81,6 +95,10 @@ BENCHMARK(BM_Synthesis_GrabsBySamples)
     ->UseRealTime()
     ->MeasureProcessCPUTime();
 BENCHMARK(BM_Synthesis_DemoGrabs)
+    ->Unit(benchmark::kMicrosecond)
+    ->UseRealTime()
+    ->MeasureProcessCPUTime();
+BENCHMARK(BM_Synthesis_DemoGrabsEq5Only)
     ->Unit(benchmark::kMicrosecond)
     ->UseRealTime()
     ->MeasureProcessCPUTime();

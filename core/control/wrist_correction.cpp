@@ -16,15 +16,6 @@ double smoothstep(double t) {
   return t * t * (3 - 2 * t);
 }
 
-// The smallest rotation taking direction a onto direction b (identity when either is zero
-// or they are opposite: a correction never turns the arm around).
-Eigen::Quaterniond minimal_rotation(const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
-  const Eigen::Vector3d axis = a.cross(b);
-  const double s = axis.norm(), c = a.dot(b);
-  if (s < 1e-12 * std::max(1.0, a.norm() * b.norm())) return Eigen::Quaterniond::Identity();
-  return Eigen::Quaterniond(Eigen::AngleAxisd(std::atan2(s, c), axis / s));
-}
-
 double angle_deg(const Eigen::Quaterniond& a, const Eigen::Quaterniond& b) {
   return a.angularDistance(b) * 180.0 / 3.14159265358979323846;
 }
@@ -83,38 +74,17 @@ Result<WristCorrection> correct_wrist(Motion& motion, const QuantityJoints& join
     const double a = weight(f);
     if (a <= 0) continue;
     const WorldPose& p = poses[f];
-    const Eigen::Vector3d S = p.positions[shoulder], E = p.positions[elbow], W = p.positions[wrist];
-    const Eigen::Vector3d goal = W + a * delta;
-    const double upper = (E - S).norm(), lower = (W - E).norm();
-    const TwoBoneIkSolution ik = solve_two_bone_ik(S, upper, lower, goal, E - S, 1.0);
-    report.reached = report.reached && ik.reached;
-    // Elbow: open or close the arm so the shoulder-wrist distance becomes the goal's.
-    const Eigen::Vector3d u = S - E, v = W - E, u2 = S - ik.mid, v2 = ik.end - ik.mid;
-    const double old_angle = std::atan2(u.cross(v).norm(), u.dot(v));
-    const double new_angle = std::atan2(u2.cross(v2).norm(), u2.dot(v2));
-    Eigen::Vector3d axis = u.cross(v);
-    if (axis.norm() < 1e-9) axis = u.cross(goal - S);  // a straight arm bends toward the goal
-    Eigen::Quaterniond r_elbow = Eigen::Quaterniond::Identity();
-    if (axis.norm() > 1e-12) r_elbow = Eigen::AngleAxisd(new_angle - old_angle, axis.normalized());
-    const Eigen::Vector3d W_bent = E + r_elbow * v;
-    // Shoulder: swing the bent arm so its wrist lies on the goal, keeping the elbow's side
-    // (the plane of the arm turns no more than it must; a straight arm has no twist to keep).
-    const Eigen::Quaterniond r_shoulder = minimal_rotation(W_bent - S, ik.end - S);
-
     const Eigen::Quaterniond parent_world =
         above >= 0 ? p.orientations[above] : Eigen::Quaterniond::Identity();
-    const Eigen::Quaterniond shoulder_world = p.orientations[shoulder];
     Eigen::Quaterniond& ls = motion.rotation(f, shoulder);
     Eigen::Quaterniond& le = motion.rotation(f, elbow);
-    const Eigen::Quaterniond new_ls =
-        (parent_world.inverse() * r_shoulder * parent_world * ls).normalized();
-    const Eigen::Quaterniond new_le =
-        (shoulder_world.inverse() * r_elbow * shoulder_world * le).normalized();
+    const Eigen::Quaterniond old_ls = ls, old_le = le;
+    const bool reached = reach_keeping_bend(
+        p.positions[shoulder], p.positions[elbow], p.positions[wrist], parent_world,
+        p.orientations[shoulder], p.positions[wrist] + a * delta, ls, le);
+    report.reached = report.reached && reached;
     report.max_joint_change_deg =
-        std::max({report.max_joint_change_deg, angle_deg(ls, new_ls), angle_deg(le, new_le)});
-    // Keep the sign continuous with the original (BVH export picks nearby Euler angles anyway).
-    ls = new_ls.dot(ls) < 0 ? Eigen::Quaterniond(-new_ls.coeffs()) : new_ls;
-    le = new_le.dot(le) < 0 ? Eigen::Quaterniond(-new_le.coeffs()) : new_le;
+        std::max({report.max_joint_change_deg, angle_deg(old_ls, ls), angle_deg(old_le, le)});
   }
   report.error_after_cm = (measured(measure_quantities(motion, joints, measure)) - target).norm();
   return report;

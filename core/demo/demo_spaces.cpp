@@ -21,6 +21,9 @@ SpaceParameters demo_space_parameters(const std::string& group_type) {
   p.time_limit_s = 1.0;
   p.cycle = group_type == "walk" ? CycleMode::Auto : CycleMode::None;
   p.seed = 1;
+  // Grabs are asked for by where the hand goes: blends keep the wrist between its sources'
+  // (core/space/effector_blend.h), so the space reaches the sidecars' plane.
+  if (group_type == "grab") p.keep_effector = "RightHand";
   return p;
 }
 
@@ -56,11 +59,12 @@ Result<std::string> demo_space_key(const std::string& demo_dir, const DemoSpaceS
   auto mix = [&h](std::string_view bytes) { h = fnv1a64(bytes, h); };
   const SpaceParameters& p = spec.parameters;
   char params[240];
-  std::snprintf(params, sizeof params, "v2 b%d %d %d %.17g %d %.17g %.17g %d %d %llu %d\n",
+  std::snprintf(params, sizeof params, "v3 b%d %d %d %.17g %d %.17g %.17g %d %d %llu %d\n",
                 kSpaceBuilderRevision, p.dims, p.neighbors, p.epsilon, p.samples, p.lambda,
                 p.time_limit_s, p.frames, p.cycle == CycleMode::Auto ? 1 : 0,
                 static_cast<unsigned long long>(p.seed), p.passes);
   mix(params);
+  mix(p.keep_effector + "\n");
   for (const std::string& f : spec.files) {
     Result<std::string> bytes = read_file((fs::path(demo_dir) / f).string());
     if (!bytes) return Error{bytes.error()};

@@ -53,4 +53,46 @@ TwoBoneIkSolution solve_two_bone_ik(const Eigen::Vector3d& root, double upper_cm
   return s;
 }
 
+bool reach_keeping_bend(const Eigen::Vector3d& S, const Eigen::Vector3d& E,
+                        const Eigen::Vector3d& W, const Eigen::Quaterniond& above_world,
+                        const Eigen::Quaterniond& root_world, const Eigen::Vector3d& goal,
+                        Eigen::Quaterniond& root_local, Eigen::Quaterniond& mid_local) {
+  const Eigen::Vector3d u = S - E, v = W - E, to_goal = goal - S;
+  const double upper = u.norm(), lower = v.norm();
+  const double max_reach = upper + lower, min_reach = std::abs(upper - lower);
+  double d = to_goal.norm();
+  const bool reached = d <= max_reach && d >= min_reach;
+  d = std::clamp(d, min_reach + 1e-9, max_reach);
+  // Elbow: the angle between its bones that puts the end at distance d from the root.
+  const double cos_new =
+      std::clamp((upper * upper + lower * lower - d * d) / (2 * upper * lower), -1.0, 1.0);
+  const double old_angle = std::atan2(u.cross(v).norm(), u.dot(v));
+  const double new_angle = std::acos(cos_new);
+  Eigen::Vector3d axis = u.cross(v);
+  if (axis.norm() < 1e-9) axis = u.cross(to_goal);  // a straight chain bends toward the goal
+  Eigen::Quaterniond r_mid = Eigen::Quaterniond::Identity();
+  if (axis.norm() > 1e-12) r_mid = Eigen::AngleAxisd(new_angle - old_angle, axis.normalized());
+  const Eigen::Vector3d bent = E + r_mid * v - S;
+  // Root: the smallest rotation taking the bent chain's end direction onto the goal's
+  // (none when the two are opposite: the chain is never turned around).
+  Eigen::Quaterniond r_root = Eigen::Quaterniond::Identity();
+  const Eigen::Vector3d cross = bent.cross(to_goal);
+  const double scale = bent.norm() * to_goal.norm();
+  if (cross.norm() >= 1e-12 * std::max(1.0, scale)) {
+    // Half the angle: (|a||b| + a.b, a x b) normalised (no trigonometry).
+    r_root = Eigen::Quaterniond(scale + bent.dot(to_goal), cross.x(), cross.y(), cross.z());
+    r_root.normalize();
+  }
+  // World rotations -> local ones: the root turns in its parent's frame, the middle joint in
+  // the root's (before the root's own turn, which carries it along).
+  const Eigen::Quaterniond new_root =
+      (above_world.conjugate() * r_root * above_world * root_local).normalized();
+  const Eigen::Quaterniond new_mid =
+      (root_world.conjugate() * r_mid * root_world * mid_local).normalized();
+  // Keep each quaternion's sign continuous with the one it replaces.
+  root_local = new_root.dot(root_local) < 0 ? Eigen::Quaterniond(-new_root.coeffs()) : new_root;
+  mid_local = new_mid.dot(mid_local) < 0 ? Eigen::Quaterniond(-new_mid.coeffs()) : new_mid;
+  return reached;
+}
+
 }  // namespace manimo

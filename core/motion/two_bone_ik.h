@@ -29,4 +29,19 @@ TwoBoneIkSolution solve_two_bone_ik(const Eigen::Vector3d& root, double upper_cm
 // perpendicular).
 Eigen::Quaterniond segment_frame(const Eigen::Vector3d& bone_dir, const Eigen::Vector3d& hinge);
 
+// Moves a two-bone chain's end (wrist, ankle) onto `goal` by turning only the two local
+// rotations above it, keeping the plane the chain already bends in: the middle joint opens
+// or closes about its own hinge until the root-end distance is the goal's (the law of
+// cosines, as solve_two_bone_ik), then the upper bone swings by the smallest rotation that
+// puts the end on the goal. Bone lengths and the end joint's own rotation stay; a small goal
+// change gives a small rotation change, so a goal that moves smoothly gives a smooth motion.
+// root, mid, end: world positions; above_world: world orientation of the root's parent
+// (identity when it has none); root_world: the root's; root_local and mid_local: the two
+// local rotations, updated in place. Returns false when the goal was out of reach (the
+// chain is then stretched or folded toward it).
+bool reach_keeping_bend(const Eigen::Vector3d& root, const Eigen::Vector3d& mid,
+                        const Eigen::Vector3d& end, const Eigen::Quaterniond& above_world,
+                        const Eigen::Quaterniond& root_world, const Eigen::Vector3d& goal,
+                        Eigen::Quaterniond& root_local, Eigen::Quaterniond& mid_local);
+
 }  // namespace manimo

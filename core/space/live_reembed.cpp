@@ -12,6 +12,7 @@
 #include "core/embed/features.h"
 #include "core/embed/isomap.h"
 #include "core/motion/motion_blend.h"
+#include "core/space/effector_blend.h"
 #include "core/space/resample.h"
 #include "core/space/space_builder.h"
 #include "core/space/space_coverage.h"
@@ -104,9 +105,7 @@ Result<LiveSpace> prepare_live_space(std::shared_ptr<const Space> base, CancelFl
     live.extra.resize(live.extra_recipes.size());
     parallel_for(static_cast<int>(live.extra.size()), [&](int i) {
       const SampleRecipe& r = live.extra_recipes[i];
-      std::vector<const Motion*> from;
-      for (int src : r.sources) from.push_back(&s.samples[src]);
-      blend_motions(from, r.weights, s.body(), live.extra[i]);
+      blend_space_samples(s, r.sources, r.weights, live.extra[i]);
     });
   }
   std::vector<const Motion*> motions;
@@ -227,6 +226,8 @@ Result<Space> live_reembed(const LiveSpace& live, const SpaceParameters& params,
   Space s;
   s.parameters = params;
   s.parameters.time_limit_s = bp.time_limit_s;
+  s.parameters.keep_effector = bp.keep_effector;  // a property of the samples the build made
+  s.effector = b.effector;
   s.skeleton = b.skeleton;
   s.frame_time_s = b.frame_time_s;
   s.frames = b.frames;
@@ -290,6 +291,7 @@ Result<Space> live_reembed(const LiveSpace& live, const SpaceParameters& params,
   s.max_spacing = max_nearest_spacing(s.coords);
   const auto t_cover = Clock::now();
   if (resampled) fill_hull_holes(s);
+  update_effector_tracks(s);
   stats.coverage_s = since(t_cover);
   const bool same = !refilter && params.neighbors == bp.neighbors && params.epsilon == bp.epsilon;
   if (!same) {

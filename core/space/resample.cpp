@@ -14,6 +14,7 @@
 #include "core/base/parallel_for.h"
 #include "core/embed/nearest_neighbors.h"
 #include "core/motion/motion_blend.h"
+#include "core/space/effector_blend.h"
 
 namespace manimo {
 
@@ -270,12 +271,21 @@ Result<ResampleStats> dense_resample(Eigen::MatrixXd& coords, std::vector<Motion
   if (with_motions && n > n0) {
     const size_t first_recipe = recipes.size() - static_cast<size_t>(n - n0);
     samples.resize(static_cast<size_t>(n));
+    // The starting samples' effector trajectories, once each (none without a kept effector).
+    std::vector<EffectorTrack> tracks(o.effector.enabled() ? static_cast<size_t>(starts) : 0);
+    parallel_for(static_cast<int>(tracks.size()),
+                 [&](int i) { tracks[i] = effector_track(samples[i], o.effector); });
     parallel_for(n - n0, [&](int i) {
       if (cancel && cancel->load()) return;
       const SampleRecipe& r = recipes[first_recipe + static_cast<size_t>(i)];
       std::vector<const Motion*> from(r.sources.size());
-      for (size_t k = 0; k < from.size(); ++k) from[k] = &samples[r.sources[k]];
-      blend_motions(from, r.weights, body_root, samples[static_cast<size_t>(n0 + i)]);
+      std::vector<const EffectorTrack*> from_tracks;
+      for (size_t k = 0; k < from.size(); ++k) {
+        from[k] = &samples[r.sources[k]];
+        if (!tracks.empty()) from_tracks.push_back(&tracks[r.sources[k]]);
+      }
+      blend_keeping_effector(from, r.weights, body_root, o.effector, from_tracks,
+                             samples[static_cast<size_t>(n0 + i)]);
     });
     if (cancel && cancel->load()) stats.cancelled = true;
   }

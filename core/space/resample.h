@@ -64,6 +64,9 @@ struct ResampleOptions {
   // all rows still count for eq. (3). 0: every row (a build's pass). Live re-embedding
   // (live_reembed.h) adds samples to a one-pass set this way: blends of the clips alone.
   int start_samples = 0;
+  // The space's kept effector (effector_blend.h): the new motions follow their sources'
+  // blended effector trajectories, as synthesis will. Disabled: eq. (5) alone.
+  EffectorChain effector;
 };
 
 struct ResampleStats {

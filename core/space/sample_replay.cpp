@@ -6,6 +6,7 @@
 #include "core/base/huge_pages.h"
 #include "core/motion/motion_blend.h"
 #include "core/motion/root_motion.h"
+#include "core/space/effector_blend.h"
 
 namespace manimo {
 namespace {
@@ -39,6 +40,12 @@ void replay_marked(Space& space, const std::vector<bool>& needed) {
     advise_huge_pages(out.rotations.data(), count * sizeof(Eigen::Quaterniond));
     advise_huge_pages(out.translations.data(), count * sizeof(Eigen::Vector3d));
     blend_motions(sources, r.weights, body, out, source_tracks);
+    if (space.effector.enabled()) {
+      // A space that keeps an effector makes its samples as synthesis does (effector_blend.h).
+      keep_space_effector(space, r.sources, r.weights, out);
+      space.effector_tracks.resize(space.samples.size());
+      space.effector_tracks[i] = effector_track(out, space.effector);
+    }
     if (!space.pending.empty()) space.pending[i] = false;
   }
 }

@@ -13,6 +13,7 @@
 #include "core/motion/motion.h"
 #include "core/motion/motion_blend.h"
 #include "core/prep/preprocess.h"
+#include "core/space/effector_blend.h"
 #include "core/space/projection_terms.h"
 
 namespace manimo {
@@ -31,6 +32,9 @@ struct SpaceParameters {
   CycleMode cycle = CycleMode::Auto;
   std::uint64_t seed = 1;
   int passes = 1;  // resampling passes; the set is re-embedded between passes
+  // The joint whose blended trajectory every blend keeps (effector_blend.h), by name; "":
+  // eqs. (4)-(5) alone. Stored from file version 5.
+  std::string keep_effector;
 };
 
 // One source clip as the space remembers it.
@@ -90,6 +94,11 @@ struct Space {
   // Derived (not stored): max_nearest_spacing(coords), set by the builder and on load.
   // Synthesis flags points farther than this from every sample as outside the data.
   double max_spacing = 0.0;
+  // Derived (not stored): parameters.keep_effector resolved (disabled when ""), and each
+  // sample's effector trajectory in its body frame (effector_blend.h; empty when the space
+  // keeps no effector, an entry empty while its sample is pending).
+  EffectorChain effector;
+  std::vector<EffectorTrack> effector_tracks;
 
   int dims() const { return static_cast<int>(coords.cols()); }
   BodyRoot body() const { return BodyRoot(body_root, body_forward_local); }

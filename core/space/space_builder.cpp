@@ -177,6 +177,7 @@ Result<Space> build_space(const std::vector<SourceClip>& clips, const SpaceParam
     s.samples.push_back(std::move(c.motion));
   }
   for (const std::string& n : set.notes) s.notes.push_back(n);
+  if (Status kept = prepare_effector(s); !kept) return Error{kept.error()};
   // Exports follow the sources' convention; a mixed set follows its first clip.
   if (!clips.empty()) {
     s.source_convention = clips[0].convention;
@@ -225,6 +226,7 @@ Result<Space> build_space(const std::vector<SourceClip>& clips, const SpaceParam
       ro.lambda = p.lambda;
       ro.time_limit_s = std::max(0.0, p.time_limit_s - stats.resample_s);
       ro.seed = p.seed + static_cast<std::uint64_t>(pass - 1);
+      ro.effector = s.effector;
       const double span = (1.0 - embed_end) / p.passes;
       const double lo = embed_end + span * (pass - 1);
       const int before = static_cast<int>(current.rows());
@@ -282,6 +284,7 @@ Result<Space> build_space(const std::vector<SourceClip>& clips, const SpaceParam
   }
   s.max_spacing = max_nearest_spacing(s.coords);
   if (resample) fill_hull_holes(s);  // re-embedding leaves parts of the hull without samples
+  update_effector_tracks(s);
   if (progress) progress(1.0, "done");
   stats.seconds = since(t0);
   if (stats_out) *stats_out = stats;

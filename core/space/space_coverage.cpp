@@ -9,6 +9,7 @@
 #include <string>
 
 #include "core/motion/motion_blend.h"
+#include "core/space/effector_blend.h"
 #include "core/space/space_limits.h"
 #include "core/space/synthesis.h"
 
@@ -124,15 +125,13 @@ int fill_coverage_holes(Space& space, int neighbors, int grid, int max_added) {
       nearest_samples(space.coords, at, neighbors, idx, dist);
       const std::vector<double> w = interpolation_weights(dist);
       SampleRecipe recipe;
-      std::vector<const Motion*> sources;
       for (size_t i = 0; i < idx.size(); ++i)
         if (w[i] > 0.0) {
           recipe.sources.push_back(idx[i]);
           recipe.weights.push_back(w[i]);
-          sources.push_back(&space.samples[idx[i]]);
         }
       Motion m;
-      blend_motions(sources, recipe.weights, space.body(), m);
+      blend_space_samples(space, recipe.sources, recipe.weights, m);
       space.samples.push_back(std::move(m));
       space.recipes.push_back(std::move(recipe));
       const Eigen::Index row = space.coords.rows();

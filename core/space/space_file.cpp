@@ -331,6 +331,7 @@ std::string encode_space(const Space& s) {
   w.pod<std::uint8_t>(static_cast<std::uint8_t>(s.source_convention.unit));
   w.i32(s.placed_samples);
   write_projection_terms(w, s.projection);
+  w.str(p.keep_effector);
 
   return space_file_with_payload(w.out, kSpaceFileVersion);
 }
@@ -361,6 +362,7 @@ Result<Space> decode_space(const std::string& bytes, const std::string& name, De
                  " is not supported (this build reads versions " +
                  std::to_string(kSpaceFileVersionFirst) + " to " +
                  std::to_string(kSpaceFileVersion) + ")"};
+  const bool kept_effector = version >= kSpaceFileVersionKeptEffector;
   const bool projection_terms = version >= kSpaceFileVersionProjectionTerms;
   const bool clip_frame_times = version >= kSpaceFileVersionClipFrameTimes;
   const bool with_convention = version >= kSpaceFileVersionWithConvention;
@@ -494,6 +496,7 @@ Result<Space> decode_space(const std::string& bytes, const std::string& name, De
              std::to_string(s.recipes.size()) + " dense samples");
   }
   if (projection_terms && r.ok()) s.projection = read_projection_terms(r);
+  if (kept_effector && r.ok()) p.keep_effector = r.str();
   if (r.ok() && r.left != 0) r.fail("unread bytes at the end of the payload");
   if (!r.ok()) return Error{name + ": corrupt space file (" + r.problem + ")"};
 
@@ -509,6 +512,8 @@ Result<Space> decode_space(const std::string& bytes, const std::string& name, De
   if (problem.empty() && s.projection.stored())
     problem = validate_projection_terms(s.projection, s.clip_count(), s.embedded_count(), s.dims())
                   .error();
+  // The kept effector, with the clips' tracks, before the dense samples are replayed with it.
+  if (problem.empty()) problem = prepare_effector(s).error();
   if (!problem.empty()) return Error{name + ": corrupt space file (" + problem + ")"};
   if (dense == DenseSamples::Replay) {
     rebuild_dense_samples(s);

@@ -8,7 +8,8 @@
 //   payload: parameters, skeleton, clips (names, files, labels, cycles, frame times, the
 //            preprocessed motions as doubles), dense-sample recipes, coordinates (final,
 //            clips-only, resampling-time), residual variances, notes, the source
-//            convention, the placed-sample count, the projection terms (projection_terms.h).
+//            convention, the placed-sample count, the projection terms (projection_terms.h),
+//            the kept effector's joint name.
 // Dense samples are stored as recipes (indices of earlier samples + weights), not as
 // motions: a 2000-sample walk space is ~2 MB instead of ~80 MB, and replaying the recipes
 // on load (the same blend code, in the same order) reproduces the built motions bit for
@@ -38,12 +39,16 @@ namespace manimo {
 // a u32 count and (i32 j > i, f64 weight) per graph edge; u32 n and n f64 geodesic means;
 // u32 n, u32 dims and n x dims f64 axis weights (row-major); u32 dims and dims f64 offset;
 // u32 pivot count P and P i32 clip indices; P x n f64 pivot distances, row by row).
-// It writes version 4. Spaces of versions 1-3 are projected by re-running their ISOMAP.
+// 5 (4 + the kept effector at the end: a string, the joint's name, "" when the space blends
+// by eqs. (4)-(5) alone; core/space/effector_blend.h).
+// It writes version 5. Spaces of versions 1-3 are projected by re-running their ISOMAP;
+// spaces of versions 1-4 keep no effector.
 constexpr unsigned kSpaceFileVersionFirst = 1;
 constexpr unsigned kSpaceFileVersionWithConvention = 2;
 constexpr unsigned kSpaceFileVersionClipFrameTimes = 3;
 constexpr unsigned kSpaceFileVersionProjectionTerms = 4;
-constexpr unsigned kSpaceFileVersion = kSpaceFileVersionProjectionTerms;  // written
+constexpr unsigned kSpaceFileVersionKeptEffector = 5;
+constexpr unsigned kSpaceFileVersion = kSpaceFileVersionKeptEffector;  // written
 
 constexpr std::size_t kSpaceFileHeaderBytes = 32;
 constexpr std::uint64_t kMaxSpaceFileBytes = 128ull << 20;

@@ -5,6 +5,7 @@
 #include <numeric>
 
 #include "core/motion/motion_blend.h"
+#include "core/space/effector_blend.h"
 
 namespace manimo {
 
@@ -87,7 +88,12 @@ Result<SynthesisResult> synthesize(const Eigen::MatrixXd& coords,
 
 Result<SynthesisResult> synthesize(const Space& space, const Eigen::VectorXd& point,
                                    const SynthesisOptions& options) {
-  return synthesize(space.coords, space.samples, space.body(), point, options, space.max_spacing);
+  Result<SynthesisResult> r =
+      synthesize(space.coords, space.samples, space.body(), point, options, space.max_spacing);
+  // A space built to keep an effector's blended trajectory (effector_blend.h).
+  if (r && space.effector.enabled())
+    keep_space_effector(space, r->neighbors, r->weights, r->motion);
+  return r;
 }
 
 }  // namespace manimo

@@ -67,8 +67,12 @@ TEST_CASE("grabs: each sidecar target is met, at that clip's point") {
 
 // The grab space built from smoothly warped clips (core/prep/warp_fit.h): with 3 starts
 // the search stopped at 0.89 cm on one of the 50 targets; 6 starts (the default) reach
-// 0.49 cm there, the best the space gets (a 200 x 200 grid of syntheses finds no closer point).
-TEST_CASE("grabs: random targets in the grid, left-right and up-down within 0.5 cm") {
+// 0.49 cm there, the best that space got (a 200 x 200 grid of syntheses found no closer
+// point). The space that keeps the wrist (core/space/effector_blend.h) has other samples:
+// its worst target, (-12.6, 120.2), is met within 0.80 cm, and a 201 x 201 grid over the
+// whole space finds nothing closer (0.81 cm): near a sample, eq. (4)'s weights map every
+// direction onto nearly one, so the wrist cannot reach small pockets between the samples'.
+TEST_CASE("grabs: random targets in the grid, left-right and up-down within 1 cm") {
   // A 2-D space controls two of the wrist's three coordinates (the paper's H and V): its
   // reachable wrist positions form a surface. Asked for x and y, it meets them.
   const Loaded& g = demo("grab");
@@ -82,10 +86,12 @@ TEST_CASE("grabs: random targets in the grid, left-right and up-down within 0.5 
         worst, std::hypot(r->achieved.wrist_end.x() - t.x(), r->achieved.wrist_end.y() - t.y()));
   }
   MESSAGE("grab x,y targets: worst error " << worst << " cm");
-  CHECK(worst < 0.5);
+  CHECK(worst < 1.0);
 }
 
-TEST_CASE("grabs: full 3-D targets; the refinement beats the best sample; --exact meets them") {
+// The done-when line: within 2 cm without --exact (the space keeps the wrist on the chord
+// between its sources, so the sidecars' plane is reachable), within 0.5 cm with it.
+TEST_CASE("grabs: full 3-D targets within 2 cm; the refinement beats the best sample; --exact") {
   const Loaded& g = demo("grab");
   double sum = 0, worst = 0, worst_exact = 0, worst_change = 0;
   for (const Eigen::Vector3d& t : random_grab_targets()) {
@@ -113,6 +119,8 @@ TEST_CASE("grabs: full 3-D targets; the refinement beats the best sample; --exac
   MESSAGE("grab 3-D targets: mean "
           << sum / 50 << " cm, worst " << worst << " cm without --exact; worst " << worst_exact
           << " cm with it, largest joint change " << worst_change << " deg");
+  CHECK(worst < 2.0);
+  CHECK(sum / 50 < 0.5);
   CHECK(worst_exact < 0.5);
   CHECK(worst_change < 45);
 }

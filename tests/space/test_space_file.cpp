@@ -144,7 +144,7 @@ TEST_CASE("payload damage behind a valid checksum is still caught by validation"
   std::string version = bytes;
   version[12] = 9;
   CHECK(decode_space(version, "f.space").error() ==
-        "f.space: space file version 9 is not supported (this build reads versions 1 to 4)");
+        "f.space: space file version 9 is not supported (this build reads versions 1 to 5)");
 }
 
 TEST_CASE("loading a missing file or a non-space file") {
