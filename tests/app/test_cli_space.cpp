@@ -293,14 +293,15 @@ TEST_CASE("project held-out Bandai walks: each lands next to its own style") {
 }
 
 TEST_CASE("info reports the version of the file, not of this build") {
-  // The same space as a version-3 file: no projection terms (version 4's payload without its
-  // trailing "no terms" count).
+  // The same space as a version-3 file: no projection terms (the current payload without its
+  // trailing "no terms" count and, from version 5, the empty kept effector's name).
   auto space = load_space(grab_space());
   REQUIRE_MESSAGE(space.ok(), space.error());
   space->projection = ProjectionTerms{};
-  const std::string v4 = encode_space(*space);
+  space->parameters.keep_effector.clear();
+  const std::string v5 = encode_space(*space);
   const std::string v3 = space_file_with_payload(
-      std::string_view(v4).substr(kSpaceFileHeaderBytes, v4.size() - kSpaceFileHeaderBytes - 4),
+      std::string_view(v5).substr(kSpaceFileHeaderBytes, v5.size() - kSpaceFileHeaderBytes - 8),
       kSpaceFileVersionClipFrameTimes);
   const std::string path = temp_dir("cli-info-v3") + "/old.space";
   REQUIRE(write_file_atomically(path, v3).ok());

@@ -46,9 +46,12 @@ double extent_of(const Space& s) {
 // without its trailing "no terms" count.
 std::string version3_file(Space s) {
   s.projection = ProjectionTerms{};
-  const std::string v4 = encode_space(s);
+  s.parameters.keep_effector.clear();
+  // The current layout ends with the terms' count (i32 0 without terms) and, from version 5,
+  // the kept effector's name (u32 length 0): version 3 has neither.
+  const std::string current = encode_space(s);
   const std::string payload =
-      v4.substr(kSpaceFileHeaderBytes, v4.size() - kSpaceFileHeaderBytes - 4);
+      current.substr(kSpaceFileHeaderBytes, current.size() - kSpaceFileHeaderBytes - 8);
   return space_file_with_payload(payload, kSpaceFileVersionClipFrameTimes);
 }
 
