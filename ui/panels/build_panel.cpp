@@ -129,6 +129,11 @@ void build_panel(EditorState& state, const Engine& engine) {
   ImGui::InputDouble("time limit (s)", &p.time_limit_s, 1, 10, "%.1f");
   ImGui::InputInt("frames L (0 = reference)", &p.frames);
   ImGui::InputInt("passes", &p.passes);
+  // A joint whose blended path every blend keeps (RightHand for reaches; docs/control.md).
+  char effector[64];
+  std::snprintf(effector, sizeof effector, "%s", p.keep_effector.c_str());
+  if (ImGui::InputText("keep effector (joint, empty: none)", effector, sizeof effector))
+    p.keep_effector = effector;
   int cycle = p.cycle == CycleMode::Auto ? 0 : 1;
   ImGui::Combo("cycle", &cycle, "auto\0none\0");
   p.cycle = cycle == 0 ? CycleMode::Auto : CycleMode::None;
