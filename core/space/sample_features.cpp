@@ -8,6 +8,7 @@
 #include "core/base/parallel_for.h"
 #include "core/motion/motion_blend.h"
 #include "core/motion/root_motion.h"
+#include "core/space/effector_blend.h"
 #include "core/space/sample_replay.h"
 
 namespace manimo {
@@ -57,6 +58,8 @@ Eigen::MatrixXd sample_feature_columns(Space& space, const FeatureBasis& basis, 
               from_tracks.push_back(tracks[s].get());
             }
             blend_motions(from, r.weights, body, scratch, from_tracks);
+            // As replay_samples() makes it: a space that keeps an effector keeps it here too.
+            if (space.effector.enabled()) keep_space_effector(space, r.sources, r.weights, scratch);
             m = &scratch;
           }
           const Eigen::VectorXd f = motion_feature(*m, basis);

@@ -9,6 +9,7 @@
 #include <string>
 
 #include "core/motion/motion_blend.h"
+#include "core/space/effector_blend.h"
 #include "core/space/sample_replay.h"
 #include "core/space/space_limits.h"
 #include "core/space/synthesis.h"
@@ -131,10 +132,8 @@ int fill_coverage_holes(Space& space, int neighbors, int grid, int max_added) {
           recipe.weights.push_back(w[i]);
         }
       replay_samples(space, recipe.sources);  // a space built with its samples on demand
-      std::vector<const Motion*> sources;
-      for (int i : recipe.sources) sources.push_back(&space.samples[i]);
       Motion m;
-      blend_motions(sources, recipe.weights, space.body(), m);
+      blend_space_samples(space, recipe.sources, recipe.weights, m);
       space.samples.push_back(std::move(m));
       if (!space.pending.empty()) space.pending.push_back(false);
       space.recipes.push_back(std::move(recipe));
