@@ -14,23 +14,70 @@ int largest_weight(const double* w, int n) {
   return ref;
 }
 
-// average_quaternions with the reference (largest weight) chosen by the caller: q(i) is the
-// i-th quaternion. The same operations in the same order, so the same result.
-template <class QuatAt>
-Eigen::Quaterniond average_aligned_to(const QuatAt& q, const double* w, int n, int ref) {
+// The sign-aligned weighted sum of quaternion coefficients, aligned to the reference r
+// (the source with the largest weight): c(i) is the i-th source's coefficients.
+template <class CoeffsAt>
+Eigen::Vector4d aligned_sum(const CoeffsAt& c, const double* w, int n, const Eigen::Vector4d& r) {
   Eigen::Vector4d sum = Eigen::Vector4d::Zero();
-  const Eigen::Vector4d r = q(ref).coeffs();
   for (int i = 0; i < n; ++i) {
     if (w[i] == 0.0) continue;
-    const Eigen::Vector4d c = q(i).coeffs();
+    const Eigen::Vector4d ci = c(i);
     // w or -w by a multiplication with exactly 1 or -1, not a branch: which sign a source
     // gets varies from joint to joint, and mispredicted branches were much of the blend.
-    sum += (w[i] * (1.0 - 2.0 * static_cast<double>(c.dot(r) < 0.0))) * c;
+    sum += (w[i] * (1.0 - 2.0 * static_cast<double>(ci.dot(r) < 0.0))) * ci;
   }
+  return sum;
+}
+
+// average_quaternions with the reference (largest weight) chosen by the caller: q(i) is the
+// i-th quaternion.
+template <class QuatAt>
+Eigen::Quaterniond average_aligned_to(const QuatAt& q, const double* w, int n, int ref) {
+  Eigen::Vector4d sum = aligned_sum([&](int i) { return q(i).coeffs(); }, w, n, q(ref).coeffs());
   const double norm = sum.norm();
   if (!(norm > 1e-12)) return q(ref);
   sum /= norm;
   return Eigen::Quaterniond(sum.w(), sum.x(), sum.y(), sum.z());
+}
+
+// The blended rotation and translation of every (frame, joint) element, straight from the
+// sources' arrays in storage order; the weights and so the reference source are the same
+// for all. Two passes: the sums, then all rotations normalised at once, so that the square
+// roots and divisions (most of a blend when done one element at a time) run as Eigen's
+// packet operations, two elements per instruction. Equal to average_aligned_to per element
+// but for the last bit (a multiplication by 1/norm instead of a division by norm).
+void blend_elements(const std::vector<const Motion*>& motions, const double* w, int ref,
+                    Motion& out) {
+  const int k = static_cast<int>(motions.size());
+  const Eigen::Index elements = static_cast<Eigen::Index>(out.rotations.size());
+  using Coeffs = Eigen::Map<const Eigen::Matrix4Xd>;  // a quaternion array as 4 x n (x y z w)
+  using Points = Eigen::Map<const Eigen::Matrix3Xd>;
+  std::vector<Coeffs> rotations;
+  std::vector<Points> translations;
+  for (int i = 0; i < k; ++i) {
+    rotations.emplace_back(motions[i]->rotations.data()->coeffs().data(), 4, elements);
+    translations.emplace_back(motions[i]->translations.data()->data(), 3, elements);
+  }
+  Eigen::Map<Eigen::Matrix4Xd> out_rotations(out.rotations.data()->coeffs().data(), 4, elements);
+  Eigen::Map<Eigen::Matrix3Xd> out_translations(out.translations.data()->data(), 3, elements);
+  Eigen::ArrayXd norm(elements);
+  for (Eigen::Index e = 0; e < elements; ++e) {
+    Eigen::Vector3d t = Eigen::Vector3d::Zero();
+    for (int i = 0; i < k; ++i) t += w[i] * translations[i].col(e);
+    out_translations.col(e) = t;
+    const Eigen::Vector4d sum =
+        aligned_sum([&](int i) { return rotations[i].col(e); }, w, k, rotations[ref].col(e));
+    out_rotations.col(e) = sum;
+    norm[e] = sum.squaredNorm();
+  }
+  norm = norm.sqrt();
+  const Eigen::ArrayXd inverse = norm.inverse();
+  for (Eigen::Index e = 0; e < elements; ++e) {
+    if (norm[e] > 1e-12)
+      out_rotations.col(e) *= inverse[e];
+    else
+      out_rotations.col(e) = rotations[ref].col(e);
+  }
 }
 }  // namespace
 
@@ -72,23 +119,8 @@ void blend_motions(const std::vector<const Motion*>& motions, const std::vector<
   out.rotations.resize(static_cast<size_t>(frames) * joints);
   out.translations.resize(static_cast<size_t>(frames) * joints);
 
-  // Every (frame, joint) element in storage order, straight from the sources' arrays: the
-  // weights and so the reference quaternion are the same for all of them.
   const int ref = largest_weight(w.data(), k);
-  std::vector<const Eigen::Quaterniond*> rotations(k);
-  std::vector<const Eigen::Vector3d*> translations(k);
-  for (int i = 0; i < k; ++i) {
-    rotations[i] = motions[i]->rotations.data();
-    translations[i] = motions[i]->translations.data();
-  }
-  const size_t elements = static_cast<size_t>(frames) * joints;
-  for (size_t e = 0; e < elements; ++e) {
-    Eigen::Vector3d t = Eigen::Vector3d::Zero();
-    for (int i = 0; i < k; ++i) t += w[i] * translations[i][e];
-    out.rotations[e] = average_aligned_to(
-        [&](int i) -> const Eigen::Quaterniond& { return rotations[i][e]; }, w.data(), k, ref);
-    out.translations[e] = t;
-  }
+  blend_elements(motions, w.data(), ref, out);
 
   // The body root: blend its track in the body frame, then integrate.
   std::vector<RootMotion> own(given_tracks.empty() ? k : 0);

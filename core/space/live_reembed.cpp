@@ -13,6 +13,7 @@
 #include "core/embed/isomap.h"
 #include "core/motion/motion_blend.h"
 #include "core/space/resample.h"
+#include "core/space/sample_root_tracks.h"
 #include "core/space/space_builder.h"
 #include "core/space/space_coverage.h"
 #include "core/space/space_limits.h"
@@ -241,6 +242,11 @@ Result<Space> live_reembed(const LiveSpace& live, const SpaceParameters& params,
   s.clip_coords = clip_space->coords;
   s.clip_residual_variance = clip_space->residual_variance;
   s.samples.assign(b.samples.begin(), b.samples.begin() + n0);
+  // The base's root tracks go with its samples (update_root_tracks makes the others at the end).
+  auto track_of = [&](int i) {
+    return static_cast<size_t>(i) < b.root_tracks.size() ? b.root_tracks[i] : RootMotion{};
+  };
+  for (int i = 0; i < n0; ++i) s.root_tracks.push_back(track_of(i));
 
   // As build_space: resampling happens when N exceeds the clip count.
   const bool resampled = params.samples > n0 && live.pool() > n0;
@@ -270,6 +276,7 @@ Result<Space> live_reembed(const LiveSpace& live, const SpaceParameters& params,
     for (int i : dense) {
       const bool built = i < live.embedded;
       s.samples.push_back(built ? b.samples[i] : live.extra[i - live.embedded]);
+      s.root_tracks.push_back(built ? track_of(i) : RootMotion{});
       s.recipes.push_back(built ? b.recipes[i - n0] : live.extra_recipes[i - live.embedded]);
     }
     s.resample_coords.resize(static_cast<Eigen::Index>(rows.size()), live.made.cols());
@@ -291,6 +298,7 @@ Result<Space> live_reembed(const LiveSpace& live, const SpaceParameters& params,
   const auto t_cover = Clock::now();
   if (resampled) fill_hull_holes(s);
   stats.coverage_s = since(t_cover);
+  update_root_tracks(s);
   const bool same = !refilter && params.neighbors == bp.neighbors && params.epsilon == bp.epsilon;
   if (!same) {
     std::string note = "live re-embedding of the samples a build made at " + k_text(bp) +

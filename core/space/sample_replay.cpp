@@ -6,12 +6,14 @@
 #include "core/base/huge_pages.h"
 #include "core/motion/motion_blend.h"
 #include "core/motion/root_motion.h"
+#include "core/space/sample_root_tracks.h"
 
 namespace manimo {
 namespace {
 
 // Replays the samples marked in `needed` (and pending) in index order; each source's root
-// track is computed once, not once per recipe that uses it.
+// track is the space's cached one or computed once, not once per recipe that uses it.
+// Afterwards the replayed samples get their cached tracks too.
 void replay_marked(Space& space, const std::vector<bool>& needed) {
   const int n0 = space.clip_count();
   const BodyRoot body = space.body();
@@ -24,11 +26,12 @@ void replay_marked(Space& space, const std::vector<bool>& needed) {
     sources.clear();
     source_tracks.clear();
     for (int s : r.sources) {
-      if (!tracks[s])
+      const RootMotion* cached = cached_root_track(space, s);
+      if (!cached && !tracks[s])
         tracks[s] = std::make_unique<RootMotion>(
             root_motion_of(space.samples[s], body.joint, body.forward_local));
       sources.push_back(&space.samples[s]);
-      source_tracks.push_back(tracks[s].get());
+      source_tracks.push_back(cached ? cached : tracks[s].get());
     }
     // Sized before it is written so a long motion can get huge pages: 4 KB page faults are
     // most of the cost of replaying long clips (a 10,000-frame copy: 9 MB).
@@ -41,6 +44,7 @@ void replay_marked(Space& space, const std::vector<bool>& needed) {
     blend_motions(sources, r.weights, body, out, source_tracks);
     if (!space.pending.empty()) space.pending[i] = false;
   }
+  update_root_tracks(space);
 }
 
 }  // namespace

@@ -12,6 +12,7 @@
 #include "core/motion/clip_convention.h"
 #include "core/motion/motion.h"
 #include "core/motion/motion_blend.h"
+#include "core/motion/root_motion.h"
 #include "core/prep/preprocess.h"
 #include "core/space/projection_terms.h"
 
@@ -90,6 +91,12 @@ struct Space {
   // Derived (not stored): max_nearest_spacing(coords), set by the builder and on load.
   // Synthesis flags points farther than this from every sample as outside the data.
   double max_spacing = 0.0;
+  // Derived (not stored): each ready sample's body-root track (sample_root_tracks.h), made
+  // by the builder, on load, after replaying and by live re-embedding, so synthesis need not
+  // derive its sources' tracks on every call. An entry that is missing or whose frame count
+  // is not its sample's is not used; code that replaces a ready sample's motion in place
+  // must clear its entry.
+  std::vector<RootMotion> root_tracks;
 
   int dims() const { return static_cast<int>(coords.cols()); }
   BodyRoot body() const { return BodyRoot(body_root, body_forward_local); }

@@ -14,6 +14,7 @@
 #include "core/embed/large_isomap.h"
 #include "core/space/projection_terms.h"
 #include "core/space/resample.h"
+#include "core/space/sample_root_tracks.h"
 #include "core/space/space_coverage.h"
 #include "core/space/space_limits.h"
 
@@ -282,6 +283,7 @@ Result<Space> build_space(const std::vector<SourceClip>& clips, const SpaceParam
   }
   s.max_spacing = max_nearest_spacing(s.coords);
   if (resample) fill_hull_holes(s);  // re-embedding leaves parts of the hull without samples
+  update_root_tracks(s);
   if (progress) progress(1.0, "done");
   stats.seconds = since(t0);
   if (stats_out) *stats_out = stats;

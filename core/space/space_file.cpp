@@ -16,6 +16,7 @@
 #include "core/base/fnv1a.h"
 #include "core/base/number_text.h"
 #include "core/motion/frame_time.h"
+#include "core/space/sample_root_tracks.h"
 #include "core/space/space_limits.h"
 
 namespace manimo {
@@ -517,6 +518,7 @@ Result<Space> decode_space(const std::string& bytes, const std::string& name, De
     std::fill(s.pending.begin(), s.pending.begin() + s.clip_count(), false);
   }
   s.max_spacing = max_nearest_spacing(s.coords);
+  update_root_tracks(s);  // the ready samples' (all of them after a replay)
   return s;
 }
 

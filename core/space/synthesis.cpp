@@ -5,6 +5,8 @@
 #include <numeric>
 
 #include "core/motion/motion_blend.h"
+#include "core/motion/root_motion.h"
+#include "core/space/sample_root_tracks.h"
 
 namespace manimo {
 
@@ -44,10 +46,15 @@ void nearest_samples(const Eigen::MatrixXd& coords, const Eigen::VectorXd& point
   }
 }
 
-Result<SynthesisResult> synthesize(const Eigen::MatrixXd& coords,
-                                   const std::vector<Motion>& samples, const BodyRoot& body_root,
-                                   const Eigen::VectorXd& point, const SynthesisOptions& options,
-                                   double outside_spacing) {
+namespace {
+
+// synthesize() with each sample's root track from `cached_track(i)` (nullptr: derive it from
+// the motion, as blend_motions would).
+template <class CachedTrack>
+Result<SynthesisResult> synthesize_at(const Eigen::MatrixXd& coords,
+                                      const std::vector<Motion>& samples, const BodyRoot& body_root,
+                                      const Eigen::VectorXd& point, const SynthesisOptions& options,
+                                      double outside_spacing, const CachedTrack& cached_track) {
   if (point.size() != coords.cols())
     return Error{"the point has " + std::to_string(point.size()) +
                  " coordinates but the space has " + std::to_string(coords.cols()) + " dimensions"};
@@ -66,12 +73,22 @@ Result<SynthesisResult> synthesize(const Eigen::MatrixXd& coords,
   // Only the neighbours with weight take part (the k-th has weight 0 by eq. 4).
   std::vector<const Motion*> used;
   std::vector<double> used_w;
+  std::vector<const RootMotion*> used_tracks;
+  std::vector<RootMotion> derived;
+  derived.reserve(r.neighbors.size());  // used_tracks points into it
   for (size_t i = 0; i < r.neighbors.size(); ++i)
     if (r.weights[i] > 0.0) {
-      used.push_back(&samples[r.neighbors[i]]);
+      const int s = r.neighbors[i];
+      used.push_back(&samples[s]);
       used_w.push_back(r.weights[i]);
+      const RootMotion* track = cached_track(s);
+      if (!track) {
+        derived.push_back(root_motion_of(samples[s], body_root.joint, body_root.forward_local));
+        track = &derived.back();
+      }
+      used_tracks.push_back(track);
     }
-  blend_motions(used, used_w, body_root, r.motion);
+  blend_motions(used, used_w, body_root, r.motion, used_tracks);
   // The rest pose stands where the animation starts (the sources' OFFSETs are wherever the
   // first clip began, metres away), so a tool showing both shows one figure.
   Motion& m = r.motion;
@@ -85,9 +102,20 @@ Result<SynthesisResult> synthesize(const Eigen::MatrixXd& coords,
   return r;
 }
 
+}  // namespace
+
+Result<SynthesisResult> synthesize(const Eigen::MatrixXd& coords,
+                                   const std::vector<Motion>& samples, const BodyRoot& body_root,
+                                   const Eigen::VectorXd& point, const SynthesisOptions& options,
+                                   double outside_spacing) {
+  return synthesize_at(coords, samples, body_root, point, options, outside_spacing,
+                       [](int) -> const RootMotion* { return nullptr; });
+}
+
 Result<SynthesisResult> synthesize(const Space& space, const Eigen::VectorXd& point,
                                    const SynthesisOptions& options) {
-  return synthesize(space.coords, space.samples, space.body(), point, options, space.max_spacing);
+  return synthesize_at(space.coords, space.samples, space.body(), point, options, space.max_spacing,
+                       [&](int i) { return cached_root_track(space, i); });
 }
 
 }  // namespace manimo
