@@ -15,21 +15,33 @@
 namespace manimo::bench {
 namespace {
 
-void synthesis_latency(benchmark::State& state, const Space* space, const std::string& why) {
+// `reuse`: one SynthesisResult kept across calls (synthesize_into), as a caller that
+// synthesises again and again can; otherwise a new result each call (synthesize), as the
+// editor's engine does.
+void synthesis_latency(benchmark::State& state, const Space* space, const std::string& why,
+                       bool reuse = false) {
   if (!space) return state.SkipWithError(why.c_str());
   const Eigen::VectorXd lo = space->coords.colwise().minCoeff(),
                         hi = space->coords.colwise().maxCoeff();
   std::mt19937_64 rng(7);
   std::uniform_real_distribution<double> unit(0.0, 1.0);
   std::vector<double> latency_us;
+  SynthesisResult kept;
   for (auto _ : state) {
     Eigen::VectorXd p(space->dims());
     for (int c = 0; c < p.size(); ++c) p[c] = lo[c] + unit(rng) * (hi[c] - lo[c]);
     const auto t0 = std::chrono::steady_clock::now();
-    auto r = synthesize(*space, p);
+    Status done = ok_status();
+    if (reuse) {
+      done = synthesize_into(*space, p, {}, kept);
+    } else {
+      auto r = synthesize(*space, p);
+      done = r ? ok_status() : Status(Error{r.error()});
+      if (r) benchmark::DoNotOptimize(r->motion.rotations.data());
+    }
     const auto t1 = std::chrono::steady_clock::now();
-    if (!r) return state.SkipWithError(r.error().c_str());
-    benchmark::DoNotOptimize(r->motion.rotations.data());
+    if (!done) return state.SkipWithError(done.error().c_str());
+    benchmark::DoNotOptimize(kept.motion.rotations.data());
     latency_us.push_back(std::chrono::duration<double, std::micro>(t1 - t0).count());
   }
   state.counters["samples"] = space->sample_count();
@@ -55,6 +67,24 @@ void BM_Synthesis_BandaiWalks2000(benchmark::State& state) {
   std::string why;
   const Space* s = bandai_walk_space(why);
   synthesis_latency(state, s, why);
+}
+
+void BM_Synthesis_DemoGrabsReusing(benchmark::State& state) {
+  std::string why;
+  const Space* s = demo_space("grab", why);
+  synthesis_latency(state, s, why, true);
+}
+
+void BM_Synthesis_DemoWalksReusing(benchmark::State& state) {
+  std::string why;
+  const Space* s = demo_space("walk", why);
+  synthesis_latency(state, s, why, true);
+}
+
+void BM_Synthesis_BandaiWalks2000Reusing(benchmark::State& state) {
+  std::string why;
+  const Space* s = bandai_walk_space(why);
+  synthesis_latency(state, s, why, true);
 }
 
 // How latency grows with the sample count: the demo grabs built with N samples (9 = the clips
@@ -89,6 +119,18 @@ BENCHMARK(BM_Synthesis_DemoWalks)
     ->UseRealTime()
     ->MeasureProcessCPUTime();
 BENCHMARK(BM_Synthesis_BandaiWalks2000)
+    ->Unit(benchmark::kMicrosecond)
+    ->UseRealTime()
+    ->MeasureProcessCPUTime();
+BENCHMARK(BM_Synthesis_DemoGrabsReusing)
+    ->Unit(benchmark::kMicrosecond)
+    ->UseRealTime()
+    ->MeasureProcessCPUTime();
+BENCHMARK(BM_Synthesis_DemoWalksReusing)
+    ->Unit(benchmark::kMicrosecond)
+    ->UseRealTime()
+    ->MeasureProcessCPUTime();
+BENCHMARK(BM_Synthesis_BandaiWalks2000Reusing)
     ->Unit(benchmark::kMicrosecond)
     ->UseRealTime()
     ->MeasureProcessCPUTime();

@@ -60,7 +60,7 @@ void blend_elements(const std::vector<const Motion*>& motions, const double* w, 
   }
   Eigen::Map<Eigen::Matrix4Xd> out_rotations(out.rotations.data()->coeffs().data(), 4, elements);
   Eigen::Map<Eigen::Matrix3Xd> out_translations(out.translations.data()->data(), 3, elements);
-  Eigen::ArrayXd norm(elements);
+  Eigen::ArrayXd inverse_norm(elements);  // the squared norms first
   for (Eigen::Index e = 0; e < elements; ++e) {
     Eigen::Vector3d t = Eigen::Vector3d::Zero();
     for (int i = 0; i < k; ++i) t += w[i] * translations[i].col(e);
@@ -68,13 +68,12 @@ void blend_elements(const std::vector<const Motion*>& motions, const double* w, 
     const Eigen::Vector4d sum =
         aligned_sum([&](int i) { return rotations[i].col(e); }, w, k, rotations[ref].col(e));
     out_rotations.col(e) = sum;
-    norm[e] = sum.squaredNorm();
+    inverse_norm[e] = sum.squaredNorm();
   }
-  norm = norm.sqrt();
-  const Eigen::ArrayXd inverse = norm.inverse();
+  inverse_norm = inverse_norm.sqrt().inverse();
   for (Eigen::Index e = 0; e < elements; ++e) {
-    if (norm[e] > 1e-12)
-      out_rotations.col(e) *= inverse[e];
+    if (inverse_norm[e] < 1e12)  // the norm > 1e-12 (an infinite or NaN inverse is not)
+      out_rotations.col(e) *= inverse_norm[e];
     else
       out_rotations.col(e) = rotations[ref].col(e);
   }

@@ -48,13 +48,48 @@ void nearest_samples(const Eigen::MatrixXd& coords, const Eigen::VectorXd& point
 
 namespace {
 
-// synthesize() with each sample's root track from `cached_track(i)` (nullptr: derive it from
-// the motion, as blend_motions would).
+// Eq. (5) over the neighbours with weight (the k-th has weight 0 by eq. 4), each source's
+// root track from `cached_track(i)` (nullptr: derived from the motion, as blend_motions
+// would), into `out` (its buffers reused).
 template <class CachedTrack>
-Result<SynthesisResult> synthesize_at(const Eigen::MatrixXd& coords,
-                                      const std::vector<Motion>& samples, const BodyRoot& body_root,
-                                      const Eigen::VectorXd& point, const SynthesisOptions& options,
-                                      double outside_spacing, const CachedTrack& cached_track) {
+void blend_neighbours(const std::vector<Motion>& samples, const BodyRoot& body_root,
+                      const std::vector<int>& neighbors, const std::vector<double>& weights,
+                      const CachedTrack& cached_track, Motion& out) {
+  std::vector<const Motion*> used;
+  std::vector<double> used_w;
+  std::vector<const RootMotion*> used_tracks;
+  std::vector<RootMotion> derived;
+  derived.reserve(neighbors.size());  // used_tracks points into it
+  for (size_t i = 0; i < neighbors.size(); ++i)
+    if (weights[i] > 0.0) {
+      const int s = neighbors[i];
+      used.push_back(&samples[s]);
+      used_w.push_back(weights[i]);
+      const RootMotion* track = cached_track(s);
+      if (!track) {
+        derived.push_back(root_motion_of(samples[s], body_root.joint, body_root.forward_local));
+        track = &derived.back();
+      }
+      used_tracks.push_back(track);
+    }
+  blend_motions(used, used_w, body_root, out, used_tracks);
+}
+
+// The rest pose stands where the animation starts (the sources' OFFSETs are wherever the
+// first clip began, metres away), so a tool showing both shows one figure.
+void rest_pose_at_start(Motion& m) {
+  if (m.frame_count == 0) return;
+  Skeleton skeleton = m.skeleton();
+  for (int j = 0; j < m.joint_count(); ++j)
+    if (skeleton.joints[j].has_position_channels()) skeleton.joints[j].offset = m.translation(0, j);
+  m.set_skeleton(std::move(skeleton));
+}
+
+template <class CachedTrack>
+Status synthesize_at(const Eigen::MatrixXd& coords, const std::vector<Motion>& samples,
+                     const BodyRoot& body_root, const Eigen::VectorXd& point,
+                     const SynthesisOptions& options, double outside_spacing,
+                     const CachedTrack& cached_track, SynthesisResult& r) {
   if (point.size() != coords.cols())
     return Error{"the point has " + std::to_string(point.size()) +
                  " coordinates but the space has " + std::to_string(coords.cols()) + " dimensions"};
@@ -64,43 +99,17 @@ Result<SynthesisResult> synthesize_at(const Eigen::MatrixXd& coords,
                  std::to_string(options.neighbors) + ")"};
   if (coords.rows() == 0 || samples.size() != static_cast<size_t>(coords.rows()))
     return Error{"the space has no samples"};
-  SynthesisResult r;
   std::vector<double> distances;
   nearest_samples(coords, point, options.neighbors, r.neighbors, distances);
   r.weights = interpolation_weights(distances);
   r.nearest_distance = distances[0];
   r.outside_data = outside_spacing > 0.0 && r.nearest_distance > outside_spacing;
-  // Only the neighbours with weight take part (the k-th has weight 0 by eq. 4).
-  std::vector<const Motion*> used;
-  std::vector<double> used_w;
-  std::vector<const RootMotion*> used_tracks;
-  std::vector<RootMotion> derived;
-  derived.reserve(r.neighbors.size());  // used_tracks points into it
-  for (size_t i = 0; i < r.neighbors.size(); ++i)
-    if (r.weights[i] > 0.0) {
-      const int s = r.neighbors[i];
-      used.push_back(&samples[s]);
-      used_w.push_back(r.weights[i]);
-      const RootMotion* track = cached_track(s);
-      if (!track) {
-        derived.push_back(root_motion_of(samples[s], body_root.joint, body_root.forward_local));
-        track = &derived.back();
-      }
-      used_tracks.push_back(track);
-    }
-  blend_motions(used, used_w, body_root, r.motion, used_tracks);
-  // The rest pose stands where the animation starts (the sources' OFFSETs are wherever the
-  // first clip began, metres away), so a tool showing both shows one figure.
-  Motion& m = r.motion;
-  if (m.frame_count > 0) {
-    Skeleton skeleton = m.skeleton();
-    for (int j = 0; j < m.joint_count(); ++j)
-      if (skeleton.joints[j].has_position_channels())
-        skeleton.joints[j].offset = m.translation(0, j);
-    m.set_skeleton(std::move(skeleton));
-  }
-  return r;
+  blend_neighbours(samples, body_root, r.neighbors, r.weights, cached_track, r.motion);
+  rest_pose_at_start(r.motion);
+  return ok_status();
 }
+
+const RootMotion* no_cached_track(int) { return nullptr; }
 
 }  // namespace
 
@@ -108,14 +117,26 @@ Result<SynthesisResult> synthesize(const Eigen::MatrixXd& coords,
                                    const std::vector<Motion>& samples, const BodyRoot& body_root,
                                    const Eigen::VectorXd& point, const SynthesisOptions& options,
                                    double outside_spacing) {
-  return synthesize_at(coords, samples, body_root, point, options, outside_spacing,
-                       [](int) -> const RootMotion* { return nullptr; });
+  SynthesisResult r;
+  Status done = synthesize_at(coords, samples, body_root, point, options, outside_spacing,
+                              no_cached_track, r);
+  if (!done) return Error{done.error()};
+  return r;
+}
+
+Status synthesize_into(const Space& space, const Eigen::VectorXd& point,
+                       const SynthesisOptions& options, SynthesisResult& out) {
+  return synthesize_at(
+      space.coords, space.samples, space.body(), point, options, space.max_spacing,
+      [&](int i) { return cached_root_track(space, i); }, out);
 }
 
 Result<SynthesisResult> synthesize(const Space& space, const Eigen::VectorXd& point,
                                    const SynthesisOptions& options) {
-  return synthesize_at(space.coords, space.samples, space.body(), point, options, space.max_spacing,
-                       [&](int i) { return cached_root_track(space, i); });
+  SynthesisResult r;
+  Status done = synthesize_into(space, point, options, r);
+  if (!done) return Error{done.error()};
+  return r;
 }
 
 }  // namespace manimo

@@ -44,5 +44,10 @@ Result<SynthesisResult> synthesize(const Eigen::MatrixXd& coords,
                                    double outside_spacing = 0.0);
 Result<SynthesisResult> synthesize(const Space& space, const Eigen::VectorXd& point,
                                    const SynthesisOptions& options = {});
+// The same into `out`, whose buffers are reused: a caller that synthesises again and again
+// (the editor while the point is dragged, the benchmark) keeps one result and saves
+// allocating and first touching a new motion each call. On error `out` is unchanged.
+Status synthesize_into(const Space& space, const Eigen::VectorXd& point,
+                       const SynthesisOptions& options, SynthesisResult& out);
 
 }  // namespace manimo

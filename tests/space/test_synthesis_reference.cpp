@@ -248,3 +248,17 @@ TEST_CASE("Bandai walks: synthesis equals the reference") {
   REQUIRE_MESSAGE(s.ok(), s.error());
   compare_at_random_points(*s, 300);
 }
+
+TEST_CASE("synthesize_into reuses one result across calls and equals the reference") {
+  const Space s = demo_built("grab", 200);
+  SynthesisResult kept;
+  compare_at_random_points(s, 300, [&](const Eigen::VectorXd& p, const SynthesisOptions& o) {
+    Status done = synthesize_into(s, p, o, kept);
+    return done ? Result<SynthesisResult>(kept) : Result<SynthesisResult>(Error{done.error()});
+  });
+  // An error leaves the result as it was.
+  const std::vector<int> before = kept.neighbors;
+  const Status bad = synthesize_into(s, Eigen::Vector3d(0, 0, 0), {}, kept);
+  CHECK_FALSE(bad.ok());
+  CHECK(kept.neighbors == before);
+}
