@@ -42,10 +42,10 @@ Eigen::Quaterniond average_aligned_to(const QuatAt& q, const double* w, int n, i
 
 // The blended rotation and translation of every (frame, joint) element, straight from the
 // sources' arrays in storage order; the weights and so the reference source are the same
-// for all. Two passes: the sums, then all rotations normalised at once, so that the square
-// roots and divisions (most of a blend when done one element at a time) run as Eigen's
-// packet operations, two elements per instruction. Equal to average_aligned_to per element
-// but for the last bit (a multiplication by 1/norm instead of a division by norm).
+// for all. Two passes: the sums, then the norms of all of them at once, so that the square
+// roots (much of a blend when done one element at a time) run as Eigen's packet operations,
+// two elements per instruction. The same operations as average_aligned_to per element, so
+// the same bits (the demo spaces are reproduced byte for byte).
 void blend_elements(const std::vector<const Motion*>& motions, const double* w, int ref,
                     Motion& out) {
   const int k = static_cast<int>(motions.size());
@@ -60,7 +60,7 @@ void blend_elements(const std::vector<const Motion*>& motions, const double* w, 
   }
   Eigen::Map<Eigen::Matrix4Xd> out_rotations(out.rotations.data()->coeffs().data(), 4, elements);
   Eigen::Map<Eigen::Matrix3Xd> out_translations(out.translations.data()->data(), 3, elements);
-  Eigen::ArrayXd inverse_norm(elements);  // the squared norms first
+  Eigen::ArrayXd norm(elements);  // the squared norms first
   for (Eigen::Index e = 0; e < elements; ++e) {
     Eigen::Vector3d t = Eigen::Vector3d::Zero();
     for (int i = 0; i < k; ++i) t += w[i] * translations[i].col(e);
@@ -68,12 +68,12 @@ void blend_elements(const std::vector<const Motion*>& motions, const double* w, 
     const Eigen::Vector4d sum =
         aligned_sum([&](int i) { return rotations[i].col(e); }, w, k, rotations[ref].col(e));
     out_rotations.col(e) = sum;
-    inverse_norm[e] = sum.squaredNorm();
+    norm[e] = sum.squaredNorm();
   }
-  inverse_norm = inverse_norm.sqrt().inverse();
+  norm = norm.sqrt();
   for (Eigen::Index e = 0; e < elements; ++e) {
-    if (inverse_norm[e] < 1e12)  // the norm > 1e-12 (an infinite or NaN inverse is not)
-      out_rotations.col(e) *= inverse_norm[e];
+    if (norm[e] > 1e-12)
+      out_rotations.col(e) /= norm[e];
     else
       out_rotations.col(e) = rotations[ref].col(e);
   }
