@@ -12,6 +12,7 @@
 #include "core/motion/clip_convention.h"
 #include "core/motion/motion.h"
 #include "core/motion/motion_blend.h"
+#include "core/motion/root_motion.h"
 #include "core/prep/preprocess.h"
 #include "core/space/effector_blend.h"
 #include "core/space/projection_terms.h"
@@ -99,6 +100,12 @@ struct Space {
   // keeps no effector, an entry empty while its sample is pending).
   EffectorChain effector;
   std::vector<EffectorTrack> effector_tracks;
+  // Derived (not stored): each ready sample's body-root track (sample_root_tracks.h), made
+  // by the builder, on load, after replaying and by live re-embedding, so synthesis need not
+  // derive its sources' tracks on every call. An entry that is missing or whose frame count
+  // is not its sample's is not used; code that replaces a ready sample's motion in place
+  // must clear its entry.
+  std::vector<RootMotion> root_tracks;
 
   int dims() const { return static_cast<int>(coords.cols()); }
   BodyRoot body() const { return BodyRoot(body_root, body_forward_local); }
