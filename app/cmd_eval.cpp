@@ -1,5 +1,5 @@
 // manimo eval CLIPS... [--holdout CLIPS...] [--leave-one-out] [--samples N] [--json]
-//             [--neighbors K] [--synth-neighbors K] [--dims D] [--seed S]
+//             [--neighbors K] [--synth-neighbors K] [--clip-blend M] [--dims D] [--seed S]
 //             [--report FILE.json] [--chart FILE.png]
 // Builds the space(s), measures (core/eval/evaluation.h), writes the JSON report and the
 // PNG chart, and prints a summary (or, with --json, the report) on stdout. Progress goes to
@@ -48,6 +48,9 @@ int run_eval(EvalArgs a) {
     return fail("--cycle must be auto or none (got '" + a.cycle + "')");
   a.options.parameters.cycle = a.cycle == "none" ? CycleMode::None : CycleMode::Auto;
   if (auto v = validate_space_parameters(a.options.parameters); !v) return fail(v.error());
+  if (a.options.clip_blend < 0)
+    return fail("--clip-blend must be at least 0 (got " + std::to_string(a.options.clip_blend) +
+                ")");
   if (a.options.synthesis_neighbors < 1)
     return fail("--synth-neighbors must be at least 1 (got " +
                 std::to_string(a.options.synthesis_neighbors) + ")");
@@ -103,6 +106,10 @@ void add_eval_command(CLI::App& cli, Action& action) {
                 "k of the ISOMAP k-NN graph (default: from the set size)");
   c->add_option("--synth-neighbors", args->options.synthesis_neighbors,
                 "k nearest samples blended by synthesis")
+      ->capture_default_str();
+  c->add_option("--clip-blend", args->options.clip_blend,
+                "Synthesise by blending the M clips with the largest expanded weights (0: the "
+                "samples, as the paper)")
       ->capture_default_str();
   c->add_option("--seed", args->options.parameters.seed, "Random seed of the resampling")
       ->capture_default_str();

@@ -1,4 +1,5 @@
-// `manimo synth SPACE --at X,Y[,...] -o OUT.bvh|OUT.glb|OUT.gltf [--neighbors K]`: one JSON
+// `manimo synth SPACE --at X,Y[,...] -o OUT.bvh|OUT.glb|OUT.gltf [--neighbors K]
+// [--clip-blend M]`: one JSON
 // line on stdout.
 #include <cstdio>
 #include <memory>
@@ -25,6 +26,7 @@ using nlohmann::json;
 struct SynthArgs {
   std::string space, at, output;
   int neighbors = 4;
+  int clip_blend = 0;
 };
 
 int run_synth(const SynthArgs& a) {
@@ -39,8 +41,11 @@ int run_synth(const SynthArgs& a) {
                 std::to_string(point->size()) + " coordinates");
   if (a.neighbors < 1)
     return fail("--neighbors must be at least 1 (got " + std::to_string(a.neighbors) + ")");
+  if (a.clip_blend < 0)
+    return fail("--clip-blend must be at least 0 (got " + std::to_string(a.clip_blend) + ")");
   SynthesisOptions o;
   o.neighbors = a.neighbors;
+  o.clip_blend = a.clip_blend;
   auto r = synthesize_replaying(*space, *point, o);
   if (!r) return fail(r.error());
   if (auto w = write_clip_file(a.output, r->motion, space->source_convention); !w)
@@ -51,12 +56,17 @@ int run_synth(const SynthArgs& a) {
                          {"name", sample_name(*space, r->neighbors[i])},
                          {"weight", r->weights[i]}});
   std::vector<double> at(point->data(), point->data() + point->size());
+  json clips = json::array();
+  for (const ClipWeight& c : r->clips)
+    clips.push_back(
+        {{"index", c.clip}, {"name", sample_name(*space, c.clip)}, {"weight", c.weight}});
   json out = {{"file", a.output},
               {"coordinates", at},
               {"frames", r->motion.frame_count},
               {"neighbors", neighbors},
               {"nearest_distance", r->nearest_distance},
               {"outside", r->outside_data}};
+  if (!r->clips.empty()) out["clips"] = clips;
   if (r->outside_data)
     std::fprintf(stderr,
                  "synth: note: the point is outside the data (%.4g from the nearest sample)\n",
@@ -77,6 +87,10 @@ void add_synth_command(CLI::App& cli, Action& action) {
                 "The file to write: .bvh (the sources' axes and unit), .glb or .gltf")
       ->required();
   c->add_option("--neighbors", args->neighbors, "k nearest samples to blend")
+      ->capture_default_str();
+  c->add_option("--clip-blend", args->clip_blend,
+                "Blend the M clips with the largest expanded weights instead of the samples "
+                "(0: the samples, as the paper)")
       ->capture_default_str();
   c->callback([args, &action] { action = [args] { return run_synth(*args); }; });
 }

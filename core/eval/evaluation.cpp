@@ -95,6 +95,7 @@ Result<HeldOutResult> evaluate_held_out(const EvalSpace& full, const EvalSpace& 
   r.point = projected->coordinates;
   SynthesisOptions so;
   so.neighbors = options.synthesis_neighbors;
+  so.clip_blend = options.clip_blend;
   auto synth = synthesize(s, r.point, so);
   if (!synth) return Error{clip.name + ": " + synth.error()};
   r.outside = synth->outside_data;
@@ -118,9 +119,13 @@ Result<HeldOutResult> evaluate_held_out(const EvalSpace& full, const EvalSpace& 
 
   // The synthesised motion against the blend of its sources' raw values.
   std::vector<double> w(s.clip_count(), 0.0);
-  for (size_t i = 0; i < synth->neighbors.size(); ++i) {
-    const std::vector<double> cw = clip_weights_of_sample(s, synth->neighbors[i]);
-    for (int c = 0; c < s.clip_count(); ++c) w[c] += synth->weights[i] * cw[c];
+  if (!synth->clips.empty()) {
+    for (const ClipWeight& c : synth->clips) w[c.clip] = c.weight;
+  } else {
+    for (size_t i = 0; i < synth->neighbors.size(); ++i) {
+      const std::vector<double> cw = clip_weights_of_sample(s, synth->neighbors[i]);
+      for (int c = 0; c < s.clip_count(); ++c) w[c] += synth->weights[i] * cw[c];
+    }
   }
   RawValues blend;
   for (int c = 0; c < s.clip_count(); ++c) {
@@ -146,22 +151,6 @@ double mean_of(const std::vector<HeldOutResult>& v, double HeldOutResult::*field
 }
 
 }  // namespace
-
-std::vector<double> clip_weights_of_sample(const Space& space, int index) {
-  const int n = space.clip_count();
-  std::vector<double> total(space.sample_count(), 0.0);
-  total[index] = 1.0;
-  // Recipes refer only to earlier samples: push weight down from the last sample to the clips.
-  for (int i = index; i >= n; --i) {
-    if (total[i] == 0.0) continue;
-    const SampleRecipe& recipe = space.recipes[i - n];
-    for (size_t k = 0; k < recipe.sources.size(); ++k)
-      total[recipe.sources[k]] += total[i] * recipe.weights[k];
-    total[i] = 0.0;
-  }
-  total.resize(n);
-  return total;
-}
 
 EvalTotals eval_totals(const EvalReport& report) {
   EvalTotals t;
@@ -201,6 +190,7 @@ Result<EvalReport> evaluate(const std::vector<SourceClip>& clips,
   if (holdout.empty() && !options.leave_one_out)
     return Error{"nothing to evaluate: give held-out clips (--holdout) or --leave-one-out"};
   if (options.synthesis_neighbors < 1) return Error{"the neighbour count must be at least 1"};
+  if (options.clip_blend < 0) return Error{"the clip blend count must be at least 0"};
   auto cancelled = [&] { return cancel && cancel->load(); };
   SpaceParameters bare_parameters = options.parameters;
   bare_parameters.samples = 0;

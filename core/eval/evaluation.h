@@ -19,6 +19,7 @@ namespace manimo {
 struct EvalOptions {
   SpaceParameters parameters;   // of every space built
   int synthesis_neighbors = 4;  // k of eq. (4)
+  int clip_blend = 0;           // SynthesisOptions::clip_blend, for both spaces
   bool leave_one_out = false;   // each clip held out of a space of the others
   int coverage_grid = 200;      // grid x grid points over the clips' bounding box (2-D spaces)
 };
@@ -81,9 +82,6 @@ struct EvalTotals {
   double rate_min = 0, rate_max = 0;  // over prepared clips: extremes of step / mean step
 };
 EvalTotals eval_totals(const EvalReport& report);
-
-// The clip weights of sample `index` of `space` (its recipe expanded down to the clips).
-std::vector<double> clip_weights_of_sample(const Space& space, int index);
 
 // Builds the space of `clips` (and, for leave-one-out, one per held-out clip) and measures.
 // `holdout`: clips that are never in a space. Errors: whatever building, projecting or

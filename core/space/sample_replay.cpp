@@ -91,8 +91,9 @@ void replay_samples(Space& space, const std::vector<int>& wanted) {
 
 Result<SynthesisResult> synthesize_replaying(Space& space, const Eigen::VectorXd& point,
                                              const SynthesisOptions& options) {
+  // Blending clips reads no dense sample's motion (clip_blend.h).
   if (!space.pending.empty() && point.size() == space.dims() && point.allFinite() &&
-      options.neighbors >= 1) {
+      options.neighbors >= 1 && options.clip_blend <= 0) {
     std::vector<int> nearest;
     std::vector<double> distances;
     nearest_samples(space.coords, point, std::min(options.neighbors, space.sample_count()), nearest,

@@ -44,10 +44,9 @@ void nearest_samples(const Eigen::MatrixXd& coords, const Eigen::VectorXd& point
   }
 }
 
-Result<SynthesisResult> synthesize(const Eigen::MatrixXd& coords,
-                                   const std::vector<Motion>& samples, const BodyRoot& body_root,
-                                   const Eigen::VectorXd& point, const SynthesisOptions& options,
-                                   double outside_spacing) {
+Result<SynthesisResult> synthesis_weights(const Eigen::MatrixXd& coords, int sample_count,
+                                          const Eigen::VectorXd& point,
+                                          const SynthesisOptions& options, double outside_spacing) {
   if (point.size() != coords.cols())
     return Error{"the point has " + std::to_string(point.size()) +
                  " coordinates but the space has " + std::to_string(coords.cols()) + " dimensions"};
@@ -55,14 +54,39 @@ Result<SynthesisResult> synthesize(const Eigen::MatrixXd& coords,
   if (options.neighbors < 1)
     return Error{"the neighbour count must be at least 1 (got " +
                  std::to_string(options.neighbors) + ")"};
-  if (coords.rows() == 0 || samples.size() != static_cast<size_t>(coords.rows()))
-    return Error{"the space has no samples"};
+  if (options.clip_blend < 0)
+    return Error{"the clip blend count must be at least 0 (got " +
+                 std::to_string(options.clip_blend) + ")"};
+  if (coords.rows() == 0 || sample_count != coords.rows()) return Error{"the space has no samples"};
   SynthesisResult r;
   std::vector<double> distances;
   nearest_samples(coords, point, options.neighbors, r.neighbors, distances);
   r.weights = interpolation_weights(distances);
   r.nearest_distance = distances[0];
   r.outside_data = outside_spacing > 0.0 && r.nearest_distance > outside_spacing;
+  return r;
+}
+
+void rest_pose_at_start(Motion& m) {
+  // The rest pose stands where the animation starts (the sources' OFFSETs are wherever the
+  // first clip began, metres away), so a tool showing both shows one figure.
+  if (m.frame_count <= 0) return;
+  Skeleton skeleton = m.skeleton();
+  for (int j = 0; j < m.joint_count(); ++j)
+    if (skeleton.joints[j].has_position_channels()) skeleton.joints[j].offset = m.translation(0, j);
+  m.set_skeleton(std::move(skeleton));
+}
+
+Result<SynthesisResult> synthesize(const Eigen::MatrixXd& coords,
+                                   const std::vector<Motion>& samples, const BodyRoot& body_root,
+                                   const Eigen::VectorXd& point, const SynthesisOptions& options,
+                                   double outside_spacing) {
+  if (options.clip_blend > 0)
+    return Error{"blending clips needs the space's recipes (synthesize(const Space&, ...))"};
+  auto weighed =
+      synthesis_weights(coords, static_cast<int>(samples.size()), point, options, outside_spacing);
+  if (!weighed) return weighed;
+  SynthesisResult& r = *weighed;
   // Only the neighbours with weight take part (the k-th has weight 0 by eq. 4).
   std::vector<const Motion*> used;
   std::vector<double> used_w;
@@ -72,22 +96,28 @@ Result<SynthesisResult> synthesize(const Eigen::MatrixXd& coords,
       used_w.push_back(r.weights[i]);
     }
   blend_motions(used, used_w, body_root, r.motion);
-  // The rest pose stands where the animation starts (the sources' OFFSETs are wherever the
-  // first clip began, metres away), so a tool showing both shows one figure.
-  Motion& m = r.motion;
-  if (m.frame_count > 0) {
-    Skeleton skeleton = m.skeleton();
-    for (int j = 0; j < m.joint_count(); ++j)
-      if (skeleton.joints[j].has_position_channels())
-        skeleton.joints[j].offset = m.translation(0, j);
-    m.set_skeleton(std::move(skeleton));
-  }
-  return r;
+  rest_pose_at_start(r.motion);
+  return weighed;
 }
 
 Result<SynthesisResult> synthesize(const Space& space, const Eigen::VectorXd& point,
                                    const SynthesisOptions& options) {
-  return synthesize(space.coords, space.samples, space.body(), point, options, space.max_spacing);
+  if (options.clip_blend <= 0)
+    return synthesize(space.coords, space.samples, space.body(), point, options, space.max_spacing);
+  auto weighed =
+      synthesis_weights(space.coords, space.sample_count(), point, options, space.max_spacing);
+  if (!weighed) return weighed;
+  SynthesisResult& r = *weighed;
+  r.clips = expanded_clip_weights(space, r.neighbors, r.weights, options.clip_blend);
+  std::vector<const Motion*> used;
+  std::vector<double> used_w;
+  for (const ClipWeight& c : r.clips) {
+    used.push_back(&space.samples[c.clip]);
+    used_w.push_back(c.weight);
+  }
+  blend_motions(used, used_w, space.body(), r.motion);
+  rest_pose_at_start(r.motion);
+  return weighed;
 }
 
 }  // namespace manimo

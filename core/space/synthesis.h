@@ -13,20 +13,25 @@
 #include "core/base/result.h"
 #include "core/motion/motion.h"
 #include "core/motion/motion_blend.h"
+#include "core/space/clip_blend.h"
 #include "core/space/space.h"
 
 namespace manimo {
 
 struct SynthesisOptions {
   int neighbors = 4;  // k; clamped to the sample count
+  // 0: eq. (5) over the k samples (the paper). M > 0: the samples' recipes expanded to clip
+  // weights and the M largest blended (core/space/clip_blend.h; needs the Space overload).
+  int clip_blend = 0;
 };
 
 struct SynthesisResult {
-  Motion motion;                // in the source skeleton's layout, ready for BVH export
-  std::vector<int> neighbors;   // sample indices, nearest first
-  std::vector<double> weights;  // eq. (4) normalised, same order as neighbors
-  double nearest_distance = 0;  // from p to the nearest sample
-  bool outside_data = false;    // nearest_distance exceeds the space's largest sample spacing
+  Motion motion;                  // in the source skeleton's layout, ready for BVH export
+  std::vector<int> neighbors;     // sample indices, nearest first
+  std::vector<double> weights;    // eq. (4) normalised, same order as neighbors
+  double nearest_distance = 0;    // from p to the nearest sample
+  bool outside_data = false;      // nearest_distance exceeds the space's largest sample spacing
+  std::vector<ClipWeight> clips;  // with clip_blend: the clips blended, largest weight first
 };
 
 // Eq. (4) on ascending distances; returns normalised weights (same length).
@@ -36,7 +41,17 @@ std::vector<double> interpolation_weights(const std::vector<double>& ascending_d
 void nearest_samples(const Eigen::MatrixXd& coords, const Eigen::VectorXd& point, int k,
                      std::vector<int>& indices, std::vector<double>& distances);
 
-// Errors: a point with the wrong number of coordinates or non-finite values; k < 1.
+// The neighbours, eq. (4) weights and outside flag of synthesize(), without the blend.
+Result<SynthesisResult> synthesis_weights(const Eigen::MatrixXd& coords, int sample_count,
+                                          const Eigen::VectorXd& point,
+                                          const SynthesisOptions& options,
+                                          double outside_spacing = 0.0);
+
+// Moves the rest pose to where the animation starts (see synthesize()).
+void rest_pose_at_start(Motion& motion);
+
+// Errors: a point with the wrong number of coordinates or non-finite values; k < 1;
+// clip_blend < 0, or > 0 without the Space (no recipes to expand).
 // `outside_spacing`: threshold for outside_data (max_nearest_spacing(coords); <= 0: never).
 Result<SynthesisResult> synthesize(const Eigen::MatrixXd& coords,
                                    const std::vector<Motion>& samples, const BodyRoot& body_root,

@@ -130,6 +130,20 @@ TEST_CASE("synth at a clip's coordinates writes that clip; neighbours and weight
       run_manimo("synth '" + grab_space() + "' --at 40,40 -o '" + dir + "/far.bvh'");
   REQUIRE(far.exit_code == 0);
   CHECK(json::parse(far.out)["outside"] == true);
+
+  // --clip-blend: 32 samples weighed, at most 3 clips blended, reported with their weights.
+  const RunResult wide = run_manimo("synth '" + grab_space() + "' --at 0,0 -o '" + dir +
+                                    "/wide.bvh' --neighbors 32 --clip-blend 3");
+  REQUIRE_MESSAGE(wide.exit_code == 0, wide.err);
+  const json w = json::parse(wide.out);
+  CHECK(w["neighbors"].size() == 32);
+  REQUIRE(w["clips"].is_array());
+  CHECK(w["clips"].size() >= 1);
+  CHECK(w["clips"].size() <= 3);
+  double total = 0;
+  for (const json& c : w["clips"]) total += c["weight"].get<double>();
+  CHECK(total == doctest::Approx(1.0));
+  CHECK_FALSE(json::parse(k2.out).contains("clips"));
   fs::remove_all(dir);
 }
 
@@ -210,6 +224,8 @@ TEST_CASE("bad inputs: one line, exit 1") {
               "--at: 'nan' is not a number (expected X,Y[,...])");
   check_error(run_manimo("synth '" + space + "' --at 0,0 --neighbors 0" + bvh),
               "--neighbors must be at least 1 (got 0)");
+  check_error(run_manimo("synth '" + space + "' --at 0,0 --clip-blend -2" + bvh),
+              "--clip-blend must be at least 0 (got -2)");
   CHECK_FALSE(fs::exists(dir + "/o.bvh"));
 
   // Corrupt and truncated space files, through every command that reads one.

@@ -65,3 +65,29 @@ TEST_CASE("held-out Bandai walks: smooth warps, own timing, synthesis against th
   CHECK(j["held_out"].size() == 7);
   CHECK(j["totals"]["frozen_steps"] == 0);
 }
+
+TEST_CASE("held-out Bandai walks with synthesis over the clips (--clip-blend)") {
+  MANIMO_REQUIRE_BANDAI(dir);
+  std::vector<std::string> train, hold;
+  for (const std::string& f : test::bandai_files("_walk_"))
+    (f.find("_005.bvh") != std::string::npos ? hold : train).push_back(f);
+  EvalOptions o;
+  o.parameters.samples = 1000;
+  o.synthesis_neighbors = 32;
+  o.clip_blend = 5;
+  auto report = evaluate(load(train), load(hold), o);
+  REQUIRE_MESSAGE(report.ok(), report.error());
+  const EvalTotals t = eval_totals(*report);
+  MESSAGE(eval_summary_text(*report));
+  // The blend of at most 5 clips keeps each clip's timing like the paper's blend does.
+  CHECK(t.speed_ratio_worst <= 0.03);
+  CHECK(t.cadence_ratio_worst <= 0.03);
+  CHECK(t.jitter_ratio <= 1.2);
+  CHECK(t.synthesis_error < t.nearest_clip_error);
+  for (const HeldOutResult& h : report->held_out) CHECK(std::isfinite(h.no_resampling_error));
+
+  o.clip_blend = -1;
+  auto bad = evaluate(load(train), load(hold), o);
+  REQUIRE(!bad.ok());
+  CHECK(bad.error() == "the clip blend count must be at least 0");
+}
