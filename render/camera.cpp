@@ -94,6 +94,25 @@ void camera_follow(OrbitCamera& cam, const glm::vec3& root) {
   cam.target.z = root.z;
 }
 
+void camera_preset(OrbitCamera& cam, ViewPreset preset) {
+  // A little above the horizon for Front and Side, so the ground reads as a floor; Top as
+  // steep as the orbit allows.
+  constexpr float kHalfPi = 1.5707963f;  // Side: yaw a quarter turn
+  switch (preset) {
+    case ViewPreset::None:
+      return;
+    case ViewPreset::Front:
+      cam.yaw_rad = 0.0f, cam.pitch_rad = 0.1f;
+      return;
+    case ViewPreset::Side:
+      cam.yaw_rad = kHalfPi, cam.pitch_rad = 0.1f;
+      return;
+    case ViewPreset::Top:
+      cam.yaw_rad = 0.0f, cam.pitch_rad = kMaxPitchRad;
+      return;
+  }
+}
+
 void camera_apply(OrbitCamera& cam, const ViewRequest& request) {
   const float aspect =
       request.height_px > 0 ? float(request.width_px) / float(request.height_px) : 1.0f;
@@ -104,6 +123,10 @@ void camera_apply(OrbitCamera& cam, const ViewRequest& request) {
     cam.pitch_rad = defaults.pitch_rad;
     camera_frame(cam, skeleton_bounds(request.skeletons), aspect);
   } else if (in.frame_requested) {
+    camera_frame(cam, skeleton_bounds(request.skeletons), aspect);
+  }
+  if (in.preset != ViewPreset::None) {
+    camera_preset(cam, in.preset);
     camera_frame(cam, skeleton_bounds(request.skeletons), aspect);
   }
   if (request.camera_mode == CameraMode::FollowRoot && !request.skeletons.empty()) {

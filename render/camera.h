@@ -44,6 +44,9 @@ void camera_frame(OrbitCamera& cam, const Bounds& box, float aspect);
 // Keeps the view direction and distance, moving the target horizontally onto `root`.
 void camera_follow(OrbitCamera& cam, const glm::vec3& root);
 
+// Turns the camera to look along an axis (ViewPreset in scene.h); keeps target and distance.
+void camera_preset(OrbitCamera& cam, ViewPreset preset);
+
 // Applies one frame's CameraInput (reset/frame use the skeletons' bounds). FollowRoot
 // follows the mean of the non-ghost skeletons' follow joints and, with two or more of
 // them (the side-by-side preview), moves back as far as needed to keep them all in view.

@@ -49,6 +49,18 @@ xdotool keyup --window "$wid" F12
 for _ in $(seq 1 50); do grep -q "^screenshot path=" "$log" && break; sleep 0.1; done
 shot=$(grep -m1 "^screenshot path=" "$log" | sed 's/^screenshot path=//') || true
 [ -n "$shot" ] || { echo "F12 did not log 'screenshot path=...'; log was:"; cat "$log"; exit 1; }
+# Key 3 over the 3D view: the side view of the strip (the paper's Fig. 11), then F12 again.
+sleep 1.1  # screenshots are named by the second: the next one gets its own name
+xdotool mousemove --window "$wid" 900 300 key --window "$wid" 3
+for _ in $(seq 1 30); do grep -q "^view side strip$" "$log" && break; sleep 0.1; done
+grep -q "^view side strip$" "$log" || { echo "key 3 did not log 'view side strip'"; cat "$log"; exit 1; }
+sleep 0.5
+xdotool keydown --window "$wid" F12
+sleep 0.3
+xdotool keyup --window "$wid" F12
+for _ in $(seq 1 50); do [ "$(grep -c "^screenshot path=" "$log")" -ge 2 ] && break; sleep 0.1; done
+side=$(grep "^screenshot path=" "$log" | sed -n 2p | sed 's/^screenshot path=//') || true
+[ -n "$side" ] || { echo "the second F12 did not log 'screenshot path=...'"; cat "$log"; exit 1; }
 stop
 trap - EXIT
 case "$shot" in /*) ;; *) shot="$out/$shot" ;; esac
@@ -56,4 +68,8 @@ echo "F12 screenshot: $shot"
 # The plot has points and the line; the 3D view shows orange skeletons across its width.
 "$check" "$shot" size 1280 720 \
   busy plot 0.03 0.15 0.42 0.55 0.02 \
+  hue skeletons 0.46 0.05 0.99 0.75 15 45 0.004
+case "$side" in /*) ;; *) side="$out/$side" ;; esac
+echo "F12 screenshot of the side view: $side"
+"$check" "$side" size 1280 720 \
   hue skeletons 0.46 0.05 0.99 0.75 15 45 0.004

@@ -56,12 +56,17 @@ struct Trail {
 
 // Mouse gestures over the viewport image this frame, in pixels (the ui reads ImGui's
 // mouse state while the image is hovered/dragged and fills these; zero means none).
+// Axis views (keys 1, 3, 7 as in Blender's numpad): the figures face +Z, so Front looks at
+// them along -Z, Side from +X (screen right is -Z there), Top from above.
+enum class ViewPreset { None, Front, Side, Top };
+
 struct CameraInput {
   float orbit_dx_px = 0, orbit_dy_px = 0;  // left drag
   float pan_dx_px = 0, pan_dy_px = 0;      // middle or right drag (or shift+left)
   float zoom_steps = 0;                    // mouse wheel; positive zooms in
   bool frame_requested = false;            // F: frame the drawn skeletons
   bool reset_requested = false;            // a new clip/space loaded: sensible default view
+  ViewPreset preset = ViewPreset::None;    // 1 / 3 / 7: look along an axis, framing the skeletons
 };
 
 enum class CameraMode { Free, FollowRoot };

@@ -183,6 +183,43 @@ TEST_CASE(
   CHECK(cam.target.x == doctest::Approx(30));
 }
 
+TEST_CASE("view presets look along the axes and frame the skeletons") {
+  ViewRequest req;
+  req.width_px = 640;
+  req.height_px = 480;
+  req.skeletons.push_back(two_joint_pose({0, 0, 0}, {0, 180, 0}));
+  OrbitCamera cam;
+  req.camera.preset = ViewPreset::Side;
+  camera_apply(cam, req);
+  glm::vec3 eye = camera_eye(cam);
+  CHECK(eye.x - cam.target.x > 0.99f * cam.distance * std::cos(cam.pitch_rad));  // from +X
+  CHECK(std::abs(eye.z - cam.target.z) < 1e-3f * cam.distance);
+  CHECK(cam.target.y == doctest::Approx(90));  // framed: the box centre
+  // Seen from the side, -Z is to the right of the target on screen.
+  const glm::vec2 centre = to_pixels(cam, cam.target, 640, 480);
+  CHECK(to_pixels(cam, cam.target + glm::vec3(0, 0, -50), 640, 480).x > centre.x + 10);
+
+  req.camera.preset = ViewPreset::Front;
+  camera_apply(cam, req);
+  eye = camera_eye(cam);
+  CHECK(eye.z - cam.target.z > 0.99f * cam.distance * std::cos(cam.pitch_rad));  // from +Z
+  CHECK(to_pixels(cam, cam.target + glm::vec3(50, 0, 0), 640, 480).x >
+        to_pixels(cam, cam.target, 640, 480).x + 10);  // +X to the right
+
+  req.camera.preset = ViewPreset::Top;
+  camera_apply(cam, req);
+  CHECK(cam.pitch_rad >= 1.49f);      // as steep as orbiting allows (86 degrees)
+  CHECK(cam.pitch_rad < 1.5707964f);  // stays a valid camera
+  CHECK(camera_eye(cam).y > cam.target.y + 0.99f * cam.distance);
+
+  // No preset: the camera stays where it is.
+  const float yaw = cam.yaw_rad;
+  req.camera.preset = ViewPreset::None;
+  cam.yaw_rad = yaw + 0.3f;
+  camera_apply(cam, req);
+  CHECK(cam.yaw_rad == doctest::Approx(yaw + 0.3f));
+}
+
 TEST_CASE("skeleton bounds cover joints and end sites of every pose") {
   std::vector<SkeletonPose> poses{two_joint_pose({0, 0, 0}, {0, 10, 0}),
                                   two_joint_pose({5, 1, -3}, {6, 2, 4})};

@@ -71,6 +71,11 @@ TEST_CASE("each plain key gives its one action") {
   CHECK(press({k.key_p}).fired(Command::PinPoint));
   CHECK(press({k.key_f1}).fired(Command::ToggleHelp));
   CHECK(press({k.key_f12}).fired(Command::Screenshot));
+  CHECK(press({k.key_1}).fired(Command::ViewFront));
+  CHECK(press({k.key_3}).fired(Command::ViewSide));
+  CHECK(press({k.key_7}).fired(Command::ViewTop));
+  CHECK(k.key_1 == '1');
+  CHECK(k.key_3 == '3');
   const ShortcutActions f = press({k.key_f});
   CHECK_FALSE(f.fired(Command::TogglePlay));
   CHECK_FALSE(f.fired(Command::PinPoint));
@@ -99,6 +104,7 @@ TEST_CASE("while typing in a text field only Ctrl keys, F1 and F12 act") {
   typing.typing = true;
   CHECK_FALSE(press({test::kKeySpace}, typing).fired(Command::TogglePlay));
   CHECK_FALSE(press({k.key_p}, typing).fired(Command::PinPoint));
+  CHECK_FALSE(press({k.key_3}, typing).fired(Command::ViewSide));  // a digit typed in a field
   CHECK_FALSE(press({test::kKeyRight}, typing).frame_step != 0);
   CHECK(press({k.key_f1}, typing).fired(Command::ToggleHelp));
   CHECK(press({k.key_f12}, typing).fired(Command::Screenshot));

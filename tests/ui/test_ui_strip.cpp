@@ -9,6 +9,7 @@
 #include "fake_engine.h"
 #include "test_support.h"
 #include "ui/actions/editor_actions.h"
+#include "ui/panels/editor.h"
 #include "ui_test_harness.h"
 
 using namespace manimo;
@@ -109,6 +110,45 @@ TEST_CASE_FIXTURE(FakeEditor,
   CHECK(fake.synth_calls.size() == 6);
   const SceneRequest one = editor_step(state, engine);
   CHECK(one.view.skeletons.size() == 1);
+}
+
+TEST_CASE_FIXTURE(FakeEditor, "key 3 lays the strip out for the side view, key 1 back") {
+  state.options.preview_on_open = false;
+  editor_add_space(state, square_space(), true);
+  settle(state, engine);
+  state.strip.count = 4;
+  shift_drag(state, engine, pixel_of(state, {-0.5, 0}), pixel_of(state, {0.5, 0}));
+  REQUIRE(state.strip.active);
+  const double step = 0.6 * 20;  // tiny_motion is 20 cm tall
+
+  editor_run_command(state, engine, Command::ViewSide);
+  CHECK(state.strip.side_view);
+  CHECK(state.log.lines.back() == "view side strip");
+  SceneRequest side = editor_step(state, engine);
+  CHECK(side.view.camera.preset == render::ViewPreset::Side);
+  REQUIRE(side.view.skeletons.size() == 4);
+  for (int i = 1; i < 4; ++i) {
+    CAPTURE(i);
+    const Eigen::Vector3d d =
+        side.view.skeletons[i].joint_positions[0] - side.view.skeletons[0].joint_positions[0];
+    // Along -Z, 1.5 body steps apart; x only what the fake synthesis put there.
+    CHECK(d.z() == doctest::Approx(-1.5 * step * i));
+    CHECK(d.x() == doctest::Approx(fake.synth_calls[i].x - fake.synth_calls[0].x));
+  }
+  CHECK(editor_step(state, engine).view.camera.preset == render::ViewPreset::None);  // once
+
+  editor_run_command(state, engine, Command::ViewFront);
+  CHECK_FALSE(state.strip.side_view);
+  const SceneRequest front = editor_step(state, engine);
+  CHECK(front.view.camera.preset == render::ViewPreset::Front);
+  const Eigen::Vector3d d =
+      front.view.skeletons[1].joint_positions[0] - front.view.skeletons[0].joint_positions[0];
+  CHECK(d.z() == doctest::Approx(0.0));
+  CHECK(d.x() == doctest::Approx(fake.synth_calls[1].x - fake.synth_calls[0].x + step));
+
+  editor_run_command(state, engine, Command::ViewTop);  // the layout stays
+  CHECK_FALSE(state.strip.side_view);
+  CHECK(editor_step(state, engine).view.camera.preset == render::ViewPreset::Top);
 }
 
 TEST_CASE_FIXTURE(FakeEditor,

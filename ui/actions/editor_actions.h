@@ -142,6 +142,9 @@ void editor_live_prepare(EditorState& state, const Engine& engine);
 // `strip from=X,Y to=X,Y count=N`. False (with the error shown) when there is no space or a
 // synthesis fails; the previous strip then stays.
 bool editor_make_strip(EditorState& state, const Engine& engine, Vec2d from, Vec2d to);
+// Turns the 3D view to look along an axis; Front and Side also lay a strip out for that view
+// (StripState::side_view).
+void editor_view_preset(EditorState& state, render::ViewPreset preset);
 // Hides the strip (a plain click in the plot does too): the view shows the synthesis again.
 void editor_clear_strip(EditorState& state);
 // Writes the strip's motions as DIR/strip_00.bvh, strip_01.bvh, ...; returns how many.

@@ -11,6 +11,7 @@
 #include "core/base/parallel_for.h"
 #include "core/motion/motion.h"
 #include "core/motion/root_motion.h"
+#include "render/scene/scene.h"
 #include "ui/engine/build_job.h"
 #include "ui/engine/job.h"
 #include "ui/model/action_log.h"
@@ -138,6 +139,9 @@ struct StripState {
   bool dragging = false;  // a shift-drag is drawing the line: `to` follows the mouse
   Vec2d from, to;
   int count = 5;
+  // The paper's side views (Fig. 11): each figure seen from the side, the row along -Z
+  // (screen right from the Side camera) instead of +X. Key 3 turns it on, 1 off.
+  bool side_view = false;
   std::vector<std::vector<double>> points;  // the full point of each motion
   std::vector<Motion> motions;
   std::vector<MotionSceneCache> scene;  // what the view derives from each motion
@@ -276,6 +280,7 @@ struct EditorState {
   // One-shot requests collected during the frame, handed to the app in the SceneRequest.
   bool want_frame_character = false;
   bool want_reset_view = false;
+  render::ViewPreset want_view_preset = render::ViewPreset::None;  // keys 1 / 3 / 7
   std::string want_screenshot_path;
   bool want_quit = false;
   bool want_open_field = false;  // show the Library tab and focus its path field

@@ -149,14 +149,18 @@ void fill_scene_from(const EditorState& state, const SceneNeeds& needs,
 }
 
 // A strip's motions side by side along +X, a body's width apart, in the synthesis colour:
-// they replace the synthesis and preview while the strip is shown.
+// they replace the synthesis and preview while the strip is shown. In the side view the row
+// runs along -Z (left to right seen from +X) and 1.5 times as far apart: a stride seen from
+// the side is wider than a body seen from the front.
 void fill_strip(const EditorState& state, const std::vector<MotionSceneCache>& caches,
                 render::ViewRequest& req) {
   const StripState& s = state.strip;
   if (s.motions.empty() || caches.size() != s.motions.size()) return;
-  const double step = caches[0].side_by_side_offset_cm;
+  const double step = caches[0].side_by_side_offset_cm * (s.side_view ? 1.5 : 1.0);
   for (size_t i = 0; i < s.motions.size(); ++i) {
-    const Eigen::Vector3d offset(step * static_cast<double>(i), 0, 0);
+    const double along = step * static_cast<double>(i);
+    const Eigen::Vector3d offset =
+        s.side_view ? Eigen::Vector3d(0, 0, -along) : Eigen::Vector3d(along, 0, 0);
     req.skeletons.push_back(
         pose_at(s.motions[i], state.playback, render::kSynthesisedColor, false, offset, caches[i]));
     req.skeletons.back().label = "strip " + std::to_string(i + 1);

@@ -66,4 +66,13 @@ void editor_clear_strip(EditorState& state) {
   ++s.revision;
 }
 
+void editor_view_preset(EditorState& state, render::ViewPreset preset) {
+  static const char* const names[] = {"none", "front", "side", "top"};
+  log_line(state.log, std::string("view ") + names[static_cast<int>(preset)] +
+                          (state.strip.active ? " strip" : ""));
+  state.want_view_preset = preset;
+  if (preset == render::ViewPreset::Front) state.strip.side_view = false;
+  if (preset == render::ViewPreset::Side) state.strip.side_view = true;
+}
+
 }  // namespace manimo::ui

@@ -14,6 +14,7 @@ namespace manimo::ui {
 struct KeyCodes {
   int key_f = 70, key_s = 83, key_o = 79, key_e = 69, key_p = 80, key_r = 82;
   int key_f1 = 290, key_f12 = 301;
+  int key_1 = 49, key_3 = 51, key_7 = 55;  // the digits above the letters
 };
 
 // What a shortcut does; the editor runs one through editor_run_command, whether it came
@@ -24,6 +25,9 @@ enum class Command {
   StepFrame,
   FrameCharacter,
   ResetView,
+  ViewFront,
+  ViewSide,
+  ViewTop,
   PinPoint,
   OpenSpace,
   SaveSpace,
@@ -34,7 +38,7 @@ enum class Command {
 constexpr int kCommandCount = static_cast<int>(Command::ToggleHelp) + 1;
 
 // Which key fires a command: a letter or F-key from KeyCodes, or a named ImGui key.
-enum class Key { None, Space, LeftRight, F, R, P, O, S, E, F1, F12 };
+enum class Key { None, Space, LeftRight, F, R, P, O, S, E, F1, F12, Num1, Num3, Num7 };
 
 struct Shortcut {
   Command command;

@@ -190,6 +190,9 @@ void menu_bar(EditorState& state, const Engine& engine) {
     ImGui::MenuItem("Plot legend", nullptr, &state.options.show_legend);
     command_item(state, engine, Command::FrameCharacter);
     command_item(state, engine, Command::ResetView);
+    command_item(state, engine, Command::ViewFront);
+    command_item(state, engine, Command::ViewSide);
+    command_item(state, engine, Command::ViewTop);
     command_item(state, engine, Command::PinPoint, state.synth.active);
     if (LoadedSpace* s = active_space(state)) {
       ImGui::MenuItem("Regions of influence", nullptr, &s->plot.show_influence);
@@ -338,6 +341,15 @@ void editor_run_command(EditorState& state, const Engine& engine, Command comman
     case Command::ResetView:
       state.want_reset_view = true;
       break;
+    case Command::ViewFront:
+      editor_view_preset(state, render::ViewPreset::Front);
+      break;
+    case Command::ViewSide:
+      editor_view_preset(state, render::ViewPreset::Side);
+      break;
+    case Command::ViewTop:
+      editor_view_preset(state, render::ViewPreset::Top);
+      break;
     case Command::PinPoint:
       editor_pin_current(state);
       break;
@@ -457,9 +469,11 @@ SceneRequest editor_frame(EditorState& state, const Engine& engine,
       state.options.follow_root ? render::CameraMode::FollowRoot : render::CameraMode::Free;
   req.view.camera.frame_requested = state.want_frame_character;
   req.view.camera.reset_requested = state.want_reset_view;
+  req.view.camera.preset = state.want_view_preset;
   req.screenshot_path = state.want_screenshot_path;
   req.quit = state.want_quit;
   state.want_frame_character = state.want_reset_view = false;
+  state.want_view_preset = render::ViewPreset::None;
   state.want_screenshot_path.clear();
   // After every panel and shortcut had its say about pins; not while a text field is being
   // typed in (a pin being renamed), so there is no fsync per keystroke.

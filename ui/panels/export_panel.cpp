@@ -81,6 +81,9 @@ void export_panel(EditorState& state, const Engine& engine) {
   ImGui::InputText("##strip_dir", &e.strip_dir);
   ImGui::SameLine();
   if (ImGui::Button("Export strip")) editor_export_strip(state, engine, e.strip_dir);
+  bool side = state.strip.side_view;
+  if (ImGui::Checkbox("side view (key 3; 1: front)", &side))
+    editor_view_preset(state, side ? render::ViewPreset::Side : render::ViewPreset::Front);
   ImGui::Separator();
 
   ImGui::TextUnformatted("Space file (Ctrl+S save, Ctrl+O open)");

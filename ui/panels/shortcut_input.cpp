@@ -28,6 +28,12 @@ int key_code(const KeyCodes& keys, Key key) {
       return keys.key_f1;
     case Key::F12:
       return keys.key_f12;
+    case Key::Num1:
+      return keys.key_1;
+    case Key::Num3:
+      return keys.key_3;
+    case Key::Num7:
+      return keys.key_7;
     case Key::Space:
       return ImGui::GetKeyIndex(ImGuiKey_Space);
     default:
