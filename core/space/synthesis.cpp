@@ -49,6 +49,16 @@ void nearest_samples(const Eigen::MatrixXd& coords, const Eigen::VectorXd& point
 
 namespace {
 
+// The rest pose stands where the animation starts (the sources' OFFSETs are wherever the
+// first clip began, metres away), so a tool showing both shows one figure.
+void rest_pose_at_start(Motion& m) {
+  if (m.frame_count == 0) return;
+  Skeleton skeleton = m.skeleton();
+  for (int j = 0; j < m.joint_count(); ++j)
+    if (skeleton.joints[j].has_position_channels()) skeleton.joints[j].offset = m.translation(0, j);
+  m.set_skeleton(std::move(skeleton));
+}
+
 // Eq. (5) over the neighbours with weight (the k-th has weight 0 by eq. 4), each source's
 // root track from `cached_track(i)` (nullptr: derived from the motion, as blend_motions
 // would), into `out` (its buffers reused).
@@ -76,21 +86,9 @@ void blend_neighbours(const std::vector<Motion>& samples, const BodyRoot& body_r
   blend_motions(used, used_w, body_root, out, used_tracks);
 }
 
-// The rest pose stands where the animation starts (the sources' OFFSETs are wherever the
-// first clip began, metres away), so a tool showing both shows one figure.
-void rest_pose_at_start(Motion& m) {
-  if (m.frame_count == 0) return;
-  Skeleton skeleton = m.skeleton();
-  for (int j = 0; j < m.joint_count(); ++j)
-    if (skeleton.joints[j].has_position_channels()) skeleton.joints[j].offset = m.translation(0, j);
-  m.set_skeleton(std::move(skeleton));
-}
-
-template <class CachedTrack>
-Status synthesize_at(const Eigen::MatrixXd& coords, const std::vector<Motion>& samples,
-                     const BodyRoot& body_root, const Eigen::VectorXd& point,
-                     const SynthesisOptions& options, double outside_spacing,
-                     const CachedTrack& cached_track, SynthesisResult& r) {
+// Checks the input, then the k nearest samples, their eq. (4) weights and the outside flag.
+Status weigh_at(const Eigen::MatrixXd& coords, size_t sample_count, const Eigen::VectorXd& point,
+                const SynthesisOptions& options, double outside_spacing, SynthesisResult& r) {
   if (point.size() != coords.cols())
     return Error{"the point has " + std::to_string(point.size()) +
                  " coordinates but the space has " + std::to_string(coords.cols()) + " dimensions"};
@@ -98,13 +96,33 @@ Status synthesize_at(const Eigen::MatrixXd& coords, const std::vector<Motion>& s
   if (options.neighbors < 1)
     return Error{"the neighbour count must be at least 1 (got " +
                  std::to_string(options.neighbors) + ")"};
-  if (coords.rows() == 0 || samples.size() != static_cast<size_t>(coords.rows()))
+  if (options.clip_blend < 0)
+    return Error{"the clip blend count must be at least 0 (got " +
+                 std::to_string(options.clip_blend) + ")"};
+  if (coords.rows() == 0 || sample_count != static_cast<size_t>(coords.rows()))
     return Error{"the space has no samples"};
   std::vector<double> distances;
   nearest_samples(coords, point, options.neighbors, r.neighbors, distances);
   r.weights = interpolation_weights(distances);
   r.nearest_distance = distances[0];
   r.outside_data = outside_spacing > 0.0 && r.nearest_distance > outside_spacing;
+  r.clips.clear();
+  return ok_status();
+}
+
+template <class CachedTrack>
+Status synthesize_at(const Eigen::MatrixXd& coords, const std::vector<Motion>& samples,
+                     const BodyRoot& body_root, const Eigen::VectorXd& point,
+                     const SynthesisOptions& options, double outside_spacing,
+                     const CachedTrack& cached_track, SynthesisResult& r) {
+  SynthesisResult weighed;
+  if (Status w = weigh_at(coords, samples.size(), point, options, outside_spacing, weighed); !w)
+    return w;
+  r.neighbors = std::move(weighed.neighbors);
+  r.weights = std::move(weighed.weights);
+  r.nearest_distance = weighed.nearest_distance;
+  r.outside_data = weighed.outside_data;
+  r.clips.clear();
   blend_neighbours(samples, body_root, r.neighbors, r.weights, cached_track, r.motion);
   rest_pose_at_start(r.motion);
   return ok_status();
@@ -118,6 +136,8 @@ Result<SynthesisResult> synthesize(const Eigen::MatrixXd& coords,
                                    const std::vector<Motion>& samples, const BodyRoot& body_root,
                                    const Eigen::VectorXd& point, const SynthesisOptions& options,
                                    double outside_spacing) {
+  if (options.clip_blend > 0)
+    return Error{"blending clips needs the space's recipes (synthesize(const Space&, ...))"};
   SynthesisResult r;
   Status done = synthesize_at(coords, samples, body_root, point, options, outside_spacing,
                               no_cached_track, r);
@@ -127,14 +147,37 @@ Result<SynthesisResult> synthesize(const Eigen::MatrixXd& coords,
 
 Status synthesize_into(const Space& space, const Eigen::VectorXd& point,
                        const SynthesisOptions& options, SynthesisResult& out) {
-  Status done = synthesize_at(
-      space.coords, space.samples, space.body(), point, options, space.max_spacing,
-      [&](int i) { return cached_root_track(space, i); }, out);
-  // A space built to keep an effector's blended trajectory (effector_blend.h).
-  if (done && space.effector.enabled())
-    keep_space_effector(space, out.neighbors, out.weights, out.motion);
-  return done;
+  auto cached = [&](int i) { return cached_root_track(space, i); };
+  if (options.clip_blend <= 0) {
+    Status done = synthesize_at(space.coords, space.samples, space.body(), point, options,
+                                space.max_spacing, cached, out);
+    // A space built to keep an effector's blended trajectory (effector_blend.h).
+    if (done && space.effector.enabled())
+      keep_space_effector(space, out.neighbors, out.weights, out.motion);
+    return done;
+  }
+  // Over the clips (clip_blend.h): eq. (4) over the samples, expanded to the clips.
+  SynthesisResult weighed;
+  if (Status w = weigh_at(space.coords, space.samples.size(), point, options, space.max_spacing,
+                          weighed);
+      !w)
+    return w;
+  weighed.clips = expanded_clip_weights(space, weighed.neighbors, weighed.weights,
+                                        options.clip_blend);
+  std::vector<int> clips;
+  std::vector<double> clip_w;
+  for (const ClipWeight& c : weighed.clips) {
+    clips.push_back(c.clip);
+    clip_w.push_back(c.weight);
+  }
+  weighed.motion = std::move(out.motion);  // its buffers are reused
+  blend_neighbours(space.samples, space.body(), clips, clip_w, cached, weighed.motion);
+  rest_pose_at_start(weighed.motion);
+  if (space.effector.enabled()) keep_space_effector(space, clips, clip_w, weighed.motion);
+  out = std::move(weighed);
+  return ok_status();
 }
+
 
 Result<SynthesisResult> synthesize(const Space& space, const Eigen::VectorXd& point,
                                    const SynthesisOptions& options) {
