@@ -158,12 +158,12 @@ Status synthesize_into(const Space& space, const Eigen::VectorXd& point,
   }
   // Over the clips (clip_blend.h): eq. (4) over the samples, expanded to the clips.
   SynthesisResult weighed;
-  if (Status w = weigh_at(space.coords, space.samples.size(), point, options, space.max_spacing,
-                          weighed);
+  if (Status w =
+          weigh_at(space.coords, space.samples.size(), point, options, space.max_spacing, weighed);
       !w)
     return w;
-  weighed.clips = expanded_clip_weights(space, weighed.neighbors, weighed.weights,
-                                        options.clip_blend);
+  weighed.clips =
+      expanded_clip_weights(space, weighed.neighbors, weighed.weights, options.clip_blend);
   std::vector<int> clips;
   std::vector<double> clip_w;
   for (const ClipWeight& c : weighed.clips) {
@@ -177,7 +177,6 @@ Status synthesize_into(const Space& space, const Eigen::VectorXd& point,
   out = std::move(weighed);
   return ok_status();
 }
-
 
 Result<SynthesisResult> synthesize(const Space& space, const Eigen::VectorXd& point,
                                    const SynthesisOptions& options) {
