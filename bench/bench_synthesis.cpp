@@ -19,7 +19,7 @@ namespace {
 // synthesises again and again can; otherwise a new result each call (synthesize), as the
 // editor's engine does.
 void synthesis_latency(benchmark::State& state, const Space* space, const std::string& why,
-                       bool reuse = false) {
+                       bool reuse = false, const SynthesisOptions& options = {}) {
   if (!space) return state.SkipWithError(why.c_str());
   const Eigen::VectorXd lo = space->coords.colwise().minCoeff(),
                         hi = space->coords.colwise().maxCoeff();
@@ -33,9 +33,9 @@ void synthesis_latency(benchmark::State& state, const Space* space, const std::s
     const auto t0 = std::chrono::steady_clock::now();
     Status done = ok_status();
     if (reuse) {
-      done = synthesize_into(*space, p, {}, kept);
+      done = synthesize_into(*space, p, options, kept);
     } else {
-      auto r = synthesize(*space, p);
+      auto r = synthesize(*space, p, options);
       done = r ? ok_status() : Status(Error{r.error()});
       if (r) benchmark::DoNotOptimize(r->motion.rotations.data());
     }
@@ -101,6 +101,26 @@ void BM_Synthesis_BandaiWalks2000Reusing(benchmark::State& state) {
   synthesis_latency(state, s, why, true);
 }
 
+// Synthesis over the clips (--clip-blend, core/space/clip_blend.h) at the wide k it is for:
+// 32 samples weighed, the 5 largest clips blended.
+void BM_Synthesis_BandaiWalks2000ClipBlend(benchmark::State& state) {
+  std::string why;
+  const Space* s = bandai_walk_space(why);
+  SynthesisOptions wide;
+  wide.neighbors = 32;
+  wide.clip_blend = 5;
+  synthesis_latency(state, s, why, false, wide);
+}
+
+void BM_Synthesis_DemoGrabsClipBlend(benchmark::State& state) {
+  std::string why;
+  const Space* s = demo_space("grab", why);
+  SynthesisOptions wide;
+  wide.neighbors = 32;
+  wide.clip_blend = 5;
+  synthesis_latency(state, s, why, false, wide);
+}
+
 // How latency grows with the sample count: the demo grabs built with N samples (9 = the clips
 // alone, no resampling), CLI defaults otherwise.
 void BM_Synthesis_GrabsBySamples(benchmark::State& state) {
@@ -149,6 +169,14 @@ BENCHMARK(BM_Synthesis_DemoWalksReusing)
     ->UseRealTime()
     ->MeasureProcessCPUTime();
 BENCHMARK(BM_Synthesis_BandaiWalks2000Reusing)
+    ->Unit(benchmark::kMicrosecond)
+    ->UseRealTime()
+    ->MeasureProcessCPUTime();
+BENCHMARK(BM_Synthesis_BandaiWalks2000ClipBlend)
+    ->Unit(benchmark::kMicrosecond)
+    ->UseRealTime()
+    ->MeasureProcessCPUTime();
+BENCHMARK(BM_Synthesis_DemoGrabsClipBlend)
     ->Unit(benchmark::kMicrosecond)
     ->UseRealTime()
     ->MeasureProcessCPUTime();
