@@ -286,6 +286,8 @@ def parse_space(file_bytes):
                 f.take(f"projection.pivot{p}", "i")
             for k in range(pivots * n):
                 f.take(f"projection.pivot_distances[{k}]", "d")
+    if version >= 5:  # the kept effector's joint name ("" for none)
+        f.text("keep_effector")
     assert f.pos == len(f.data), (f.pos, len(f.data))
     return version, f.items
 
