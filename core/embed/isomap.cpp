@@ -159,11 +159,7 @@ struct StageClock {
 };
 }  // namespace
 
-namespace {
-// `reuse`: when set, it is `distances` itself, whose storage becomes the geodesic matrix.
-Result<IsomapResult> run_isomap(const Eigen::MatrixXd& distances, const IsomapOptions& options,
-                                Eigen::MatrixXd* reuse) {
-  const int n = static_cast<int>(distances.rows());
+Status check_isomap_options(int n, const IsomapOptions& options) {
   if (options.dims < 1)
     return Error{"ISOMAP needs at least 1 dimension, got " + std::to_string(options.dims)};
   const int min_n = std::max(3, options.dims + 1);
@@ -176,6 +172,15 @@ Result<IsomapResult> run_isomap(const Eigen::MatrixXd& distances, const IsomapOp
   if (options.epsilon < 0 || !std::isfinite(options.epsilon))
     return Error{"ISOMAP: epsilon must be a positive distance, got " +
                  number_text(options.epsilon)};
+  return ok_status();
+}
+
+namespace {
+// `reuse`: when set, it is `distances` itself, whose storage becomes the geodesic matrix.
+Result<IsomapResult> run_isomap(const Eigen::MatrixXd& distances, const IsomapOptions& options,
+                                Eigen::MatrixXd* reuse) {
+  const int n = static_cast<int>(distances.rows());
+  if (Status valid = check_isomap_options(n, options); !valid) return Error{valid.error()};
   StageClock clock;
   IsomapTimings timings;
   if (const std::string e = check_distances(distances); !e.empty()) return Error{e};

@@ -46,6 +46,10 @@ struct IsomapResult {
   IsomapTimings timings;            // mds_s includes the residual variances
 };
 
+// The checks every ISOMAP of n samples makes of its options first: dims >= 1, at least
+// max(3, dims + 1) samples, neighbors >= 0, a finite epsilon >= 0 (one line each).
+Status check_isomap_options(int n, const IsomapOptions& options);
+
 // `distances`: n x n symmetric feature distances. Errors (one line each): fewer than
 // dims + 1 samples (at least 3), a non-square/non-symmetric/negative/non-finite matrix, all
 // distances zero, an epsilon graph that is disconnected (names the component count), a k-NN

@@ -12,25 +12,38 @@
 
 namespace manimo {
 
-ProjectionPivots choose_projection_pivots(const Eigen::MatrixXd& features,
-                                          const Eigen::MatrixXd& distances, int clip_count) {
-  ProjectionPivots out;
-  const int n = static_cast<int>(features.rows());
-  const int clips = std::clamp(clip_count, 1, std::max(n, 1));
+namespace {
+
+// Farthest-point order over the first `clips` samples, starting at sample 0: each next pivot
+// is the clip farthest from the pivots so far; at most kMaxProjectionPivots.
+template <class Distance>
+std::vector<int> farthest_clip_pivots(int n, int clips, const Distance& distance) {
+  std::vector<int> pivots;
   std::vector<double> nearest_pivot(clips, std::numeric_limits<double>::infinity());
   for (int next = 0;
-       n > 0 && static_cast<int>(out.pivots.size()) < std::min(clips, kMaxProjectionPivots);) {
-    out.pivots.push_back(next);
+       n > 0 && static_cast<int>(pivots.size()) < std::min(clips, kMaxProjectionPivots);) {
+    pivots.push_back(next);
     int far = -1;
     for (int c = 0; c < clips; ++c) {
-      nearest_pivot[c] = std::min(nearest_pivot[c], distances(next, c));
-      if (std::find(out.pivots.begin(), out.pivots.end(), c) == out.pivots.end() &&
+      nearest_pivot[c] = std::min(nearest_pivot[c], distance(next, c));
+      if (std::find(pivots.begin(), pivots.end(), c) == pivots.end() &&
           (far < 0 || nearest_pivot[c] > nearest_pivot[far]))
         far = c;
     }
     if (far < 0) break;
     next = far;
   }
+  return pivots;
+}
+
+}  // namespace
+
+ProjectionPivots choose_projection_pivots(const Eigen::MatrixXd& features,
+                                          const Eigen::MatrixXd& distances, int clip_count) {
+  ProjectionPivots out;
+  const int n = static_cast<int>(features.rows());
+  const int clips = std::clamp(clip_count, 1, std::max(n, 1));
+  out.pivots = farthest_clip_pivots(n, clips, [&](int a, int b) { return distances(a, b); });
   out.distances.resize(static_cast<Eigen::Index>(out.pivots.size()), n);
   for (size_t p = 0; p < out.pivots.size(); ++p)
     out.distances.row(static_cast<Eigen::Index>(p)) =
@@ -44,20 +57,7 @@ ProjectionPivots choose_projection_pivots_of_columns(const Eigen::MatrixXd& by_c
   const int n = static_cast<int>(by_column.cols());
   const int clips = std::clamp(clip_count, 1, std::max(n, 1));
   auto distance = [&](int a, int b) { return (by_column.col(a) - by_column.col(b)).norm(); };
-  std::vector<double> nearest_pivot(clips, std::numeric_limits<double>::infinity());
-  for (int next = 0;
-       n > 0 && static_cast<int>(out.pivots.size()) < std::min(clips, kMaxProjectionPivots);) {
-    out.pivots.push_back(next);
-    int far = -1;
-    for (int c = 0; c < clips; ++c) {
-      nearest_pivot[c] = std::min(nearest_pivot[c], distance(next, c));
-      if (std::find(out.pivots.begin(), out.pivots.end(), c) == out.pivots.end() &&
-          (far < 0 || nearest_pivot[c] > nearest_pivot[far]))
-        far = c;
-    }
-    if (far < 0) break;
-    next = far;
-  }
+  out.pivots = farthest_clip_pivots(n, clips, distance);
   // Pivot by pivot (rows of the result), each column read once per pivot, contiguously.
   out.distances.resize(static_cast<Eigen::Index>(out.pivots.size()), n);
   parallel_for(
