@@ -36,7 +36,7 @@ Eigen::Quaterniond average_aligned_to(const QuatAt& q, const double* w, int n, i
   Eigen::Vector4d sum = aligned_sum([&](int i) { return q(i).coeffs(); }, w, n, q(ref).coeffs());
   const double norm = sum.norm();
   if (!(norm > 1e-12)) return q(ref);
-  sum /= norm;
+  sum *= 1.0 / norm;  // as blend_elements does: the same bits
   return Eigen::Quaterniond(sum.w(), sum.x(), sum.y(), sum.z());
 }
 
@@ -45,37 +45,70 @@ Eigen::Quaterniond average_aligned_to(const QuatAt& q, const double* w, int n, i
 // for all. Two passes: the sums, then the norms of all of them at once, so that the square
 // roots (much of a blend when done one element at a time) run as Eigen's packet operations,
 // two elements per instruction. The same operations as average_aligned_to per element, so
-// the same bits (the demo spaces are reproduced byte for byte).
-void blend_elements(const std::vector<const Motion*>& motions, const double* w, int ref,
-                    Motion& out) {
-  const int k = static_cast<int>(motions.size());
+// the same bits (the demo spaces are reproduced byte for byte). K is the number of sources
+// when it is known at compile time (the loops over them unroll: a blend of 3 or 4 samples
+// ran at half the speed with the count a run-time value), 0 otherwise; `from` holds only
+// sources with a nonzero weight (a zero weight adds nothing, to the bit).
+struct Source {
+  const double* rotation;     // 4 coefficients (x y z w) per element
+  const double* translation;  // 3 per element
+  double w;
+};
+
+template <int K>
+void blend_elements(const Source* from, int count, int ref, Motion& out) {
+  const int k = K > 0 ? K : count;
   const Eigen::Index elements = static_cast<Eigen::Index>(out.rotations.size());
-  using Coeffs = Eigen::Map<const Eigen::Matrix4Xd>;  // a quaternion array as 4 x n (x y z w)
-  using Points = Eigen::Map<const Eigen::Matrix3Xd>;
-  std::vector<Coeffs> rotations;
-  std::vector<Points> translations;
-  for (int i = 0; i < k; ++i) {
-    rotations.emplace_back(motions[i]->rotations.data()->coeffs().data(), 4, elements);
-    translations.emplace_back(motions[i]->translations.data()->data(), 3, elements);
-  }
-  Eigen::Map<Eigen::Matrix4Xd> out_rotations(out.rotations.data()->coeffs().data(), 4, elements);
-  Eigen::Map<Eigen::Matrix3Xd> out_translations(out.translations.data()->data(), 3, elements);
+  using Coeffs = Eigen::Map<const Eigen::Vector4d>;
+  using Point = Eigen::Map<const Eigen::Vector3d>;
+  double* const rotations = out.rotations.data()->coeffs().data();
+  double* const translations = out.translations.data()->data();
   Eigen::ArrayXd norm(elements);  // the squared norms first
   for (Eigen::Index e = 0; e < elements; ++e) {
     Eigen::Vector3d t = Eigen::Vector3d::Zero();
-    for (int i = 0; i < k; ++i) t += w[i] * translations[i].col(e);
-    out_translations.col(e) = t;
-    const Eigen::Vector4d sum =
-        aligned_sum([&](int i) { return rotations[i].col(e); }, w, k, rotations[ref].col(e));
-    out_rotations.col(e) = sum;
+    for (int i = 0; i < k; ++i) t += from[i].w * Point(from[i].translation + 3 * e);
+    Eigen::Map<Eigen::Vector3d>(translations + 3 * e) = t;
+    const Coeffs r(from[ref].rotation + 4 * e);
+    Eigen::Vector4d sum = Eigen::Vector4d::Zero();
+    for (int i = 0; i < k; ++i) {
+      const Coeffs ci(from[i].rotation + 4 * e);
+      // w or -w by a multiplication with exactly 1 or -1, not a branch: which sign a source
+      // gets varies from joint to joint, and mispredicted branches were much of the blend.
+      sum += (from[i].w * (1.0 - 2.0 * static_cast<double>(ci.dot(r) < 0.0))) * ci;
+    }
+    Eigen::Map<Eigen::Vector4d>(rotations + 4 * e) = sum;
     norm[e] = sum.squaredNorm();
   }
   norm = norm.sqrt();
+  // One reciprocal per element, two elements per instruction, then multiplications:
+  // dividing each coefficient was a third of the blend.
+  const Eigen::ArrayXd inverse = norm.inverse();
   for (Eigen::Index e = 0; e < elements; ++e) {
+    Eigen::Map<Eigen::Vector4d> q(rotations + 4 * e);
     if (norm[e] > 1e-12)
-      out_rotations.col(e) /= norm[e];
+      q *= inverse[e];
     else
-      out_rotations.col(e) = rotations[ref].col(e);
+      q = Coeffs(from[ref].rotation + 4 * e);
+  }
+}
+
+void blend_elements(const std::vector<const Motion*>& motions, const double* w, int ref,
+                    Motion& out) {
+  std::vector<Source> from;
+  int from_ref = 0;
+  for (size_t i = 0; i < motions.size(); ++i) {
+    if (w[i] == 0.0) continue;
+    if (static_cast<int>(i) == ref) from_ref = static_cast<int>(from.size());
+    from.push_back({motions[i]->rotations.data()->coeffs().data(),
+                    motions[i]->translations.data()->data(), w[i]});
+  }
+  const int count = static_cast<int>(from.size());
+  switch (count) {
+    case 2: return blend_elements<2>(from.data(), count, from_ref, out);
+    case 3: return blend_elements<3>(from.data(), count, from_ref, out);
+    case 4: return blend_elements<4>(from.data(), count, from_ref, out);
+    case 5: return blend_elements<5>(from.data(), count, from_ref, out);
+    default: return blend_elements<0>(from.data(), count, from_ref, out);
   }
 }
 }  // namespace

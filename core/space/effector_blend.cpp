@@ -4,55 +4,92 @@
 #include <cmath>
 
 #include "core/base/parallel_for.h"
-#include "core/motion/two_bone_ik.h"
+#include "core/motion/reach_frames.h"
 #include "core/space/space.h"
 
 namespace manimo {
 
 namespace {
 
-// World positions and orientations along the chain's path, one frame at a time.
-struct ChainPose {
-  std::vector<Eigen::Vector3d> pos;
-  std::vector<Eigen::Quaterniond> rot;
+// The pass works on blocks of this many frames at once: fixed-size arrays, so every
+// expression of reach_keeping_bend_frames runs on the stack, two frames per instruction.
+constexpr int kBlock = 8;
+using Block = Eigen::Array<double, kBlock, 1>;
+using Vecs = Vec3s<Block>;
+using Rots = Quats<Block>;
 
-  void pose(const Motion& m, const EffectorChain& c, int frame) {
-    const size_t n = c.path.size();
-    pos.resize(n);
-    rot.resize(n);
-    for (size_t k = 0; k < n; ++k) {
-      const int j = c.path[k];
-      const Eigen::Quaterniond& r = m.rotation(frame, j);
-      const Eigen::Vector3d& t = m.translation(frame, j);
-      if (k == 0) {
-        rot[k] = r, pos[k] = t;
-      } else {
-        pos[k] = pos[k - 1] + rot[k - 1] * t;
-        rot[k] = rot[k - 1] * r;
+// Frame `first + i` for lane i of a block; past the motion's end, its last frame again (those
+// lanes are computed and dropped).
+int frame_of(const Motion& m, int first, int i) { return std::min(first + i, m.frame_count - 1); }
+
+Rots gather_rotations(const Motion& m, int joint, int first) {
+  Rots q;
+  for (int i = 0; i < kBlock; ++i) {
+    const Eigen::Quaterniond& r = m.rotation(frame_of(m, first, i), joint);
+    q.w[i] = r.w(), q.x[i] = r.x(), q.y[i] = r.y(), q.z[i] = r.z();
+  }
+  return q;
+}
+void scatter_rotations(const Rots& q, int joint, int first, Motion& m) {
+  for (int i = 0; i < kBlock && first + i < m.frame_count; ++i)
+    m.rotation(first + i, joint) = Eigen::Quaterniond(q.w[i], q.x[i], q.y[i], q.z[i]);
+}
+Vecs gather_translations(const Motion& m, int joint, int first) {
+  Vecs t;
+  for (int i = 0; i < kBlock; ++i) {
+    const Eigen::Vector3d& v = m.translation(frame_of(m, first, i), joint);
+    t.x[i] = v.x(), t.y[i] = v.y(), t.z[i] = v.z();
+  }
+  return t;
+}
+
+// World positions and orientations along the chain's path for one block of frames: what
+// the pass reads (the body root's, the limb root's parent's and the limb's three joints').
+struct ChainBlock {
+  Vecs body_pos, root, mid, end;
+  Rots body_rot, above, root_world;
+
+  ChainBlock(const Motion& m, const EffectorChain& c, int root_at, int first) {
+    using namespace reach_detail;
+    const int n = static_cast<int>(c.path.size());
+    Vecs p = gather_translations(m, c.path[0], first);
+    Rots r = gather_rotations(m, c.path[0], first);
+    for (int k = 0; k < n; ++k) {
+      if (k > 0) {
+        const Vecs step = rotate(r, gather_translations(m, c.path[k], first));
+        p = {p.x + step.x, p.y + step.y, p.z + step.z};
+        if (k + 1 < n) r = multiply(r, gather_rotations(m, c.path[k], first));  // not the end's
       }
+      if (k == root_at) body_pos = p, body_rot = r;
+      if (k == n - 4) above = r;
+      if (k == n - 3) root = p, root_world = r;
+      if (k == n - 2) mid = p;
+      if (k == n - 1) end = p;
     }
   }
 };
 
-// The body frame of one frame: the floor point below the body root and the heading's
-// sine and cosine (forward = (sin h, 0, cos h)).
-struct FrameBasis {
-  Eigen::Vector3d origin;
-  double s = 0, c = 1;
+// The body frame of each frame of a block: the floor point below the body root and the
+// heading's sine and cosine (forward = (sin h, 0, cos h)).
+struct BasisBlock {
+  Block origin_x, origin_z, s, c;
 
-  FrameBasis(const Eigen::Vector3d& root, const Eigen::Quaterniond& root_world,
-             const Eigen::Vector3d& forward_local)
-      : origin(root.x(), 0.0, root.z()) {
-    const Eigen::Vector3d f = root_world * forward_local;
-    const double len = std::hypot(f.x(), f.z());
-    if (len > 1e-12) s = f.x() / len, c = f.z() / len;
+  BasisBlock(const ChainBlock& chain, const Eigen::Vector3d& forward_local) {
+    const Vecs local{Block::Constant(forward_local.x()), Block::Constant(forward_local.y()),
+                     Block::Constant(forward_local.z())};
+    const Vecs f = reach_detail::rotate(chain.body_rot, local);
+    const Block len = (f.x * f.x + f.z * f.z).sqrt();
+    const Eigen::Array<bool, kBlock, 1> turns = len > 1e-12;
+    s = turns.select(f.x / len, Block::Zero());
+    c = turns.select(f.z / len, Block::Ones());
+    origin_x = chain.body_pos.x, origin_z = chain.body_pos.z;
   }
-  Eigen::Vector3d to_body(const Eigen::Vector3d& w) const {
-    const Eigen::Vector3d d = w - origin;
-    return {d.x() * c - d.z() * s, d.y(), d.x() * s + d.z() * c};
+  Vecs to_body(const Vecs& w) const {
+    const Block dx = w.x - origin_x, dz = w.z - origin_z;
+    return {dx * c - dz * s, w.y, dx * s + dz * c};
   }
-  Eigen::Vector3d to_world(const Eigen::Vector3d& b) const {
-    return origin + Eigen::Vector3d(b.x() * c + b.z() * s, b.y(), -b.x() * s + b.z() * c);
+  Vecs to_world(const Vecs& b) const {
+    return {origin_x + b.x * c + b.z * s, b.y, origin_z - b.x * s + b.z * c};
   }
 };
 
@@ -92,11 +129,11 @@ EffectorTrack effector_track(const Motion& m, const EffectorChain& c) {
   if (!c.enabled()) return t;
   const int root_at = path_index_of(c, c.body_root);
   t.resize(static_cast<size_t>(m.frame_count));
-  ChainPose p;
-  for (int f = 0; f < m.frame_count; ++f) {
-    p.pose(m, c, f);
-    const FrameBasis basis(p.pos[root_at], p.rot[root_at], c.forward_local);
-    t[f] = basis.to_body(p.pos.back());
+  for (int first = 0; first < m.frame_count; first += kBlock) {
+    const ChainBlock chain(m, c, root_at, first);
+    const Vecs body = BasisBlock(chain, c.forward_local).to_body(chain.end);
+    for (int i = 0; i < kBlock && first + i < m.frame_count; ++i)
+      t[first + i] = Eigen::Vector3d(body.x[i], body.y[i], body.z[i]);
   }
   return t;
 }
@@ -114,15 +151,26 @@ void keep_effector(const EffectorChain& c, const std::vector<const EffectorTrack
   const int root_at = path_index_of(c, c.body_root);
   const int n = static_cast<int>(c.path.size());
   const int shoulder = c.path[n - 3], elbow = c.path[n - 2];
-  ChainPose p;
-  for (int f = 0; f < out.frame_count; ++f) {
-    Eigen::Vector3d goal_body = Eigen::Vector3d::Zero();
-    for (int i = 0; i < k; ++i) goal_body += (weights[i] / total) * (*tracks[i])[f];
-    p.pose(out, c, f);
-    const FrameBasis basis(p.pos[root_at], p.rot[root_at], c.forward_local);
-    reach_keeping_bend(p.pos[n - 3], p.pos[n - 2], p.pos[n - 1], p.rot[n - 4], p.rot[n - 3],
-                       basis.to_world(goal_body), out.rotation(f, shoulder),
-                       out.rotation(f, elbow));
+  std::vector<double> w(k);
+  for (int i = 0; i < k; ++i) w[i] = weights[i] / total;
+  for (int first = 0; first < out.frame_count; first += kBlock) {
+    Vecs goal_body{Block::Zero(), Block::Zero(), Block::Zero()};
+    for (int f = 0; f < kBlock; ++f) {
+      const int frame = frame_of(out, first, f);
+      for (int i = 0; i < k; ++i) {
+        const Eigen::Vector3d& p = (*tracks[i])[frame];
+        goal_body.x[f] += w[i] * p.x(), goal_body.y[f] += w[i] * p.y(),
+            goal_body.z[f] += w[i] * p.z();
+      }
+    }
+    const ChainBlock chain(out, c, root_at, first);
+    const Vecs goal = BasisBlock(chain, c.forward_local).to_world(goal_body);
+    Rots root_local = gather_rotations(out, shoulder, first);
+    Rots mid_local = gather_rotations(out, elbow, first);
+    reach_keeping_bend_frames(chain.root, chain.mid, chain.end, chain.above, chain.root_world,
+                              goal, root_local, mid_local);
+    scatter_rotations(root_local, shoulder, first, out);
+    scatter_rotations(mid_local, elbow, first, out);
   }
 }
 
