@@ -55,6 +55,8 @@ struct Source {
   double w;
 };
 
+constexpr Eigen::Index kAhead = 24;  // elements prefetched ahead of the sums
+
 template <int K>
 void blend_elements(const Source* from, int count, int ref, Motion& out) {
   const int k = K > 0 ? K : count;
@@ -65,6 +67,13 @@ void blend_elements(const Source* from, int count, int ref, Motion& out) {
   double* const translations = out.translations.data()->data();
   Eigen::ArrayXd norm(elements);  // the squared norms first
   for (Eigen::Index e = 0; e < elements; ++e) {
+    // The sources are rarely in cache (a click picks samples anywhere in the space): ask for
+    // them a few hundred bytes ahead of the sums, as the hardware alone did not.
+    if (e % 2 == 0)
+      for (int i = 0; i < k; ++i) {
+        __builtin_prefetch(from[i].rotation + 4 * (e + kAhead));
+        if (e % 4 == 0) __builtin_prefetch(from[i].translation + 3 * (e + kAhead));
+      }
     Eigen::Vector3d t = Eigen::Vector3d::Zero();
     for (int i = 0; i < k; ++i) t += from[i].w * Point(from[i].translation + 3 * e);
     Eigen::Map<Eigen::Vector3d>(translations + 3 * e) = t;
@@ -104,11 +113,16 @@ void blend_elements(const std::vector<const Motion*>& motions, const double* w, 
   }
   const int count = static_cast<int>(from.size());
   switch (count) {
-    case 2: return blend_elements<2>(from.data(), count, from_ref, out);
-    case 3: return blend_elements<3>(from.data(), count, from_ref, out);
-    case 4: return blend_elements<4>(from.data(), count, from_ref, out);
-    case 5: return blend_elements<5>(from.data(), count, from_ref, out);
-    default: return blend_elements<0>(from.data(), count, from_ref, out);
+    case 2:
+      return blend_elements<2>(from.data(), count, from_ref, out);
+    case 3:
+      return blend_elements<3>(from.data(), count, from_ref, out);
+    case 4:
+      return blend_elements<4>(from.data(), count, from_ref, out);
+    case 5:
+      return blend_elements<5>(from.data(), count, from_ref, out);
+    default:
+      return blend_elements<0>(from.data(), count, from_ref, out);
   }
 }
 }  // namespace

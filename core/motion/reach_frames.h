@@ -49,10 +49,9 @@ Vec3s<A> rotate_inverse(const Quats<A>& q, const Vec3s<A>& v) {
 }
 template <class A>
 Quats<A> multiply(const Quats<A>& a, const Quats<A>& b) {
-  return {a.w * b.w - a.x * b.x - a.y * b.y - a.z * b.z,
-          a.w * b.x + a.x * b.w + a.y * b.z - a.z * b.y,
-          a.w * b.y - a.x * b.z + a.y * b.w + a.z * b.x,
-          a.w * b.z + a.x * b.y - a.y * b.x + a.z * b.w};
+  return {
+      a.w * b.w - a.x * b.x - a.y * b.y - a.z * b.z, a.w * b.x + a.x * b.w + a.y * b.z - a.z * b.y,
+      a.w * b.y - a.x * b.z + a.y * b.w + a.z * b.x, a.w * b.z + a.x * b.y - a.y * b.x + a.z * b.w};
 }
 template <class A>
 Quats<A> normalized(const Quats<A>& q) {
@@ -120,7 +119,8 @@ void reach_keeping_bend_frames(const Vec3s<A>& S, const Vec3s<A>& E, const Vec3s
   const A sin_turn = sin_new * cos_old - cos_new * sin_old;
   A c_half = (0.5 * (1.0 + cos_turn)).max(0.0).sqrt();
   const A s_far = (0.5 * (1.0 - cos_turn)).max(0.0).sqrt();  // |sin| of a half turn near pi
-  A s_half = (c_half > 1e-6).select(sin_turn / (2.0 * c_half), (sin_turn < 0).select(-s_far, s_far));
+  A s_half =
+      (c_half > 1e-6).select(sin_turn / (2.0 * c_half), (sin_turn < 0).select(-s_far, s_far));
   const A half_norm = (c_half * c_half + s_half * s_half).sqrt();  // keep it a unit quaternion
   c_half /= half_norm, s_half /= half_norm;
   const A inv_axis = bends.select(1.0 / axis_norm, zero);
@@ -133,7 +133,8 @@ void reach_keeping_bend_frames(const Vec3s<A>& S, const Vec3s<A>& E, const Vec3s
   const Vec3s<A> hinge_local = rotate_inverse(root_world, hinge);  // in the root's frame
   const Quats<A> identity{one, zero, zero, zero};
   const Quats<A> r_mid_local = select(
-      bends, Quats<A>{c_half, s_half * hinge_local.x, s_half * hinge_local.y, s_half * hinge_local.z},
+      bends,
+      Quats<A>{c_half, s_half * hinge_local.x, s_half * hinge_local.y, s_half * hinge_local.z},
       identity);
   // Root: the smallest rotation taking the bent chain's end direction onto the goal's
   // (none when the two are opposite: the chain is never turned around), in its parent's
@@ -142,9 +143,9 @@ void reach_keeping_bend_frames(const Vec3s<A>& S, const Vec3s<A>& E, const Vec3s
   const A scale = dot(bent, bent).sqrt() * dot(to_goal, to_goal).sqrt();
   const Mask swings = dot(c, c).sqrt() >= 1e-12 * scale.max(1.0);
   const Vec3s<A> c_local = rotate_inverse(above_world, c);
-  const Quats<A> r_root_local =
-      select(swings, normalized(Quats<A>{scale + dot(bent, to_goal), c_local.x, c_local.y, c_local.z}),
-             identity);
+  const Quats<A> r_root_local = select(
+      swings, normalized(Quats<A>{scale + dot(bent, to_goal), c_local.x, c_local.y, c_local.z}),
+      identity);
   // World turns as local ones: the root turns in its parent's frame, the middle joint in the
   // root's (before the root's own turn, which carries it along). Each keeps its sign
   // continuous with the quaternion it replaces.

@@ -1,9 +1,9 @@
 #include "core/motion/two_bone_ik.h"
 
-#include "core/motion/reach_frames.h"
-
 #include <algorithm>
 #include <cmath>
+
+#include "core/motion/reach_frames.h"
 
 namespace manimo {
 
@@ -68,8 +68,8 @@ bool reach_keeping_bend(const Eigen::Vector3d& S, const Eigen::Vector3d& E,
   };
   Quats<One> root = quat(root_local), mid = quat(mid_local);
   Eigen::Array<bool, 1, 1> reached;
-  reach_keeping_bend_frames(vec(S), vec(E), vec(W), quat(above_world), quat(root_world),
-                            vec(goal), root, mid, &reached);
+  reach_keeping_bend_frames(vec(S), vec(E), vec(W), quat(above_world), quat(root_world), vec(goal),
+                            root, mid, &reached);
   root_local = Eigen::Quaterniond(root.w(0), root.x(0), root.y(0), root.z(0));
   mid_local = Eigen::Quaterniond(mid.w(0), mid.x(0), mid.y(0), mid.z(0));
   return reached(0);

@@ -167,8 +167,8 @@ void keep_effector(const EffectorChain& c, const std::vector<const EffectorTrack
     const Vecs goal = BasisBlock(chain, c.forward_local).to_world(goal_body);
     Rots root_local = gather_rotations(out, shoulder, first);
     Rots mid_local = gather_rotations(out, elbow, first);
-    reach_keeping_bend_frames(chain.root, chain.mid, chain.end, chain.above, chain.root_world,
-                              goal, root_local, mid_local);
+    reach_keeping_bend_frames(chain.root, chain.mid, chain.end, chain.above, chain.root_world, goal,
+                              root_local, mid_local);
     scatter_rotations(root_local, shoulder, first, out);
     scatter_rotations(mid_local, elbow, first, out);
   }

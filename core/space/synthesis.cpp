@@ -35,16 +35,26 @@ std::vector<double> interpolation_weights(const std::vector<double>& d) {
 void nearest_samples(const Eigen::MatrixXd& coords, const Eigen::VectorXd& point, int k,
                      std::vector<int>& indices, std::vector<double>& distances) {
   const int n = static_cast<int>(coords.rows());
-  k = std::min(k, n);
-  std::vector<std::pair<double, int>> all(n);
-  for (int i = 0; i < n; ++i) all[i] = {(coords.row(i).transpose() - point).squaredNorm(), i};
-  std::partial_sort(all.begin(), all.begin() + k, all.end());
+  k = std::max(0, std::min(k, n));
+  // The k best (squared distance, index) pairs so far, in order (ties by index, as a sort of
+  // the pairs would give): one pass, nothing allocated, and a sample farther than the k-th
+  // costs one comparison. It runs once a synthesis, over every sample.
   indices.resize(k);
   distances.resize(k);
-  for (int i = 0; i < k; ++i) {
-    indices[i] = all[i].second;
-    distances[i] = std::sqrt(all[i].first);
+  if (k == 0) return;
+  int kept = 0;
+  for (int i = 0; i < n; ++i) {
+    const double d2 = (coords.row(i).transpose() - point).squaredNorm();
+    if (kept == k && !(d2 < distances[k - 1])) continue;  // ties keep the lower index
+    int at = kept < k ? kept++ : k - 1;
+    for (; at > 0 && d2 < distances[at - 1]; --at) {
+      distances[at] = distances[at - 1];
+      indices[at] = indices[at - 1];
+    }
+    distances[at] = d2;
+    indices[at] = i;
   }
+  for (double& d : distances) d = std::sqrt(d);
 }
 
 namespace {
