@@ -158,6 +158,63 @@ TEST_CASE("synthesis keeps the wrist on its sources' blended trajectory; dense s
   CHECK(dense_worst < 1e-6);
 }
 
+// The pass runs on blocks of frames (core/motion/reach_frames.h); a motion whose length is
+// not a multiple of the block, or shorter than one, must come out as the one-frame IK gives
+// frame by frame, and the frames past the end must not be written.
+TEST_CASE("keep_effector on blocks of frames equals reach_keeping_bend frame by frame") {
+  const Space& s = grab_space_keeping_wrist();
+  const EffectorChain& c = s.effector;
+  const size_t n = c.path.size();
+  const int shoulder = c.path[n - 3], elbow = c.path[n - 2], above = c.path[n - 4];
+  const std::vector<int> sources{0, 4, 8};
+  const std::vector<double> weights{0.5, 0.3, 0.2};
+  for (int frames : {1, 2, 7, 8, 9, 15, 16, 17, 90}) {
+    CAPTURE(frames);
+    std::vector<Motion> cut(sources.size());
+    std::vector<const Motion*> from;
+    std::vector<EffectorTrack> tracks;
+    for (size_t i = 0; i < sources.size(); ++i) {
+      const Motion& m = s.samples[sources[i]];
+      cut[i] = m;
+      cut[i].frame_count = frames;
+      cut[i].rotations.resize(static_cast<size_t>(frames) * m.joint_count());
+      cut[i].translations.resize(static_cast<size_t>(frames) * m.joint_count());
+      from.push_back(&cut[i]);
+      tracks.push_back(effector_track(cut[i], c));
+    }
+    std::vector<const EffectorTrack*> use;
+    for (const EffectorTrack& t : tracks) use.push_back(&t);
+    Motion blocks = blend_motions(from, weights, s.body());
+    Motion by_frame = blocks;
+    keep_effector(c, use, weights, blocks);
+    for (int f = 0; f < frames; ++f) {
+      const WorldPose p = forward_kinematics(by_frame, f);
+      // The goal: the weighted mean of the tracks, from the body frame to the world.
+      Eigen::Vector3d goal_body = Eigen::Vector3d::Zero();
+      for (size_t i = 0; i < tracks.size(); ++i) goal_body += weights[i] * tracks[i][f];
+      const Eigen::Vector3d root = p.positions[c.body_root];
+      const Eigen::Vector3d fwd = p.orientations[c.body_root] * c.forward_local;
+      const double len = std::sqrt(fwd.x() * fwd.x() + fwd.z() * fwd.z());
+      const double sn = fwd.x() / len, cs = fwd.z() / len;
+      const Eigen::Vector3d goal(root.x() + goal_body.x() * cs + goal_body.z() * sn, goal_body.y(),
+                                 root.z() - goal_body.x() * sn + goal_body.z() * cs);
+      reach_keeping_bend(p.positions[shoulder], p.positions[elbow], p.positions[c.effector()],
+                         p.orientations[above], p.orientations[shoulder], goal,
+                         by_frame.rotation(f, shoulder), by_frame.rotation(f, elbow));
+      for (int j : {shoulder, elbow})
+        CHECK((blocks.rotation(f, j).coeffs() - by_frame.rotation(f, j).coeffs()).norm() < 1e-12);
+    }
+    CHECK(blocks.rotations.size() == static_cast<size_t>(frames) * s.skeleton.joint_count());
+    // And the wrist is where the tracks' mean puts it.
+    CHECK(largest_gap(effector_track(blocks, c), [&] {
+            EffectorTrack t(frames, Eigen::Vector3d::Zero());
+            for (int f = 0; f < frames; ++f)
+              for (size_t i = 0; i < tracks.size(); ++i) t[f] += weights[i] * tracks[i][f];
+            return t;
+          }()) < 1e-9);
+  }
+}
+
 TEST_CASE("the kept wrist moves smoothly: no frame-to-frame pop beyond eq. (5)'s own") {
   const Space& s = grab_space_keeping_wrist();
   Space plain = s;
