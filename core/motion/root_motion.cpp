@@ -58,12 +58,20 @@ void integrate_root_motion(const RootMotion& root, int body_root, Motion& motion
   const Eigen::Quaterniond pinv = parent.rotation.conjugate();
   double h = root.start_heading_rad;
   Eigen::Vector2d xz = root.start_xz;
+  double cos_h = 1.0, sin_h = 0.0;  // of the previous frame's heading
   for (int f = 0; f < root.frame_count() && f < motion.frame_count; ++f) {
     if (f > 0) {
-      xz += rotate_xz(root.step_xz[f], h);
+      const Eigen::Vector2d& step = root.step_xz[f];
+      xz += Eigen::Vector2d(cos_h * step.x() + sin_h * step.y(),
+                            -sin_h * step.x() + cos_h * step.y());
       h += root.turn_rad[f];
     }
-    const Eigen::Quaterniond world_r = (yaw_rotation(h) * root.tilt[f]).normalized();
+    // One sine and cosine a frame, of the half heading (the yaw quaternion, as
+    // yaw_rotation gives it); the next frame's step turns by the double-angle values.
+    const double half_s = std::sin(0.5 * h), half_c = std::cos(0.5 * h);
+    cos_h = half_c * half_c - half_s * half_s, sin_h = 2.0 * half_s * half_c;
+    const Eigen::Quaterniond yaw(half_c, 0.0, half_s, 0.0);
+    const Eigen::Quaterniond world_r = (yaw * root.tilt[f]).normalized();
     const Eigen::Vector3d world_t(xz.x(), root.height[f], xz.y());
     Eigen::Quaterniond local_r = (pinv * world_r).normalized();
     if (f > 0 && local_r.dot(motion.rotation(f - 1, body_root)) < 0)

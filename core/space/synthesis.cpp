@@ -42,9 +42,13 @@ void nearest_samples(const Eigen::MatrixXd& coords, const Eigen::VectorXd& point
   indices.resize(k);
   distances.resize(k);
   if (k == 0) return;
+  const bool two_dims = coords.cols() == 2;
+  const auto square = [](double x) { return x * x; };
   int kept = 0;
   for (int i = 0; i < n; ++i) {
-    const double d2 = (coords.row(i).transpose() - point).squaredNorm();
+    // The plane (nearly every space) without the general expression's overhead: the same sum.
+    const double d2 = two_dims ? square(coords(i, 0) - point[0]) + square(coords(i, 1) - point[1])
+                               : (coords.row(i).transpose() - point).squaredNorm();
     if (kept == k && !(d2 < distances[k - 1])) continue;  // ties keep the lower index
     int at = kept < k ? kept++ : k - 1;
     for (; at > 0 && d2 < distances[at - 1]; --at) {
