@@ -94,7 +94,7 @@ manimo_library(manimo_embed core/embed DEPS manimo_prep Spectra::Spectra nanofla
 manimo_library(manimo_space core/space DEPS manimo_embed manimo_bvh)
 manimo_library(manimo_demo core/demo DEPS manimo_space nlohmann_json::nlohmann_json)
 # core/eval/: `manimo eval`'s measurement, report and PNG chart (stb).
-manimo_library(manimo_eval core/eval DEPS manimo_space nlohmann_json::nlohmann_json PkgConfig::STB)
+manimo_library(manimo_eval core/eval DEPS manimo_control nlohmann_json::nlohmann_json PkgConfig::STB)
 # Physical quantities of motions and solving a space for targets (docs/control.md).
 manimo_library(manimo_control core/control DEPS manimo_space PkgConfig::NLOPT)
 add_library(manimo_core INTERFACE)  # all of core/, for the command line, tests and benchmarks

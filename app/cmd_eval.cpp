@@ -1,5 +1,6 @@
 // manimo eval CLIPS... [--holdout CLIPS...] [--leave-one-out] [--samples N] [--json]
 //             [--neighbors K] [--synth-neighbors K] [--clip-blend M] [--dims D] [--seed S]
+//             [--no-refine]
 //             [--report FILE.json] [--chart FILE.png]
 // Builds the space(s), measures (core/eval/evaluation.h), writes the JSON report and the
 // PNG chart, and prints a summary (or, with --json, the report) on stdout. Progress goes to
@@ -113,6 +114,9 @@ void add_eval_command(CLI::App& cli, Action& action) {
       ->capture_default_str();
   c->add_option("--seed", args->options.parameters.seed, "Random seed of the resampling")
       ->capture_default_str();
+  c->add_flag("!--no-refine", args->options.refine_projection,
+              "Synthesise at the ISOMAP point of each held-out clip, not at the point refined to "
+              "where synthesis is nearest the clip (as manimo project --no-refine)");
   c->add_option("--lambda", args->options.parameters.lambda,
                 "Resampling threshold scale of eq. (3), as build's")
       ->capture_default_str();

@@ -1,4 +1,5 @@
-// `manimo project SPACE CLIP...`: one JSON line per clip (file, coordinates, nearest, distance).
+// `manimo project SPACE CLIP... [--no-refine]`: one JSON line per clip (file, coordinates,
+// the ISOMAP point they were refined from, nearest clip, feature distances).
 #include <cstdio>
 #include <memory>
 #include <nlohmann/json.hpp>
@@ -9,6 +10,7 @@
 #include "app/commands.h"
 #include "app/json_numbers.h"
 #include "app/json_output.h"
+#include "core/control/projection_refine.h"
 #include "core/space/sample_replay.h"
 #include "core/space/space_file.h"
 #include "core/space/space_projection.h"
@@ -22,6 +24,8 @@ struct ProjectArgs {
   std::string space;
   std::vector<std::string> clips;
   ConventionArgs convention;
+  bool refine = true;
+  int neighbors = 4;  // k of the syntheses the refinement compares, as `manimo synth` uses
 };
 
 int run_project(const ProjectArgs& a) {
@@ -37,12 +41,22 @@ int run_project(const ProjectArgs& a) {
   for (const SourceClip& c : *clips) {
     auto p = project_clip(*space, *projector, c);
     if (!p) return fail(p.error());
-    std::vector<double> coords(p->coordinates.data(),
-                               p->coordinates.data() + p->coordinates.size());
+    const auto list = [](const Eigen::VectorXd& v) {
+      return std::vector<double>(v.data(), v.data() + v.size());
+    };
     json line = {{"file", c.file},
-                 {"coordinates", coords},
+                 {"coordinates", list(p->coordinates)},
                  {"nearest", space->clips[p->nearest_clip].name},
                  {"distance", p->nearest_distance}};
+    if (a.refine) {
+      SynthesisOptions so;
+      so.neighbors = a.neighbors;
+      auto r = refine_projected_point(*space, projector->basis, p->feature, p->coordinates, so);
+      if (!r) return fail((c.file.empty() ? c.name : c.file) + ": " + r.error());
+      line["coordinates"] = list(r->coordinates);
+      line["isomap_coordinates"] = list(p->coordinates);
+      line["synthesis_distance"] = {{"isomap", r->distance_before}, {"refined", r->distance_after}};
+    }
     print_json_line(line, "project");
   }
   return 0;
@@ -60,6 +74,14 @@ void add_project_command(CLI::App& cli, Action& action) {
   c->add_option("CLIP", args->clips, "Clips (BVH, FBX, glTF, Collada) of the space's motion type")
       ->required();
   add_convention_options(c, args->convention);
+  c->add_flag("!--no-refine", args->refine,
+              "Report the ISOMAP out-of-sample point alone; by default it is refined to the "
+              "nearby point where synthesis is nearest the clip (its feature distance before "
+              "and after is printed)");
+  c->add_option("--neighbors", args->neighbors,
+                "k of the syntheses compared while refining (as manimo synth --neighbors)")
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber);
   c->callback([args, &action] { action = [args] { return run_project(*args); }; });
 }
 

@@ -16,6 +16,7 @@
 
 #include "bench/bench_support.h"
 #include "core/bvh/clip_file.h"
+#include "core/control/projection_refine.h"
 #include "core/space/sample_replay.h"
 #include "core/space/space_file.h"
 #include "core/space/space_projection.h"
@@ -57,7 +58,9 @@ SourceClip read_clip(const std::string& path) {
 }
 
 void BM_ProjectClip_BandaiWalks2000(benchmark::State& state) {
-  const bool stored = state.range(0) == 1;
+  // 0: ISOMAP re-run (old files); 1: stored terms; 2: stored terms and the refinement that
+  // `manimo project` adds by default (core/control/projection_refine.h).
+  const bool stored = state.range(0) >= 1, refine = state.range(0) == 2;
   std::string why;
   const WalkFile* f = walk_file(why);
   if (!f) return state.SkipWithError(why.c_str());
@@ -74,6 +77,12 @@ void BM_ProjectClip_BandaiWalks2000(benchmark::State& state) {
     auto r = project_clip(*space, *projector, clip);
     if (!r) return state.SkipWithError(r.error().c_str());
     benchmark::DoNotOptimize(r->coordinates.data());
+    if (refine) {
+      auto refined = refine_projected_point(*space, projector->basis, r->feature, r->coordinates);
+      if (!refined) return state.SkipWithError(refined.error().c_str());
+      benchmark::DoNotOptimize(refined->coordinates.data());
+      state.counters["syntheses"] = refined->evaluations;
+    }
     compared = r->compared;
   }
   state.counters["compared"] = compared;
@@ -151,6 +160,7 @@ void BM_ProjectAgreement_BandaiWalks2000(benchmark::State& state) {
 
 BENCHMARK(BM_ProjectClip_BandaiWalks2000)
     ->ArgName("stored")
+    ->Arg(2)
     ->Arg(1)
     ->Arg(0)
     ->Unit(benchmark::kMillisecond)

@@ -217,8 +217,12 @@ def rows_for(d):
     # 4b. `project` and `synth` end to end after start-up (read, decode, work, write), beside
     # the old path measured in the same run; ratio = old / new.
     for new_name, old_name, what, old_what, budget in [
+        ("BM_ProjectClip_BandaiWalks2000/stored:2", "BM_ProjectClip_BandaiWalks2000/stored:0",
+         "`project` of one clip, Bandai walk space, as the command does it: stored projection terms, "
+         "then the point refined to where synthesis is nearest the clip",
+         "re-running its ISOMAP (space files of versions 1-3), no refinement", 0.050),
         ("BM_ProjectClip_BandaiWalks2000/stored:1", "BM_ProjectClip_BandaiWalks2000/stored:0",
-         "`project` of one clip, Bandai walk space: stored projection terms, samples replayed on demand",
+         "`project --no-refine` of one clip, Bandai walk space: stored projection terms, samples replayed on demand",
          "re-running its ISOMAP (space files of versions 1-3)", 0.050),
         ("BM_SynthEndToEnd_BandaiWalks2000/on_demand:1", "BM_SynthEndToEnd_BandaiWalks2000/on_demand:0",
          "`synth` end to end, Bandai walk space: the blended samples replayed on demand",

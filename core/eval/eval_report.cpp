@@ -24,9 +24,12 @@ nlohmann::json eval_report_json(const EvalReport& r) {
   json held = json::array();
   for (const HeldOutResult& h : r.held_out) {
     std::vector<double> point(h.point.data(), h.point.data() + h.point.size());
+    std::vector<double> isomap(h.isomap_point.data(),
+                               h.isomap_point.data() + h.isomap_point.size());
     held.push_back({{"name", h.name},
                     {"label", h.label},
                     {"point", point},
+                    {"isomap_point", isomap},
                     {"outside", h.outside},
                     {"synthesis_error", number(h.synthesis_error)},
                     {"nearest_clip_error", number(h.nearest_clip_error)},

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 
+#include "core/control/projection_refine.h"
 #include "core/prep/common_frame.h"
 #include "core/space/space_builder.h"
 #include "core/space/space_projection.h"
@@ -92,10 +93,19 @@ Result<HeldOutResult> evaluate_held_out(const EvalSpace& full, const EvalSpace& 
   r.label = label;
   auto projected = project_clip(s, full.projector, clip);
   if (!projected) return Error{clip.name + ": " + projected.error()};
-  r.point = projected->coordinates;
   SynthesisOptions so;
   so.neighbors = options.synthesis_neighbors;
   so.clip_blend = options.clip_blend;
+  auto placed = [&](const EvalSpace& e, const ClipProjection& p) -> Result<Eigen::VectorXd> {
+    if (!options.refine_projection) return p.coordinates;
+    auto refined = refine_projected_point(e.space, e.projector.basis, p.feature, p.coordinates, so);
+    if (!refined) return Error{refined.error()};
+    return refined->coordinates;
+  };
+  r.isomap_point = projected->coordinates;
+  auto point = placed(full, *projected);
+  if (!point) return Error{clip.name + ": " + point.error()};
+  r.point = *point;
   auto synth = synthesize(s, r.point, so);
   if (!synth) return Error{clip.name + ": " + synth.error()};
   r.outside = synth->outside_data;
@@ -113,7 +123,9 @@ Result<HeldOutResult> evaluate_held_out(const EvalSpace& full, const EvalSpace& 
 
   auto bare_point = project_clip(bare.space, bare.projector, clip);
   if (!bare_point) return Error{clip.name + ": " + bare_point.error()};
-  auto bare_synth = synthesize(bare.space, bare_point->coordinates, so);
+  auto bare_placed = placed(bare, *bare_point);
+  if (!bare_placed) return Error{clip.name + ": " + bare_placed.error()};
+  auto bare_synth = synthesize(bare.space, *bare_placed, so);
   if (!bare_synth) return Error{clip.name + ": " + bare_synth.error()};
   r.no_resampling_error = error_of(bare_synth->motion);
 

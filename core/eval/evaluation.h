@@ -22,14 +22,19 @@ struct EvalOptions {
   int clip_blend = 0;           // SynthesisOptions::clip_blend, for both spaces
   bool leave_one_out = false;   // each clip held out of a space of the others
   int coverage_grid = 200;      // grid x grid points over the clips' bounding box (2-D spaces)
+  // Held-out clips land where `manimo project` puts them: the ISOMAP point refined to where
+  // synthesis is nearest the clip (core/control/projection_refine.h), in both spaces; false:
+  // the ISOMAP point itself.
+  bool refine_projection = true;
 };
 
 // One held-out clip: DTW joint errors (motion_metrics.h) against the raw clip of the motion
 // synthesised at its projected point and of the baselines.
 struct HeldOutResult {
   std::string name, label;
-  Eigen::VectorXd point;  // projected coordinates
-  bool outside = false;   // synthesis flagged the point as outside the data
+  Eigen::VectorXd point;         // projected coordinates (refined, unless turned off)
+  Eigen::VectorXd isomap_point;  // the ISOMAP out-of-sample point it started from
+  bool outside = false;          // synthesis flagged the point as outside the data
   double synthesis_error = 0;
   double nearest_clip_error = 0;    // the space's clip nearest to the point
   double nearest_sample_error = 0;  // the space's sample (clip or dense) nearest to the point

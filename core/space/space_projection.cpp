@@ -217,6 +217,7 @@ Result<ClipProjection> project_clip(const Space& s, const SpaceProjector& p,
     return (motion_feature(s.samples[i], p.basis) - feature).norm();
   });
   if (!r) return Error{(clip.file.empty() ? clip.name : clip.file) + ": " + r.error()};
+  r->feature = feature;
   return r;
 }
 
@@ -230,6 +231,7 @@ Result<ClipProjection> project_clip(Space& s, const SpaceProjector& p, const Sou
     return (motion_feature(s.samples[i], p.basis) - feature).norm();
   });
   if (!r) return Error{(clip.file.empty() ? clip.name : clip.file) + ": " + r.error()};
+  r->feature = feature;
   return r;
 }
 

@@ -50,6 +50,7 @@ struct ClipProjection {
   int nearest_clip = -1;        // the source clip nearest in feature distance
   double nearest_distance = 0;  // that feature distance (pose distance, radians RMS)
   int compared = 0;             // dense samples whose feature distance was computed
+  Eigen::VectorXd feature;      // the prepared clip's motion_feature() (projector's basis)
 };
 // Errors: those of prepare_clip_for_space(); with the const form, a space whose samples
 // are pending (Space::pending); the other form replays the ones it needs.

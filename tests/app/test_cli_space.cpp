@@ -281,6 +281,7 @@ TEST_CASE("project held-out Bandai walks: each lands next to its own style") {
   std::istringstream lines(r.out);
   std::string line;
   int same_style_nearest = 0, same_style_in_space = 0, count = 0;
+  double isomap_total = 0, refined_total = 0;
   while (std::getline(lines, line)) {
     const json j = json::parse(line);
     const std::string file = j["file"];
@@ -297,9 +298,23 @@ TEST_CASE("project held-out Bandai walks: each lands next to its own style") {
       if (dx * dx + dy * dy < best) best = dx * dx + dy * dy, best_name = c["name"];
     }
     same_style_in_space += best_name.find("_walk_" + style + "_") != std::string::npos ? 1 : 0;
+    // Refined from the ISOMAP point to where synthesis is nearer the clip, never farther.
+    REQUIRE(j.contains("isomap_coordinates"));
+    const double before = j["synthesis_distance"]["isomap"],
+                 after = j["synthesis_distance"]["refined"];
+    CHECK(after <= before);
+    isomap_total += before, refined_total += after;
     ++count;
   }
   CHECK(count == 7);
+  MESSAGE("synthesis at the projected points, feature distance to the held-out walks: "
+          << isomap_total / 7 << " at the ISOMAP points, " << refined_total / 7 << " refined");
+  CHECK(refined_total < 0.95 * isomap_total);
+  const RunResult plain = run_manimo("project '" + dir + "/w.space'" + held_out + " --no-refine");
+  REQUIRE_MESSAGE(plain.exit_code == 0, plain.err);
+  const json first = json::parse(plain.out.substr(0, plain.out.find('\n')));
+  CHECK_FALSE(first.contains("isomap_coordinates"));
+  CHECK_FALSE(first.contains("synthesis_distance"));
   MESSAGE("held-out walks: nearest clip (feature distance) of the same style "
           << same_style_nearest << "/7; nearest clip in the space of the same style "
           << same_style_in_space << "/7");
