@@ -1,8 +1,10 @@
 // `manimo [PATHS...] [--log] [--screenshot PATH] [--bench-frames N [--bench-step S]
 //  [--bench-build]] [--width W --height H]`:
 // the editor's window and main loop. Each frame: poll events, let the ui draw its panels
-// and say what the 3D view shows, render that into the offscreen viewport, render ImGui,
-// write a screenshot if one was asked for (F12 or --screenshot), swap.
+// and say what the 3D view shows, update the view renderer with that, render ImGui (which
+// draws the view straight into the window from a draw callback, or shows the offscreen
+// texture it was rendered into with --view-texture), write a screenshot if one was asked
+// for (F12 or --screenshot), swap.
 #include <imgui.h>
 #include <sys/resource.h>
 
@@ -19,6 +21,7 @@
 #include "app/bench_scene.h"
 #include "app/cli_support.h"
 #include "app/commands.h"
+#include "app/platform/direct_view.h"
 #include "app/platform/screenshot.h"
 #include "app/platform/ui_compositor.h"
 #include "app/platform/window.h"
@@ -54,7 +57,9 @@ struct EditorOptions {
   int width_px = 1280, height_px = 720;
   bool size_given = false;
   bool vsync = true;
-  bool full_redraw = false;  // redraw the whole ImGui frame every frame (for comparison)
+  bool full_redraw = false;   // redraw the whole ImGui frame every frame (for comparison)
+  bool view_texture = false;  // render the 3D view into a texture shown as an image (comparison)
+  bool ui_canvas = false;     // composite through the canvas even if the back buffer survives
 };
 
 constexpr int kBenchWarmupFrames = 10;  // shader compiles and first allocations are not measured
@@ -134,10 +139,23 @@ int run(const EditorOptions& o) {
   }
 
   UiCompositor compositor;
-  compositor.direct = !o.full_redraw && back_buffer_is_preserved([&] { window_swap(window); });
+  compositor.direct =
+      !o.full_redraw && !o.ui_canvas && back_buffer_is_preserved([&] { window_swap(window); });
   ui::EditorState state;
   ui::editor_init(state, settings, o.log);
   state.opaque_image_begin = opaque_image_begin;
+  // The view goes straight into the window (or the compositor's canvas, which has a depth
+  // buffer and alpha) unless the window lacks either.
+  glBindFramebuffer(GL_FRAMEBUFFER, 0);
+  const bool direct_view = !o.view_texture && ((!compositor.direct && !o.full_redraw) ||
+                                               bound_framebuffer_can_show_view());
+  DirectView direct;
+  direct.renderer = &view;
+  if (direct_view) {
+    state.view_draw = direct_view_draw;
+    state.view_draw_data = &direct;
+    compositor.live_callback = direct_view_draw;
+  }
   if (!o.target.empty()) {
     Result<QuantityTarget> t = parse_quantity_target(o.target);
     if (!t || (t->id != QuantityId::wrist_peak && t->id != QuantityId::wrist_end) ||
@@ -203,7 +221,9 @@ int run(const EditorOptions& o) {
         ui::editor_frame(state, engine, render::view_renderer_image(view), dt_s);
     if (o.bench_frames > 0 && request.view.skeletons.size() < 2)
       bench_scene_fill(bench, o.bench_step_s > 0 ? o.bench_step_s : dt_s, request.view);
-    const bool view_changed = render::view_renderer_draw(view, request.view);
+    direct.x = request.view.x, direct.y = request.view.y;
+    const bool view_changed = direct_view ? render::view_renderer_update(view, request.view)
+                                          : render::view_renderer_draw(view, request.view);
     ImGui::Render();
     if (o.full_redraw) {
       window_render_imgui(window);
@@ -238,9 +258,11 @@ int run(const EditorOptions& o) {
       print_bench(frame_ms, process_cpu_ms() - cpu_at_start);
       if (o.bench_build) std::printf("builds_started=%d\n", bench_builds);
       if (!o.full_redraw)
-        std::printf("ui_redrawn_fraction=%.3f full_redraws=%ld direct_to_back_buffer=%d\n",
-                    compositor.redrawn_fraction_sum / double(std::max(compositor.frames, 1L)),
-                    compositor.full_frames, int(compositor.direct));
+        std::printf(
+            "ui_redrawn_fraction=%.3f full_redraws=%ld direct_to_back_buffer=%d view_drawn=%s\n",
+            compositor.redrawn_fraction_sum / double(std::max(compositor.frames, 1L)),
+            compositor.full_frames, int(compositor.direct),
+            direct_view ? "into_window" : "texture");
       break;
     }
   }
@@ -295,6 +317,12 @@ int run_editor(int argc, char** argv) {
   cli.add_flag("!--no-vsync", o.vsync, "do not wait for the display's refresh");
   cli.add_flag("--full-redraw", o.full_redraw,
                "redraw every panel every frame (no damage tracking)");
+  cli.add_flag("--view-texture", o.view_texture,
+               "render the 3D view into a texture the ui shows as an image, not straight into "
+               "the window (for comparison)");
+  cli.add_flag("--ui-canvas", o.ui_canvas,
+               "composite the ui through an offscreen canvas even where the window's back "
+               "buffer survives a swap (for comparison)");
   try {
     cli.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -15,21 +15,40 @@ constexpr int kDiscSides = 32;
 
 // The grid's coordinates in cells and the polygon's unit coordinates are linear in the
 // plane's xz, so they are interpolated exactly and the fragment shader divides by neither.
+// The grid's polygon (a_xz around the unit circle, scaled by u_extent) and the ring around
+// it out to u_far_radius (a_outer = 1), past the far plane: the same vertices on their shared
+// rim in both programs, so the two meet without a gap.
 const char* const kGridVertex = R"(#version 330 core
-layout(location = 0) in vec2 a_xz;  // around the unit circle
+layout(location = 0) in vec3 a_vertex;  // xz around the unit circle, outer rim (0 or 1)
 uniform mat4 u_view_proj;
 uniform vec2 u_center;
 uniform float u_extent;
+uniform float u_far_radius;
 uniform float u_y;
 uniform float u_cell;
 out vec2 v_cells;
 out vec2 v_unit;
 void main() {
-  vec2 xz = u_center + a_xz * u_extent;
+  float radius = a_vertex.z > 0.5 ? u_far_radius : u_extent;
+  vec2 xz = u_center + a_vertex.xy * radius;
   v_cells = xz / u_cell;
-  v_unit = a_xz;
+  v_unit = a_vertex.xy;
   gl_Position = u_view_proj * vec4(xz.x, u_y, xz.y, 1.0);
 }
+)";
+
+// The background colour: the ring beyond the grid's fade and the rows above the ground.
+const char* const kBackgroundFragment = R"(#version 330 core
+uniform vec3 u_background;
+out vec4 o_color;
+void main() { o_color = vec4(u_background, 1.0); }
+)";
+
+// The view's rows from u_bottom (y in [-1, 1]) to its top.
+const char* const kSkyVertex = R"(#version 330 core
+layout(location = 0) in vec2 a_corner;  // [-1, 1]^2
+uniform float u_bottom;
+void main() { gl_Position = vec4(a_corner.x, mix(u_bottom, 1.0, a_corner.y * 0.5 + 0.5), 0.0, 1.0); }
 )";
 
 // Run for every ground pixel of every frame the view is drawn: on a software rasteriser
@@ -117,9 +136,15 @@ Status ground_renderer_create(GroundRenderer& g) {
   if (!blob) return Error{blob.error()};
   Result<GLuint> darken = gl_program_build("shadow resolve", kDarkenVertex, kDarkenFragment);
   if (!darken) return Error{darken.error()};
+  Result<GLuint> ring = gl_program_build("ground ring", kGridVertex, kBackgroundFragment);
+  if (!ring) return Error{ring.error()};
+  Result<GLuint> sky = gl_program_build("sky", kSkyVertex, kBackgroundFragment);
+  if (!sky) return Error{sky.error()};
   g.grid_program = *grid;
   g.blob_program = *blob;
   g.darken_program = *darken;
+  g.ring_program = *ring;
+  g.sky_program = *sky;
   g.grid_view_proj = glGetUniformLocation(g.grid_program, "u_view_proj");
   g.grid_center = glGetUniformLocation(g.grid_program, "u_center");
   g.grid_extent = glGetUniformLocation(g.grid_program, "u_extent");
@@ -129,6 +154,16 @@ Status ground_renderer_create(GroundRenderer& g) {
   g.grid_minor = glGetUniformLocation(g.grid_program, "u_minor");
   g.grid_major = glGetUniformLocation(g.grid_program, "u_major");
   g.grid_background = glGetUniformLocation(g.grid_program, "u_background");
+  g.grid_far_radius = glGetUniformLocation(g.grid_program, "u_far_radius");
+  g.ring_view_proj = glGetUniformLocation(g.ring_program, "u_view_proj");
+  g.ring_center = glGetUniformLocation(g.ring_program, "u_center");
+  g.ring_extent = glGetUniformLocation(g.ring_program, "u_extent");
+  g.ring_far_radius = glGetUniformLocation(g.ring_program, "u_far_radius");
+  g.ring_y = glGetUniformLocation(g.ring_program, "u_y");
+  g.ring_cell = glGetUniformLocation(g.ring_program, "u_cell");
+  g.ring_background = glGetUniformLocation(g.ring_program, "u_background");
+  g.sky_bottom = glGetUniformLocation(g.sky_program, "u_bottom");
+  g.sky_background = glGetUniformLocation(g.sky_program, "u_background");
   g.blob_view_proj = glGetUniformLocation(g.blob_program, "u_view_proj");
   g.blob_y = glGetUniformLocation(g.blob_program, "u_y");
   g.darken_view_proj = glGetUniformLocation(g.darken_program, "u_view_proj");
@@ -156,15 +191,21 @@ Status ground_renderer_create(GroundRenderer& g) {
   glVertexAttribDivisor(1, 1);
 
   // A polygon whose inscribed circle has radius 1: it covers every point the fade leaves
-  // short of the background (the squared-distance fade reaches 1 at radius 1).
-  std::vector<float> disc{0.0f, 0.0f};
+  // short of the background (the squared-distance fade reaches 1 at radius 1). Then the
+  // ring around it, as a strip from its rim to the outer rim.
+  std::vector<float> disc{0.0f, 0.0f, 0.0f};
   const double outer = 1.0 / std::cos(kPi / kDiscSides);
   for (int i = 0; i <= kDiscSides; ++i) {
     const double a = 2.0 * kPi * i / kDiscSides;
-    disc.push_back(float(outer * std::cos(a)));
-    disc.push_back(float(outer * std::sin(a)));
+    disc.insert(disc.end(), {float(outer * std::cos(a)), float(outer * std::sin(a)), 0.0f});
   }
-  g.disc_vertex_count = GLsizei(disc.size() / 2);
+  g.disc_vertex_count = GLsizei(disc.size() / 3);
+  for (int i = 0; i <= kDiscSides; ++i) {
+    const double a = 2.0 * kPi * i / kDiscSides;
+    const float x = float(outer * std::cos(a)), z = float(outer * std::sin(a));
+    disc.insert(disc.end(), {x, z, 0.0f, x, z, 1.0f});
+  }
+  g.ring_vertex_count = GLsizei(disc.size() / 3) - g.disc_vertex_count;
   glGenBuffers(1, &g.disc_vbo);
   glBindBuffer(GL_ARRAY_BUFFER, g.disc_vbo);
   glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(disc.size() * sizeof(float)), disc.data(),
@@ -172,7 +213,7 @@ Status ground_renderer_create(GroundRenderer& g) {
   glGenVertexArrays(1, &g.disc_vao);
   glBindVertexArray(g.disc_vao);
   glEnableVertexAttribArray(0);
-  glVertexAttribPointer(0, 2, GL_FLOAT, GL_FALSE, 2 * sizeof(float), nullptr);
+  glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, 3 * sizeof(float), nullptr);
 
   glBindVertexArray(0);
   return ok_status();
@@ -183,17 +224,18 @@ void ground_renderer_destroy(GroundRenderer& g) {
   const GLuint buffers[] = {g.quad_vbo, g.blob_vbo, g.disc_vbo};
   glDeleteVertexArrays(3, vaos);
   glDeleteBuffers(3, buffers);
-  for (GLuint p : {g.grid_program, g.blob_program, g.darken_program})
+  for (GLuint p : {g.grid_program, g.blob_program, g.darken_program, g.ring_program, g.sky_program})
     if (p) glDeleteProgram(p);
   g = GroundRenderer{};
 }
 
 void ground_draw_grid(GroundRenderer& g, const glm::mat4& view_proj, glm::vec2 center, float extent,
-                      float ground_y, float cell, const GroundStyle& style) {
+                      float far_radius, float ground_y, float cell, const GroundStyle& style) {
   glUseProgram(g.grid_program);
   glUniformMatrix4fv(g.grid_view_proj, 1, GL_FALSE, glm::value_ptr(view_proj));
   glUniform2f(g.grid_center, center.x, center.y);
   glUniform1f(g.grid_extent, extent);
+  glUniform1f(g.grid_far_radius, far_radius);
   glUniform1f(g.grid_y, ground_y);
   glUniform1f(g.grid_cell, cell);
   glUniform3fv(g.grid_ground, 1, glm::value_ptr(style.ground));
@@ -203,8 +245,39 @@ void ground_draw_grid(GroundRenderer& g, const glm::mat4& view_proj, glm::vec2 c
   glDisable(GL_DEPTH_TEST);  // drawn first, writing no depth: a test would only read memory
   glBindVertexArray(g.disc_vao);
   glDrawArrays(GL_TRIANGLE_FAN, 0, g.disc_vertex_count);
+  glUseProgram(g.ring_program);
+  glUniformMatrix4fv(g.ring_view_proj, 1, GL_FALSE, glm::value_ptr(view_proj));
+  glUniform2f(g.ring_center, center.x, center.y);
+  glUniform1f(g.ring_extent, extent);
+  glUniform1f(g.ring_far_radius, far_radius);
+  glUniform1f(g.ring_y, ground_y);
+  glUniform1f(g.ring_cell, cell);
+  glUniform3fv(g.ring_background, 1, glm::value_ptr(style.background));
+  glDrawArrays(GL_TRIANGLE_STRIP, g.disc_vertex_count, g.ring_vertex_count);
   glBindVertexArray(0);
   glEnable(GL_DEPTH_TEST);
+}
+
+void ground_draw_sky(GroundRenderer& g, float bottom_row, const GroundStyle& style) {
+  if (bottom_row >= 1.0f) return;
+  glUseProgram(g.sky_program);
+  glUniform1f(g.sky_bottom, std::max(bottom_row, -1.0f));
+  glUniform3fv(g.sky_background, 1, glm::value_ptr(style.background));
+  glDisable(GL_DEPTH_TEST);
+  glBindVertexArray(g.quad_vao);
+  glDrawArrays(GL_TRIANGLES, 0, 6);
+  glBindVertexArray(0);
+  glEnable(GL_DEPTH_TEST);
+}
+
+float ground_far_row(const glm::vec3& forward, const glm::vec3& right, const glm::vec3& up,
+                     float eye_height, float far_plane) {
+  // The pixel at the view's (x, y) in [-1, 1] looks along F + x R + y U (F the unit forward,
+  // R and U along the view's edges, both at right angles to F), so a point at view depth s
+  // on it is eye + s (F + x R + y U). It meets the ground at s = h / -ray.y, beyond the far
+  // plane once ray.y > -h / far, for every x when F.y + y U.y - |R.y| > -h / far.
+  if (up.y <= 1e-6f) return 1.0f;
+  return (std::abs(right.y) - forward.y - eye_height / far_plane) / up.y;
 }
 
 void ground_draw_shadows(GroundRenderer& g, const glm::mat4& view_proj, float ground_y,

@@ -1,4 +1,7 @@
-// The ground: an anti-aliased grid that fades into the background, and soft shadows.
+// The ground: an anti-aliased grid that fades into the background, and soft shadows. The
+// grid, the ring of background around it out past the far plane and the sky above the
+// ground's farthest row cover every pixel of the view, so it needs no colour clear (which a
+// software rasteriser makes a pass of its own when scissored).
 // Shadows are blobs accumulated with MAX into the framebuffer's alpha channel (zeroed under
 // them first), then one pass over their bounding rectangle darkens the colour by it, so overlapping
 // blobs never get darker than the darkest one (no blotches where many joints overlap).
@@ -23,15 +26,19 @@ struct GroundStyle {
 
 // Valid between ground_renderer_create (succeeded) and ground_renderer_destroy.
 struct GroundRenderer {
-  GLuint grid_program = 0, blob_program = 0, darken_program = 0;
+  GLuint grid_program = 0, blob_program = 0, darken_program = 0, ring_program = 0, sky_program = 0;
   GLint grid_view_proj = -1, grid_center = -1, grid_extent = -1, grid_y = -1, grid_cell = -1;
   GLint grid_ground = -1, grid_minor = -1, grid_major = -1, grid_background = -1;
+  GLint grid_far_radius = -1;
+  GLint ring_view_proj = -1, ring_center = -1, ring_extent = -1, ring_far_radius = -1, ring_y = -1,
+        ring_cell = -1, ring_background = -1;
+  GLint sky_bottom = -1, sky_background = -1;
   GLint blob_view_proj = -1, blob_y = -1;
   GLint darken_view_proj = -1, darken_rect = -1, darken_y = -1;
   GLuint quad_vao = 0, quad_vbo = 0;  // unit square in xz, also the blob corners
   GLuint blob_vao = 0, blob_vbo = 0;
-  GLuint disc_vao = 0, disc_vbo = 0;  // the grid's polygon around the unit circle in xz
-  GLsizei disc_vertex_count = 0;
+  GLuint disc_vao = 0, disc_vbo = 0;  // the grid's polygon around the unit circle, the ring
+  GLsizei disc_vertex_count = 0, ring_vertex_count = 0;
 };
 
 Status ground_renderer_create(GroundRenderer& g);
@@ -39,10 +46,19 @@ void ground_renderer_destroy(GroundRenderer& g);
 
 // Draws the grid plane y = ground_y around `center` (xz) out to `extent` (opaque, no
 // depth test or writes: it is drawn first and the skeletons are above it). Beyond `extent`
-// the grid has faded into the background, which is what the cleared view already holds, so
-// only a polygon around that circle is shaded.
+// the grid has faded into the background, so only a polygon around that circle is shaded;
+// the ring from it out to `far_radius` (past the far plane, which clips it) is plain
+// background.
 void ground_draw_grid(GroundRenderer& g, const glm::mat4& view_proj, glm::vec2 center, float extent,
-                      float ground_y, float cell, const GroundStyle& style);
+                      float far_radius, float ground_y, float cell, const GroundStyle& style);
+// Fills the view's rows from `bottom_row` (y in [-1, 1]) to its top with the background (no
+// depth test or writes).
+void ground_draw_sky(GroundRenderer& g, float bottom_row, const GroundStyle& style);
+// The view's row (y in [-1, 1]) above which no pixel sees the ground nearer than the far
+// plane, for a camera `eye_height` above it looking along the unit `forward`, with `right`
+// and `up` reaching the view's edges from its centre (1 when that cannot be told).
+float ground_far_row(const glm::vec3& forward, const glm::vec3& right, const glm::vec3& up,
+                     float eye_height, float far_plane);
 // Zeroes alpha under the blobs' rectangle, accumulates the blobs into it, then darkens the
 // colour by it and restores alpha to 1, so the view stays opaque for the ui's image.
 void ground_draw_shadows(GroundRenderer& g, const glm::mat4& view_proj, float ground_y,

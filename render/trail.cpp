@@ -57,8 +57,7 @@ void trail_renderer_destroy(TrailRenderer& t) {
   t = TrailRenderer{};
 }
 
-void trail_renderer_draw(TrailRenderer& t, const glm::mat4& view_proj,
-                         const std::vector<Trail>& trails) {
+void trail_renderer_set(TrailRenderer& t, const std::vector<Trail>& trails) {
   t.vertices.clear();
   t.counts.clear();
   for (const Trail& trail : trails) t.counts.push_back(append_trail_vertices(trail, t.vertices));
@@ -66,6 +65,10 @@ void trail_renderer_draw(TrailRenderer& t, const glm::mat4& view_proj,
   glBindBuffer(GL_ARRAY_BUFFER, t.vbo);
   glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(t.vertices.size() * sizeof(TrailVertex)),
                t.vertices.data(), GL_STREAM_DRAW);
+}
+
+void trail_renderer_draw(const TrailRenderer& t, const glm::mat4& view_proj) {
+  if (t.vertices.empty()) return;
   glUseProgram(t.program);
   glUniformMatrix4fv(t.u_view_proj, 1, GL_FALSE, glm::value_ptr(view_proj));
   glEnable(GL_BLEND);

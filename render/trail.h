@@ -30,8 +30,10 @@ struct TrailRenderer {
 
 Status trail_renderer_create(TrailRenderer& t);
 void trail_renderer_destroy(TrailRenderer& t);
-// Draws with depth testing against the scene but without writing depth.
-void trail_renderer_draw(TrailRenderer& t, const glm::mat4& view_proj,
-                         const std::vector<Trail>& trails);
+// Makes `trails` what trail_renderer_draw draws and uploads their vertices (once a frame,
+// however many times the frame is drawn).
+void trail_renderer_set(TrailRenderer& t, const std::vector<Trail>& trails);
+// Draws the trails last set, with depth testing against the scene but without writing depth.
+void trail_renderer_draw(const TrailRenderer& t, const glm::mat4& view_proj);
 
 }  // namespace manimo::render

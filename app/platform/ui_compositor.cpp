@@ -44,16 +44,24 @@ std::uint64_t hash_list(const ImDrawList* list) {
 
 // What damage tracking needs of a list: its hash, owner, whether it shows the live
 // texture, and where it can have drawn (in framebuffer pixels).
+// `live_callback` draws within its command's clip rectangle: that is its extent.
 render::DrawListSummary summarize(const ImDrawList* list, const ImDrawData* dd,
-                                  std::uintptr_t live_texture, int w, int h) {
+                                  std::uintptr_t live_texture, ImDrawCallback live_callback,
+                                  bool live_changed, int w, int h) {
   render::DrawListSummary s;
   s.content_hash = hash_list(list);
   s.owner = list->_OwnerName ? list->_OwnerName : "";
   std::vector<render::DrawCommandExtent> extents;
   extents.reserve(size_t(list->CmdBuffer.Size));
   for (const ImDrawCmd& cmd : list->CmdBuffer) {
-    s.shows_live_texture |=
-        live_texture != 0 && reinterpret_cast<std::uintptr_t>(cmd.TextureId) == live_texture;
+    s.shows_live_texture |= live_changed && live_texture != 0 &&
+                            reinterpret_cast<std::uintptr_t>(cmd.TextureId) == live_texture;
+    if (live_callback && cmd.UserCallback == live_callback) {
+      s.shows_live_texture |= live_changed;
+      const render::DirtyRect clip{cmd.ClipRect.x, cmd.ClipRect.y, cmd.ClipRect.z, cmd.ClipRect.w};
+      extents.push_back({clip, clip});
+      continue;
+    }
     if (cmd.ElemCount == 0 || cmd.UserCallback) continue;
     render::DirtyRect v{1e30f, 1e30f, -1e30f, -1e30f};
     const ImDrawVert* vtx = list->VtxBuffer.Data + cmd.VtxOffset;
@@ -79,15 +87,23 @@ struct OpaqueQuad {
 
 // The commands drawing `texture` as an axis-aligned quad of full vertex alpha (as
 // ImDrawList::AddImage makes it: corners a, b, c, d, indices 0 1 2 0 2 3). With an opaque
-// texture they paint every pixel they cover, whatever lay under it.
-std::vector<OpaqueQuad> opaque_quads(const ImDrawData* dd, std::uintptr_t texture) {
+// texture they paint every pixel they cover, whatever lay under it. So does `callback`
+// over its clip rectangle.
+std::vector<OpaqueQuad> opaque_quads(const ImDrawData* dd, std::uintptr_t texture,
+                                     ImDrawCallback callback) {
   std::vector<OpaqueQuad> out;
-  if (!texture) return out;
+  if (!texture && !callback) return out;
   for (int l = 0; l < dd->CmdListsCount; ++l) {
     const ImDrawList* list = dd->CmdLists[l];
     for (const ImDrawCmd& cmd : list->CmdBuffer) {
-      if (cmd.UserCallback || reinterpret_cast<std::uintptr_t>(cmd.TextureId) != texture ||
-          cmd.ElemCount != 6)
+      if (callback && cmd.UserCallback == callback) {
+        const render::DirtyRect clip{cmd.ClipRect.x, cmd.ClipRect.y, cmd.ClipRect.z,
+                                     cmd.ClipRect.w};
+        out.push_back({clip, clip});
+        continue;
+      }
+      if (!texture || cmd.UserCallback ||
+          reinterpret_cast<std::uintptr_t>(cmd.TextureId) != texture || cmd.ElemCount != 6)
         continue;
       const ImDrawIdx* i = list->IdxBuffer.Data + cmd.IdxOffset;
       const ImDrawVert* v = list->VtxBuffer.Data + cmd.VtxOffset;
@@ -111,6 +127,7 @@ void ensure_canvas(UiCompositor& c, int w, int h) {
   if (!c.framebuffer) {
     glGenFramebuffers(1, &c.framebuffer);
     glGenTextures(1, &c.color_texture);
+    glGenRenderbuffers(1, &c.depth_buffer);
   }
   glBindTexture(GL_TEXTURE_2D, c.color_texture);
   glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
@@ -118,6 +135,10 @@ void ensure_canvas(UiCompositor& c, int w, int h) {
   glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, w, h, 0, GL_RGBA, GL_UNSIGNED_BYTE, nullptr);
   glBindFramebuffer(GL_FRAMEBUFFER, c.framebuffer);
   glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, c.color_texture, 0);
+  // The 3D view drawn into the canvas (app/platform/direct_view.h) needs a depth buffer.
+  glBindRenderbuffer(GL_RENDERBUFFER, c.depth_buffer);
+  glRenderbufferStorage(GL_RENDERBUFFER, GL_DEPTH_COMPONENT24, w, h);
+  glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, c.depth_buffer);
   glBindFramebuffer(GL_FRAMEBUFFER, 0);
   c.width_px = w;
   c.height_px = h;
@@ -137,7 +158,8 @@ void ui_compositor_draw(UiCompositor& c, ImDrawData* dd, std::uintptr_t live_tex
   std::vector<render::DrawListSummary> lists;
   lists.reserve(size_t(dd->CmdListsCount));
   for (int i = 0; i < dd->CmdListsCount; ++i)
-    lists.push_back(summarize(dd->CmdLists[i], dd, live_changed ? live_texture : 0, w, h));
+    lists.push_back(
+        summarize(dd->CmdLists[i], dd, live_texture, c.live_callback, live_changed, w, h));
   const render::FrameDamage damage = render::frame_damage_next(c.history, std::move(lists), w, h);
   const std::vector<DirtyRect>& dirty = damage.dirty_px;
   c.dirty = dirty;
@@ -152,7 +174,7 @@ void ui_compositor_draw(UiCompositor& c, ImDrawData* dd, std::uintptr_t live_tex
     std::vector<ImVec4> clips;
     for (int i = 0; i < dd->CmdListsCount; ++i)
       for (const ImDrawCmd& cmd : dd->CmdLists[i]->CmdBuffer) clips.push_back(cmd.ClipRect);
-    const std::vector<OpaqueQuad> opaque = opaque_quads(dd, live_texture);
+    const std::vector<OpaqueQuad> opaque = opaque_quads(dd, live_texture, c.live_callback);
     auto to_px = [&](const DirtyRect& u) {
       return DirtyRect{(u.x0 - off.x) * sx, (u.y0 - off.y) * sy, (u.x1 - off.x) * sx,
                        (u.y1 - off.y) * sy};
@@ -224,6 +246,7 @@ bool back_buffer_is_preserved(const std::function<void()>& swap) {
 void ui_compositor_destroy(UiCompositor& c) {
   if (c.framebuffer) glDeleteFramebuffers(1, &c.framebuffer);
   if (c.color_texture) glDeleteTextures(1, &c.color_texture);
+  if (c.depth_buffer) glDeleteRenderbuffers(1, &c.depth_buffer);
   c = UiCompositor{};
 }
 

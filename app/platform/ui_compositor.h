@@ -19,6 +19,8 @@
 #include "render/frame_damage.h"
 
 struct ImDrawData;
+struct ImDrawList;
+struct ImDrawCmd;
 
 namespace manimo::app {
 
@@ -26,19 +28,23 @@ using render::DirtyRect;
 
 // Valid after the first ui_compositor_draw; GL objects are released by ui_compositor_destroy.
 struct UiCompositor {
-  GLuint framebuffer = 0, color_texture = 0;
-  int width_px = 0, height_px = 0;  // the canvas's size
-  render::DamageHistory history;    // the previous frame's draw lists
-  std::vector<DirtyRect> dirty;     // this frame's redrawn rectangles (for tests/stats)
-  bool direct = false;              // draw into the preserved back buffer (no canvas, no copy)
+  GLuint framebuffer = 0, color_texture = 0, depth_buffer = 0;  // the canvas (depth: for the view)
+  int width_px = 0, height_px = 0;                              // the canvas's size
+  render::DamageHistory history;                                // the previous frame's draw lists
+  std::vector<DirtyRect> dirty;  // this frame's redrawn rectangles (for tests/stats)
+  bool direct = false;           // draw into the preserved back buffer (no canvas, no copy)
+  // The 3D view's draw callback when it draws straight into the window
+  // (app/platform/direct_view.h): it paints all of its command's clip rectangle.
+  void (*live_callback)(const ImDrawList*, const ImDrawCmd*) = nullptr;
   long frames = 0, full_frames = 0;
   double redrawn_fraction_sum = 0;  // mean fraction of the window redrawn, for the benchmark
 };
 
 // Draws `draw_data` to the default framebuffer via the canvas. `live_texture` is the 3D
-// view's (0: none), opaque everywhere; lists showing it are redrawn when `live_changed` (its
-// pixels changed without their vertices changing). A dirty rectangle is not cleared where an
-// untinted quad of it covers the pixels anyway.
+// view's (0: none), opaque everywhere; lists showing it, or calling `live_callback`, are
+// redrawn when `live_changed` (its pixels changed without their vertices changing). A dirty
+// rectangle is not cleared where an untinted quad of it, or the live callback, covers the
+// pixels anyway.
 void ui_compositor_draw(UiCompositor& c, ImDrawData* draw_data, std::uintptr_t live_texture,
                         bool live_changed);
 void ui_compositor_destroy(UiCompositor& c);

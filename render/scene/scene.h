@@ -8,6 +8,8 @@
 //      and fills a ViewRequest (the size it wants, poses, trails, camera input);
 //   3. app renders the request into the viewport texture (same GL name, resized in place),
 //      then renders ImGui's draw data, so the image shows this frame's scene.
+// By default the app instead draws the view straight into the window where the image would
+// be, from an ImGui draw callback the ui adds there (ui::EditorState::view_draw).
 #pragma once
 #include <Eigen/Core>
 #include <cstdint>
@@ -74,6 +76,9 @@ enum class CameraMode { Free, FollowRoot };
 // Everything the ui asks of the 3D view for one frame.
 struct ViewRequest {
   int width_px = 0, height_px = 0;  // the size the ui shows the image at; <= 0 skips rendering
+  // Where the ui shows it: its top-left corner in the window, ImGui display units (for
+  // drawing the view straight into the window).
+  float x = 0, y = 0;
   std::vector<SkeletonPose> skeletons;
   std::vector<Trail> trails;
   CameraInput camera;

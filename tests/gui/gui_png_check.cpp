@@ -8,6 +8,10 @@
 //     hue NAME X0 Y0 X1 Y1 LO HI FRACTION
 //                                      >= FRACTION of the region's pixels are saturated
 //                                      (S > 0.35, V > 0.25) with hue in [LO, HI] degrees
+//     match NAME OTHER X0 Y0 X1 Y1 TOLERANCE FRACTION
+//                                      OTHER (a PNG of the same size) is the same picture
+//                                      in the region: >= FRACTION of its pixels differ by
+//                                      at most TOLERANCE (0..255) in every channel
 // Prints one line per check and exits 1 if any fails.
 #include <stb_image.h>
 
@@ -116,6 +120,40 @@ int main(int argc, char** argv) {
       const bool pass = total > 0 && frac >= need;
       std::printf("%s hue %s: %.4f of pixels have hue %g..%g (need >= %.4f)\n",
                   pass ? "ok  " : "FAIL", argv[i + 1], frac, lo, hi, need);
+      ok &= pass;
+      i += 9;
+    } else if (kind == "match" && i + 8 < argc) {
+      Image other;
+      int other_channels = 0;
+      other.rgb = stbi_load(argv[i + 2], &other.w, &other.h, &other_channels, 3);
+      if (!other.rgb || other.w != img.w || other.h != img.h) {
+        std::printf("FAIL match %s: %s is not a readable PNG of %dx%d\n", argv[i + 1], argv[i + 2],
+                    img.w, img.h);
+        if (other.rgb) stbi_image_free(other.rgb);
+        ok = false;
+        i += 9;
+        continue;
+      }
+      const Region r = region(img, argv + i + 3);
+      const int tolerance = std::atoi(argv[i + 7]);
+      const double need = std::atof(argv[i + 8]);
+      long same = 0, total = 0;
+      int worst = 0;
+      for (int y = r.y0; y < r.y1; ++y)
+        for (int x = r.x0; x < r.x1; ++x) {
+          int d = 0;
+          for (int c = 0; c < 3; ++c)
+            d = std::max(d, std::abs(int(img.at(x, y)[c]) - int(other.at(x, y)[c])));
+          worst = std::max(worst, d);
+          same += d <= tolerance;
+          ++total;
+        }
+      stbi_image_free(other.rgb);
+      const double frac = total ? double(same) / double(total) : 0.0;
+      const bool pass = total > 0 && frac >= need;
+      std::printf(
+          "%s match %s: %.4f of pixels within %d of %s (need >= %.4f; largest difference %d)\n",
+          pass ? "ok  " : "FAIL", argv[i + 1], frac, tolerance, argv[i + 2], need, worst);
       ok &= pass;
       i += 9;
     } else {

@@ -14,6 +14,11 @@ if(XVFB_RUN)
                    $<TARGET_FILE:manimo> $<TARGET_FILE:gui_png_check> ${CMAKE_CURRENT_BINARY_DIR}/gui_screenshot)
   # xvfb-run -a races when two start at once: run the window tests one at a time.
   set_tests_properties(gui_editor_screenshot PROPERTIES RESOURCE_LOCK xvfb TIMEOUT 120)
+  # The 3D view drawn straight into the window looks as it does through a texture.
+  add_test(NAME gui_editor_view_paths
+           COMMAND ${XVFB_RUN} ${XVFB_ARGS} bash ${CMAKE_SOURCE_DIR}/scripts/gui_test_view_paths.sh
+                   $<TARGET_FILE:manimo> $<TARGET_FILE:gui_png_check> ${CMAKE_CURRENT_BINARY_DIR}/gui_view_paths)
+  set_tests_properties(gui_editor_view_paths PROPERTIES RESOURCE_LOCK xvfb TIMEOUT 120)
   # The real data in a real window: a Bandai walk space previews with its skeleton drawn.
   add_test(NAME gui_editor_bandai
            COMMAND ${XVFB_RUN} ${XVFB_ARGS} bash ${CMAKE_SOURCE_DIR}/scripts/gui_test_bandai.sh

@@ -241,6 +241,54 @@ TEST_CASE("grid spacing is a 1-2-5 number near a quarter of the character") {
   CHECK(grid_cell_for_scale(4000) == doctest::Approx(1000));
 }
 
+TEST_CASE("the sky starts at the row from which no ray meets the ground before the far plane") {
+  // Looking level: the pixel at row y looks along (0, y t, 1); from 100 up it meets the
+  // ground at depth 100 / (-y t), which is the far plane (1000) at y = -0.1 / t.
+  const float t = 0.4f;
+  const glm::vec3 forward(0, 0, 1), right(t * 1.5f, 0, 0), up(0, t, 0);
+  CHECK(ground_far_row(forward, right, up, 100, 1000) == doctest::Approx(-0.1f / t));
+  // Looking down, the far row moves up the view; beyond the top nothing is sky.
+  const float a = 0.3f;
+  const glm::vec3 down(0, -std::sin(a), std::cos(a)),
+      tilted_up(0, t * std::cos(a), t * std::sin(a));
+  const float row = ground_far_row(down, right, tilted_up, 100, 1000);
+  for (float x : {-1.0f, 0.0f, 1.0f}) {
+    const glm::vec3 above = down + x * right + (row + 0.01f) * tilted_up;
+    const glm::vec3 below = down + x * right + (row - 0.01f) * tilted_up;
+    CHECK((above.y >= 0 || 100 / -above.y > 1000));
+    CHECK((below.y < 0 && 100 / -below.y < 1000));
+  }
+  // A rolled view (its right edge tilted) starts the sky where its lower corner is clear.
+  const glm::vec3 rolled_right(t * 1.5f, 0.05f, 0);
+  CHECK(ground_far_row(forward, rolled_right, up, 100, 1000) ==
+        doctest::Approx((0.05f - 0.1f) / t));
+  CHECK(ground_far_row(forward, right, glm::vec3(0, -t, 0), 100, 1000) == 1.0f);
+}
+
+TEST_CASE("a box's pixels in the view cover its projected corners, or all of the view") {
+  OrbitCamera cam;
+  cam.target = {0, 90, 0};
+  cam.distance = 400;
+  const int w = 640, h = 480;
+  const glm::mat4 vp = camera_projection(cam, float(w) / float(h)) * camera_view(cam);
+  const glm::vec3 lo(-20, 0, -20), hi(20, 170, 20);
+  const DirtyRect r = view_box_pixels(vp, lo, hi, w, h);
+  REQUIRE_FALSE(rect_is_empty(r));
+  CHECK(rect_area(r) < 0.5f * float(w * h));
+  for (int i = 0; i < 8; ++i) {
+    const glm::vec2 p = to_pixels(
+        cam, {i & 1 ? hi.x : lo.x, i & 2 ? hi.y : lo.y, i & 4 ? hi.z : lo.z}, float(w), float(h));
+    CHECK(p.x >= r.x0);
+    CHECK(p.x <= r.x1);
+    CHECK(p.y >= r.y0);
+    CHECK(p.y <= r.y1);
+  }
+  // Reaching behind the eye: anywhere in the view.
+  const glm::vec3 eye = camera_eye(cam);
+  CHECK(view_box_pixels(vp, lo, eye + glm::vec3(1), w, h) == DirtyRect{0, 0, float(w), float(h)});
+  CHECK(rect_is_empty(view_box_pixels(vp, glm::vec3(1), glm::vec3(-1), w, h)));  // nothing in it
+}
+
 TEST_CASE("the view is redrawn exactly when the scene, camera or size changes") {
   ViewRequest req;
   req.width_px = 320;
@@ -248,43 +296,39 @@ TEST_CASE("the view is redrawn exactly when the scene, camera or size changes") 
   req.skeletons.push_back(two_joint_pose({0, 0, 0}, {0, 100, 0}));
   req.trails.push_back(Trail{{{0, 0, 0}, {1, 0, 1}}, {}});
   OrbitCamera cam;
-  Viewport vp;
-  vp.width_px = 320;
-  vp.height_px = 200;
-  const std::uint64_t key = view_request_key(req, cam, vp);
-  CHECK(view_request_key(req, cam, vp) == key);
+  const int w = 320, h = 200;
+  const std::uint64_t key = view_request_key(req, cam, w, h);
+  CHECK(view_request_key(req, cam, w, h) == key);
   ViewRequest moved = req;
   moved.skeletons[0].joint_positions[1].x() += 1e-3;
-  CHECK(view_request_key(moved, cam, vp) != key);
+  CHECK(view_request_key(moved, cam, w, h) != key);
   ViewRequest recoloured = req;
   recoloured.skeletons[0].color = kPreviewColor;
-  CHECK(view_request_key(recoloured, cam, vp) != key);
+  CHECK(view_request_key(recoloured, cam, w, h) != key);
   ViewRequest longer_trail = req;
   longer_trail.trails[0].points.push_back({2, 0, 2});
-  CHECK(view_request_key(longer_trail, cam, vp) != key);
+  CHECK(view_request_key(longer_trail, cam, w, h) != key);
   ViewRequest no_ground = req;
   no_ground.show_ground = false;
-  CHECK(view_request_key(no_ground, cam, vp) != key);
+  CHECK(view_request_key(no_ground, cam, w, h) != key);
   OrbitCamera turned = cam;
   camera_orbit(turned, 3, 0);
-  CHECK(view_request_key(req, turned, vp) != key);
-  Viewport wider = vp;
-  wider.width_px = 321;
-  CHECK(view_request_key(req, cam, wider) != key);
-  // The ui composites the view again only when the key changes (view_renderer_draw's
+  CHECK(view_request_key(req, turned, w, h) != key);
+  CHECK(view_request_key(req, cam, w + 1, h) != key);
+  // The ui composites the view again only when the key changes (view_renderer_update's
   // result), so every other input that changes the image must change it too.
   ViewRequest ghosted = req;
   ghosted.skeletons[0].ghost = true;
-  CHECK(view_request_key(ghosted, cam, vp) != key);
+  CHECK(view_request_key(ghosted, cam, w, h) != key);
   ViewRequest fewer = req;
   fewer.skeletons.clear();
-  CHECK(view_request_key(fewer, cam, vp) != key);
+  CHECK(view_request_key(fewer, cam, w, h) != key);
   OrbitCamera closer = cam;
   camera_zoom(closer, 1);
-  CHECK(view_request_key(req, closer, vp) != key);
+  CHECK(view_request_key(req, closer, w, h) != key);
   OrbitCamera panned = cam;
   camera_pan(panned, 5, 0, 200);
-  CHECK(view_request_key(req, panned, vp) != key);
+  CHECK(view_request_key(req, panned, w, h) != key);
 }
 
 TEST_CASE("follow with a preview beside the synthesis keeps both walkers in view") {

@@ -300,6 +300,12 @@ struct EditorState {
   // turns blending off for the 3D view's image, which is opaque (render/ keeps alpha 1), so a
   // software rasteriser does not blend all of its pixels every frame. Null: drawn blended.
   void (*opaque_image_begin)(const ImDrawList*, const ImDrawCmd*) = nullptr;
+  // Set by the app when it draws the 3D view straight into the window: an ImGui draw callback
+  // (ImDrawCallback, called with view_draw_data) that paints every pixel of its command's
+  // clip rectangle with the view. The ui adds it where the image would go, clipped to the
+  // view's rectangle, instead of the image. Null: the ui shows the view's texture.
+  void (*view_draw)(const ImDrawList*, const ImDrawCmd*) = nullptr;
+  void* view_draw_data = nullptr;
 };
 
 LoadedSpace* active_space(EditorState& state);

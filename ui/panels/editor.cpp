@@ -267,6 +267,7 @@ void viewport_window(EditorState& state, const Engine& engine,
     const ImVec2 size(std::max(avail.x, 16.0f), std::max(avail.y, 16.0f));
     req.width_px = static_cast<int>(size.x), req.height_px = static_cast<int>(size.y);
     const ImVec2 p0 = ImGui::GetCursorScreenPos();
+    req.x = p0.x, req.y = p0.y;
     ImGui::InvisibleButton("viewport", size,
                            ImGuiButtonFlags_MouseButtonLeft | ImGuiButtonFlags_MouseButtonRight |
                                ImGuiButtonFlags_MouseButtonMiddle);
@@ -287,7 +288,16 @@ void viewport_window(EditorState& state, const Engine& engine,
     }
     if (ImGui::IsItemHovered()) cam.zoom_steps = io.MouseWheel;
     ImDrawList* dl = ImGui::GetWindowDrawList();
-    if (viewport.texture_id) {
+    if (state.view_draw) {
+      // Drawn this frame at this size, so it covers the whole view.
+      dl->PushClipRect(
+          p0,
+          ImVec2(p0.x + static_cast<float>(req.width_px), p0.y + static_cast<float>(req.height_px)),
+          true);
+      dl->AddCallback(state.view_draw, state.view_draw_data);
+      dl->PopClipRect();
+      dl->AddCallback(ImDrawCallback_ResetRenderState, nullptr);
+    } else if (viewport.texture_id) {
       // Shown at the size render/ reports (the requested one from the frame it was resized).
       const ImVec2 p1(p0.x + static_cast<float>(viewport.width_px),
                       p0.y + static_cast<float>(viewport.height_px));

@@ -5,8 +5,10 @@
 // Per frame, the app does (the handshake of render/scene/scene.h):
 //   1. backend NewFrame + ImGui::NewFrame();
 //   2. SceneRequest req = editor_frame(state, engine, render::view_renderer_image(view), dt_s);
-//      (the editor shows the image with ImGui and says what the view draws in req.view);
-//   3. render::view_renderer_draw(view, req.view), then ImGui::Render() + backend draw;
+//      (the editor shows the image with ImGui, or adds state.view_draw where it goes, and
+//      says what the view draws in req.view);
+//   3. render::view_renderer_update(view, req.view) (view_renderer_draw for the image),
+//      then ImGui::Render() + backend draw, which calls view_draw;
 //   4. if req.screenshot_path is set, write the PNG and call editor_report_screenshot();
 //      if req.quit, close. Dropped paths go to editor_open_paths().
 #pragma once
