@@ -62,12 +62,18 @@ uniform vec3 u_major;
 uniform vec3 u_background;
 out vec4 o_color;
 void main() {
-  // Distances to the nearest lines in pixels; major lines are every 5th minor line.
-  vec2 per_px = 1.0 / max(fwidth(v_cells), vec2(1e-6));
-  vec2 minor = abs(fract(v_cells - 0.5) - 0.5) * per_px;
-  vec2 major = abs(fract(v_cells * 0.2 - 0.5) - 0.5) * (5.0 * per_px);
-  vec3 c = mix(u_ground, u_minor, clamp(1.0 - min(minor.x, minor.y), 0.0, 1.0));
-  c = mix(c, u_major, clamp(1.0 - min(major.x, major.y), 0.0, 1.0));
+  // Distances to the nearest lines in pixels; major lines are every 5th minor line. The
+  // nearer of two, min(a / fx, b / fy) for cell sizes fx, fy in pixels, is
+  // min(a fy, b fx) / (fx fy): one reciprocal for both kinds of line.
+  vec2 f = max(fwidth(v_cells), vec2(1e-6));
+  float per_px2 = 1.0 / (f.x * f.y);
+  vec2 minor = abs(v_cells - round(v_cells));
+  vec2 major_cells = v_cells * 0.2;
+  vec2 major = abs(major_cells - round(major_cells));
+  float minor_px = min(minor.x * f.y, minor.y * f.x) * per_px2;
+  float major_px = min(major.x * f.y, major.y * f.x) * (5.0 * per_px2);
+  vec3 c = mix(u_ground, u_minor, max(1.0 - minor_px, 0.0));  // the distances are >= 0
+  c = mix(c, u_major, max(1.0 - major_px, 0.0));
   float fade = smoothstep(0.1225, 1.0, dot(v_unit, v_unit));  // squared: no sqrt
   o_color = vec4(mix(c, u_background, fade), 1.0);
 }

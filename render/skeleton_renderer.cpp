@@ -49,12 +49,12 @@ in vec3 v_normal;
 in vec3 v_world;
 in vec4 v_color;
 uniform vec3 u_eye;
-uniform vec3 u_light_dir;  // towards the light
+uniform vec3 u_light_dir;  // towards the light, unit length
 out vec4 o_color;
 void main() {
   vec3 n = normalize(v_normal);
   vec3 v = normalize(u_eye - v_world);
-  vec3 l = normalize(u_light_dir);
+  vec3 l = u_light_dir;
   float diffuse = max(dot(n, l), 0.0);
   float sky = 0.5 + 0.5 * n.y;  // hemisphere ambient: lighter from above
   // Powers by multiplication: a software rasteriser makes pow() an exp2 of a log2.
@@ -148,7 +148,8 @@ void skeleton_renderer_draw(SkeletonRenderer& r, const glm::mat4& view_proj, con
   glUseProgram(r.program);
   glUniformMatrix4fv(r.u_view_proj, 1, GL_FALSE, glm::value_ptr(view_proj));
   glUniform3f(r.u_eye, eye.x, eye.y, eye.z);
-  glUniform3f(r.u_light_dir, 0.35f, 0.85f, 0.45f);
+  const glm::vec3 light = glm::normalize(glm::vec3(0.35f, 0.85f, 0.45f));  // not per pixel
+  glUniform3f(r.u_light_dir, light.x, light.y, light.z);
   if (!cylinders.empty()) {
     glBindVertexArray(r.cylinder_vao);
     point_instances_at(0);
