@@ -80,7 +80,10 @@ Result<RefinedPoint> refine_projected_point(Space& space, const FeatureBasis& ba
                                             const Eigen::VectorXd& start,
                                             const SynthesisOptions& options, int max_evaluations) {
   Search search{[&](const Eigen::VectorXd& p) { return synthesize_replaying(space, p, options); },
-                &basis, &clip_feature};
+                &basis,
+                &clip_feature,
+                0,
+                {}};
   return refine(space, std::move(search), start, max_evaluations);
 }
 
@@ -92,8 +95,11 @@ Result<RefinedPoint> refine_projected_point(const Space& space, const FeatureBas
   if (waiting > 0)
     return Error{"refining a projection needs the space's samples made (" +
                  std::to_string(waiting) + " pending)"};
-  Search search{[&](const Eigen::VectorXd& p) { return synthesize(space, p, options); }, &basis,
-                &clip_feature};
+  Search search{[&](const Eigen::VectorXd& p) { return synthesize(space, p, options); },
+                &basis,
+                &clip_feature,
+                0,
+                {}};
   return refine(space, std::move(search), start, max_evaluations);
 }
 
