@@ -28,6 +28,9 @@ expect_open() {  # PATH: waits for its 'open path=' line
 # 1. Ctrl+O tapped opens the file dialog with its field focused; the path and a tapped Enter open it.
 xdotool mousemove --window "$wid" 300 300  # over the plot: its shortcuts must not take the typing
 tap ctrl+o
+# The dialog opens on the next frame; on a loaded machine (other builds sharing the 2 cores)
+# a frame can take longer than tap's 0.4 s, and typing before it opened went to the plot.
+sleep 1.2
 xdotool type --window "$wid" --delay 30 "$work/clips/walk_normal_1.bvh"
 sleep 0.3
 tap Return
