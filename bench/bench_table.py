@@ -26,6 +26,8 @@ FRAME_BUDGET_MS = 1000.0 / 60.0
 BUILD_BUDGET_S = 5.0
 LIVE_BUDGET_S = 0.100  # issue 12: a slider change to the new plot, 500-sample space
 STARTUP_BUDGET_S = 2.0
+SYNTHESIS_BUDGET_US = 50.0  # issue 12: synthesis stays under 50 us a call
+FRAME_CPU_BUDGET_MS = 5.0   # issue 12: a frame that renders the view, 1280 x 720, Mesa
 
 
 def load_json(path):
@@ -211,8 +213,11 @@ def rows_for(d):
         median = f"median {b['p50_us']:.0f} µs, " if "p50_us" in b else ""
         mine = (f"{median}p95 {b['p95_us']:.0f} µs, mean {b['mean_us']:.0f} µs "
                 f"({int(b['samples'])} samples, {int(b['frames'])} frames)")
-        rows.append((what, mine, fmt_time(Bench.seconds(b, "cpu_time")), "16.7 ms frame (60 fps)",
-                     f"{FRAME_BUDGET_MS:.1f} ms", fmt_ratio(FRAME_BUDGET_MS * 1e3 / b["p95_us"]) + " (p95)"))
+        rows.append((what, mine, fmt_time(Bench.seconds(b, "cpu_time")),
+                     "50 µs a call (issue 12); the 16.7 ms frame (60 fps)", f"{SYNTHESIS_BUDGET_US:.0f} µs",
+                     fmt_ratio(SYNTHESIS_BUDGET_US / b["mean_us"],
+                               SYNTHESIS_BUDGET_US * 1e-6 / Bench.seconds(b, "cpu_time")) + " (mean); "
+                     + fmt_ratio(FRAME_BUDGET_MS * 1e3 / b["p95_us"]) + " of the frame (p95)"))
 
     # 4b. `project` and `synth` end to end after start-up (read, decode, work, write), beside
     # the old path measured in the same run; ratio = old / new.
@@ -274,6 +279,9 @@ def rows_for(d):
     machine = load_json(os.path.join(d, "machine.json")) or {}
     for name, what in (("editor_frames.txt", "Editor frame (`manimo --bench-frames`), Xvfb 1280x800, "
                                              "Mesa software GL, 5000 plot points, 2 skeletons"),
+                       ("editor_frames_step.txt", "Editor frame rendering the 3D view every frame "
+                                                  "(`--bench-step 0.0166667`, window 1280x720: issue 12's "
+                                                  "5 ms CPU line)"),
                        ("editor_frames_build.txt", "Editor frame while a space builds "
                                                    "(`manimo --bench-frames --bench-build`: demo grabs, "
                                                    "600 samples, on the worker)")):
@@ -290,10 +298,15 @@ def rows_for(d):
             runs.sort(key=lambda r: float(r[1]))
             frames, mean_ms, p95_ms, fps, cpu = runs[len(runs) // 2]  # the median run by mean frame time
             of = f", median of {len(runs)} runs" if len(runs) > 1 else ""
-            rows.append((what, f"mean {float(mean_ms):.2f} ms, p95 {float(p95_ms):.2f} ms, {float(fps):.1f} fps "
-                               f"({frames} frames{of})",
-                         f"{float(cpu):.2f} ms/frame" if cpu else "", "60 fps", f"{FRAME_BUDGET_MS:.1f} ms",
-                         fmt_ratio(float(fps) / 60.0, FRAME_BUDGET_MS / float(cpu) if cpu else None)))
+            mine = (f"mean {float(mean_ms):.2f} ms, p95 {float(p95_ms):.2f} ms, {float(fps):.1f} fps "
+                    f"({frames} frames{of})")
+            cpu_text = f"{float(cpu):.2f} ms/frame" if cpu else ""
+            if name == "editor_frames_step.txt":
+                rows.append((what, mine, cpu_text, "5 ms of CPU a frame", f"{FRAME_CPU_BUDGET_MS:.1f} ms",
+                             fmt_ratio(FRAME_CPU_BUDGET_MS / float(cpu)) + " (CPU)" if cpu else "-"))
+            else:
+                rows.append((what, mine, cpu_text, "60 fps", f"{FRAME_BUDGET_MS:.1f} ms",
+                             fmt_ratio(float(fps) / 60.0, FRAME_BUDGET_MS / float(cpu) if cpu else None)))
         else:
             skipped(what, text.strip().splitlines()[-1] if text.strip() else "no output", "60 fps")
     return rows

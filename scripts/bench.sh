@@ -66,10 +66,15 @@ elif ! command -v xvfb-run >/dev/null; then
   echo "skipped: xvfb-run is not installed" >"$out/editor_frames.txt"
 else
   : >"$out/editor_frames.txt"
+  : >"$out/editor_frames_step.txt"
   : >"$out/editor_frames_build.txt"
   for _ in $(seq "$reps"); do
     xvfb-run -a -s "-screen 0 1280x800x24" "$editor" --bench-frames "$frames" >>"$out/editor_frames.txt" 2>&1 ||
       echo "skipped: $editor --bench-frames failed" >>"$out/editor_frames.txt"
+    # Every frame renders the 3D view again (a 60 fps clip played at 60 Hz): issue 12's 5 ms line.
+    xvfb-run -a -s "-screen 0 1280x800x24" "$editor" --bench-frames "$frames" --width 1280 --height 720 \
+      --bench-step 0.0166667 >>"$out/editor_frames_step.txt" 2>&1 ||
+      echo "skipped: $editor --bench-frames --bench-step failed" >>"$out/editor_frames_step.txt"
     # The same frames while a space builds on the worker thread.
     xvfb-run -a -s "-screen 0 1280x800x24" "$editor" --bench-frames "$frames" --bench-build \
       >>"$out/editor_frames_build.txt" 2>&1 ||
