@@ -15,9 +15,9 @@ constexpr int kDiscSides = 32;
 
 // The grid's coordinates in cells and the polygon's unit coordinates are linear in the
 // plane's xz, so they are interpolated exactly and the fragment shader divides by neither.
-// The grid's polygon (a_xz around the unit circle, scaled by u_extent) and the ring around
-// it out to u_far_radius (a_outer = 1), past the far plane: the same vertices on their shared
-// rim in both programs, so the two meet without a gap.
+// The grid's square (a_vertex.xy around the unit circle, scaled by u_extent) and the ring
+// around the circle out to u_far_radius (a_vertex.z = 1), past the far plane: the ring's
+// inner rim lies inside the square, so the two leave no gap.
 const char* const kGridVertex = R"(#version 330 core
 layout(location = 0) in vec3 a_vertex;  // xz around the unit circle, outer rim (0 or 1)
 uniform mat4 u_view_proj;
@@ -196,15 +196,17 @@ Status ground_renderer_create(GroundRenderer& g) {
   glVertexAttribPointer(1, 4, GL_FLOAT, GL_FALSE, sizeof(BlobInstance), nullptr);
   glVertexAttribDivisor(1, 1);
 
-  // A polygon whose inscribed circle has radius 1: it covers every point the fade leaves
-  // short of the background (the squared-distance fade reaches 1 at radius 1). Then the
-  // ring around it, as a strip from its rim to the outer rim.
-  std::vector<float> disc{0.0f, 0.0f, 0.0f};
+  // The grid: the square around the polygon whose inscribed circle has radius 1, which
+  // covers every point the fade leaves short of the background (the squared-distance fade
+  // reaches 1 at radius 1; past it the grid's shader gives the background). Two triangles,
+  // not a fan of the polygon: a software rasteriser pays for every edge crossing the view
+  // (the blocks along it are rasterised once for each side). Then the ring around the
+  // polygon, as a strip from its rim to the outer rim: plain background over the square's
+  // corners and beyond.
   const double outer = 1.0 / std::cos(kPi / kDiscSides);
-  for (int i = 0; i <= kDiscSides; ++i) {
-    const double a = 2.0 * kPi * i / kDiscSides;
-    disc.insert(disc.end(), {float(outer * std::cos(a)), float(outer * std::sin(a)), 0.0f});
-  }
+  const float q = float(outer);
+  std::vector<float> disc{-q, -q, 0.0f, q, -q, 0.0f, q,  q, 0.0f,
+                          -q, -q, 0.0f, q, q,  0.0f, -q, q, 0.0f};
   g.disc_vertex_count = GLsizei(disc.size() / 3);
   for (int i = 0; i <= kDiscSides; ++i) {
     const double a = 2.0 * kPi * i / kDiscSides;
@@ -250,7 +252,7 @@ void ground_draw_grid(GroundRenderer& g, const glm::mat4& view_proj, glm::vec2 c
   glUniform3fv(g.grid_background, 1, glm::value_ptr(style.background));
   glDisable(GL_DEPTH_TEST);  // drawn first, writing no depth: a test would only read memory
   glBindVertexArray(g.disc_vao);
-  glDrawArrays(GL_TRIANGLE_FAN, 0, g.disc_vertex_count);
+  glDrawArrays(GL_TRIANGLES, 0, g.disc_vertex_count);
   glUseProgram(g.ring_program);
   glUniformMatrix4fv(g.ring_view_proj, 1, GL_FALSE, glm::value_ptr(view_proj));
   glUniform2f(g.ring_center, center.x, center.y);

@@ -37,7 +37,7 @@ struct GroundRenderer {
   GLint darken_view_proj = -1, darken_rect = -1, darken_y = -1;
   GLuint quad_vao = 0, quad_vbo = 0;  // unit square in xz, also the blob corners
   GLuint blob_vao = 0, blob_vbo = 0;
-  GLuint disc_vao = 0, disc_vbo = 0;  // the grid's polygon around the unit circle, the ring
+  GLuint disc_vao = 0, disc_vbo = 0;  // the grid's square around the unit circle, the ring
   GLsizei disc_vertex_count = 0, ring_vertex_count = 0;
 };
 
@@ -46,9 +46,9 @@ void ground_renderer_destroy(GroundRenderer& g);
 
 // Draws the grid plane y = ground_y around `center` (xz) out to `extent` (opaque, no
 // depth test or writes: it is drawn first and the skeletons are above it). Beyond `extent`
-// the grid has faded into the background, so only a polygon around that circle is shaded;
-// the ring from it out to `far_radius` (past the far plane, which clips it) is plain
-// background.
+// the grid has faded into the background, so only a square around that circle (two
+// triangles) is shaded; the ring from a polygon around the circle out to `far_radius` (past
+// the far plane, which clips it) is plain background, drawn over the square's corners.
 void ground_draw_grid(GroundRenderer& g, const glm::mat4& view_proj, glm::vec2 center, float extent,
                       float far_radius, float ground_y, float cell, const GroundStyle& style);
 // Fills the view's rows from `bottom_row` (y in [-1, 1]) to its top with the background (no

@@ -18,7 +18,7 @@ uniform mat4 u_view_proj;
 uniform int u_cylinder;
 out vec3 v_normal;
 out vec3 v_world;
-out vec4 v_color;
+flat out vec4 v_color;  // one per instance: not interpolated per pixel
 void main() {
   vec3 world;
   vec3 n;
@@ -47,7 +47,7 @@ void main() {
 const char* const kFragmentShader = R"(#version 330 core
 in vec3 v_normal;
 in vec3 v_world;
-in vec4 v_color;
+flat in vec4 v_color;
 uniform vec3 u_eye;
 uniform vec3 u_light_dir;  // towards the light, unit length
 out vec4 o_color;

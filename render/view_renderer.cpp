@@ -66,16 +66,18 @@ DirtyRect view_box_pixels(const glm::mat4& view_proj, const glm::vec3& lo, const
 }
 
 namespace {
-// Grows [lo, hi] by the instances' spheres and tapered cylinders.
-void add_instances(const std::vector<MeshInstance>& list, bool cylinders, glm::vec3& lo,
-                   glm::vec3& hi) {
-  for (const MeshInstance& m : list)
+// Grows [lo, hi] by the instances' spheres and tapered cylinders from `first` on.
+void add_instances(const std::vector<MeshInstance>& list, size_t first, bool cylinders,
+                   glm::vec3& lo, glm::vec3& hi) {
+  for (size_t i = first; i < list.size(); ++i) {
+    const MeshInstance& m = list[i];
     for (const float* p : {m.p0, m.p1}) {
       if (p == m.p1 && !cylinders) break;
       const glm::vec3 c(p[0], p[1], p[2]);
       lo = glm::min(lo, c - glm::vec3(p[3]));
       hi = glm::max(hi, c + glm::vec3(p[3]));
     }
+  }
 }
 }  // namespace
 
@@ -124,19 +126,34 @@ bool view_renderer_update(ViewRenderer& v, const ViewRequest& request) {
   v.ghost_bones.clear();
   v.ghost_joints.clear();
   v.blobs.clear();
-  for (const SkeletonPose& s : request.skeletons) {
-    if (s.ghost) {
-      append_skeleton_instances(s, scale, v.ghost_bones, v.ghost_joints);
-    } else {
-      append_skeleton_instances(s, scale, v.bones, v.joints);
-      if (request.show_ground) append_shadow_blobs(s, scale, v.ground_y, v.blobs);
-    }
-  }
-  trail_renderer_set(v.trails, request.trails);
-
   const float aspect = float(v.width_px) / float(v.height_px);
   const glm::mat4 view = camera_view(v.camera);
   v.view_proj = camera_projection(v.camera, aspect) * view;
+  // Only skeletons and trails test depth: it is reset where they can land, not everywhere,
+  // each in its own box (two characters apart leave the ground between them alone).
+  std::vector<DirtyRect> depth_rects;
+  for (const SkeletonPose& s : request.skeletons) {
+    std::vector<MeshInstance>& bones = s.ghost ? v.ghost_bones : v.bones;
+    std::vector<MeshInstance>& joints = s.ghost ? v.ghost_joints : v.joints;
+    const size_t first_bone = bones.size(), first_joint = joints.size();
+    append_skeleton_instances(s, scale, bones, joints);
+    if (!s.ghost && request.show_ground) append_shadow_blobs(s, scale, v.ground_y, v.blobs);
+    glm::vec3 lo(1e30f), hi(-1e30f);
+    add_instances(bones, first_bone, true, lo, hi);
+    add_instances(joints, first_joint, false, lo, hi);
+    depth_rects.push_back(view_box_pixels(v.view_proj, lo, hi, v.width_px, v.height_px));
+  }
+  trail_renderer_set(v.trails, request.trails);
+  for (const Trail& t : request.trails) {
+    glm::vec3 lo(1e30f), hi(-1e30f);
+    for (const Eigen::Vector3d& p : t.points) {
+      const glm::vec3 q(float(p.x()), float(p.y()), float(p.z()));
+      lo = glm::min(lo, q), hi = glm::max(hi, q);
+    }
+    depth_rects.push_back(view_box_pixels(v.view_proj, lo, hi, v.width_px, v.height_px));
+  }
+  v.depth_rects_px = merge_dirty_rects(std::move(depth_rects), kMaxDepthRects);
+
   v.eye = camera_eye(v.camera);
   v.show_ground = request.show_ground;
   v.grid_center = {v.camera.target.x, v.camera.target.z};
@@ -152,17 +169,6 @@ bool view_renderer_update(ViewRenderer& v, const ViewRequest& request) {
       glm::vec3(view[0][0], view[1][0], view[2][0]) * (tan_half * std::max(aspect, 1e-3f));
   const glm::vec3 up = glm::vec3(view[0][1], view[1][1], view[2][1]) * tan_half;
   v.clear_colour = up.y <= 1e-3f;
-  // Only skeletons and trails test depth: it is reset where they can land, not everywhere.
-  glm::vec3 lo(1e30f), hi(-1e30f);
-  add_instances(v.bones, true, lo, hi);
-  add_instances(v.ghost_bones, true, lo, hi);
-  add_instances(v.joints, false, lo, hi);
-  add_instances(v.ghost_joints, false, lo, hi);
-  for (const TrailVertex& p : v.trails.vertices) {
-    lo = glm::min(lo, glm::vec3(p.x, p.y, p.z));
-    hi = glm::max(hi, glm::vec3(p.x, p.y, p.z));
-  }
-  v.depth_rect_px = view_box_pixels(v.view_proj, lo, hi, v.width_px, v.height_px);
   v.sky_row = ground_far_row(forward, right, up, v.eye.y - v.ground_y, v.camera.far_plane) -
               8.0f / float(v.height_px);
   return true;
@@ -190,19 +196,19 @@ void view_renderer_render(ViewRenderer& v, const ViewTarget& t) {
     if (!v.blobs.empty()) ground_draw_shadows(v.ground, v.view_proj, v.ground_y, v.blobs);
     // The depth-tested part of the view, in the target's pixels (GL rows from the bottom).
     const float sx = float(t.width) / float(v.width_px), sy = float(t.height) / float(v.height_px);
-    const DirtyRect& d = v.depth_rect_px;
-    const DirtyRect depth{float(t.x) + std::floor(d.x0 * sx),
-                          float(t.y) + std::floor((float(v.height_px) - d.y1) * sy),
-                          float(t.x) + std::ceil(d.x1 * sx),
-                          float(t.y) + std::ceil((float(v.height_px) - d.y0) * sy)};
-    const DirtyRect box = rect_intersection(
-        depth, {float(t.scissor_x), float(t.scissor_y), float(t.scissor_x + t.scissor_width),
-                float(t.scissor_y + t.scissor_height)});
-    if (!rect_is_empty(box)) {
+    for (const DirtyRect& d : v.depth_rects_px) {
+      const DirtyRect depth{float(t.x) + std::floor(d.x0 * sx),
+                            float(t.y) + std::floor((float(v.height_px) - d.y1) * sy),
+                            float(t.x) + std::ceil(d.x1 * sx),
+                            float(t.y) + std::ceil((float(v.height_px) - d.y0) * sy)};
+      const DirtyRect box = rect_intersection(
+          depth, {float(t.scissor_x), float(t.scissor_y), float(t.scissor_x + t.scissor_width),
+                  float(t.scissor_y + t.scissor_height)});
+      if (rect_is_empty(box)) continue;
       glScissor(int(box.x0), int(box.y0), int(box.x1 - box.x0), int(box.y1 - box.y0));
       glClear(GL_DEPTH_BUFFER_BIT);
-      glScissor(t.scissor_x, t.scissor_y, t.scissor_width, t.scissor_height);
     }
+    glScissor(t.scissor_x, t.scissor_y, t.scissor_width, t.scissor_height);
   } else {
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
   }

@@ -19,6 +19,8 @@
 
 namespace manimo::render {
 
+constexpr int kMaxDepthRects = 3;
+
 // Valid between view_renderer_create (succeeded) and view_renderer_destroy. The scratch
 // vectors are reused every frame so drawing allocates nothing once warmed up.
 struct ViewRenderer {
@@ -39,9 +41,11 @@ struct ViewRenderer {
   bool show_ground = true;
   glm::vec2 grid_center{0.0f};
   float grid_extent = 1, grid_cell = 1, ring_radius = 1;
-  float sky_row = -1;             // the sky's bottom row, y in [-1, 1]
-  bool clear_colour = false;      // the ground and sky might not cover every pixel
-  DirtyRect depth_rect_px;        // where depth-tested geometry can land (view pixels, y down)
+  float sky_row = -1;         // the sky's bottom row, y in [-1, 1]
+  bool clear_colour = false;  // the ground and sky might not cover every pixel
+  // Where depth-tested geometry can land (view pixels, y down): disjoint boxes, at most
+  // kMaxDepthRects (each a scissored clear, a pass over its pixels on a software rasteriser).
+  std::vector<DirtyRect> depth_rects_px;
   std::uint64_t last_key = 0;     // view_request_key of the last update
   std::uint64_t texture_key = 0;  // view_request_key of what the viewport texture holds
 };

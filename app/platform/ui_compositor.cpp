@@ -18,6 +18,18 @@ std::uint64_t mix(std::uint64_t h, std::uint64_t v) {
 std::uint64_t hash_bytes(std::uint64_t h, const void* data, size_t n) {
   const auto* p = static_cast<const unsigned char*>(data);
   size_t i = 0;
+  // Four independent lanes, folded at the end: a list of thousands of plot points is
+  // hashed every frame, and one chain of dependent multiplies would be four times slower.
+  std::uint64_t lane[4] = {h, h ^ 0x243f6a8885a308d3ull, h ^ 0x13198a2e03707344ull,
+                           h ^ 0xa4093822299f31d0ull};
+  for (; i + 32 <= n; i += 32) {
+    for (int k = 0; k < 4; ++k) {
+      std::uint64_t w;
+      std::memcpy(&w, p + i + 8 * k, 8);
+      lane[k] = mix(lane[k], w);
+    }
+  }
+  if (i > 0) h = mix(mix(mix(mix(h, lane[0]), lane[1]), lane[2]), lane[3]);
   for (; i + 8 <= n; i += 8) {
     std::uint64_t w;
     std::memcpy(&w, p + i, 8);
@@ -45,12 +57,25 @@ std::uint64_t hash_list(const ImDrawList* list) {
 // What damage tracking needs of a list: its hash, owner, whether it shows the live
 // texture, and where it can have drawn (in framebuffer pixels).
 // `live_callback` draws within its command's clip rectangle: that is its extent.
+// `before` is the list in the same place last frame (or null): when its contents and the
+// display are unchanged its bounds are too, and the walk over every index is skipped.
 render::DrawListSummary summarize(const ImDrawList* list, const ImDrawData* dd,
                                   std::uintptr_t live_texture, ImDrawCallback live_callback,
-                                  bool live_changed, int w, int h) {
+                                  bool live_changed, int w, int h,
+                                  const render::DrawListSummary* before, bool same_display) {
   render::DrawListSummary s;
   s.content_hash = hash_list(list);
   s.owner = list->_OwnerName ? list->_OwnerName : "";
+  if (before && same_display && before->content_hash == s.content_hash &&
+      before->owner == s.owner) {
+    for (const ImDrawCmd& cmd : list->CmdBuffer) {
+      s.shows_live_texture |= live_changed && live_texture != 0 &&
+                              reinterpret_cast<std::uintptr_t>(cmd.TextureId) == live_texture;
+      s.shows_live_texture |= live_changed && live_callback && cmd.UserCallback == live_callback;
+    }
+    s.bounds_px = before->bounds_px;
+    return s;
+  }
   std::vector<render::DrawCommandExtent> extents;
   extents.reserve(size_t(list->CmdBuffer.Size));
   for (const ImDrawCmd& cmd : list->CmdBuffer) {
@@ -157,9 +182,20 @@ void ui_compositor_draw(UiCompositor& c, ImDrawData* dd, std::uintptr_t live_tex
 
   std::vector<render::DrawListSummary> lists;
   lists.reserve(size_t(dd->CmdListsCount));
-  for (int i = 0; i < dd->CmdListsCount; ++i)
-    lists.push_back(
-        summarize(dd->CmdLists[i], dd, live_texture, c.live_callback, live_changed, w, h));
+  const bool same_display =
+      dd->DisplayPos.x == c.display_pos[0] && dd->DisplayPos.y == c.display_pos[1] &&
+      dd->DisplaySize.x == c.display_size[0] && dd->DisplaySize.y == c.display_size[1] &&
+      dd->FramebufferScale.x == c.display_scale[0] && dd->FramebufferScale.y == c.display_scale[1];
+  c.display_pos[0] = dd->DisplayPos.x, c.display_pos[1] = dd->DisplayPos.y;
+  c.display_size[0] = dd->DisplaySize.x, c.display_size[1] = dd->DisplaySize.y;
+  c.display_scale[0] = dd->FramebufferScale.x, c.display_scale[1] = dd->FramebufferScale.y;
+  for (int i = 0; i < dd->CmdListsCount; ++i) {
+    const size_t k = size_t(i);
+    const render::DrawListSummary* before =
+        k < c.history.lists.size() ? &c.history.lists[k] : nullptr;
+    lists.push_back(summarize(dd->CmdLists[i], dd, live_texture, c.live_callback, live_changed, w,
+                              h, before, same_display));
+  }
   const render::FrameDamage damage = render::frame_damage_next(c.history, std::move(lists), w, h);
   const std::vector<DirtyRect>& dirty = damage.dirty_px;
   c.dirty = dirty;

@@ -36,6 +36,8 @@ struct UiCompositor {
   // The 3D view's draw callback when it draws straight into the window
   // (app/platform/direct_view.h): it paints all of its command's clip rectangle.
   void (*live_callback)(const ImDrawList*, const ImDrawCmd*) = nullptr;
+  // The display the history's bounds were measured in (ImDrawData's pos, size, scale).
+  float display_pos[2] = {0, 0}, display_size[2] = {0, 0}, display_scale[2] = {0, 0};
   long frames = 0, full_frames = 0;
   double redrawn_fraction_sum = 0;  // mean fraction of the window redrawn, for the benchmark
 };
