@@ -32,9 +32,12 @@ FrameDamage frame_damage_next(DamageHistory& history, std::vector<DrawListSummar
     for (size_t i = 0; i < lists.size(); ++i) {
       const DrawListSummary& now = lists[i];
       const DrawListSummary& before = history.lists[i];
-      if (now.shows_live_texture || now.content_hash != before.content_hash) {
+      if (now.content_hash != before.content_hash) {
         dirty.push_back(now.bounds_px);
         dirty.push_back(before.bounds_px);  // where it was drawn before (a window that moved)
+      } else if (now.shows_live_texture) {
+        // The same vertices: only the live pixels changed (and whatever lies over them).
+        dirty.push_back(rect_is_empty(now.live_bounds_px) ? now.bounds_px : now.live_bounds_px);
       }
     }
     out.dirty_px = merge_dirty_rects(std::move(dirty), kMaxDirtyRects);

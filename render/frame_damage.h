@@ -1,7 +1,7 @@
 // Frame-to-frame damage of an ImGui frame, decided from plain summaries of its draw lists
-// (app/platform/ui_compositor.cpp makes them from ImDrawData): a list that changed, or that shows a
-// live texture, dirties where it is now and where it was; a reordering, a resize or the
-// first frame redraw everything. No GL and no ImGui, so every case is unit-tested.
+// (app/platform/ui_compositor.cpp makes them from ImDrawData): a list that changed dirties
+// where it is now and where it was, an unchanged one showing a live texture where that is;
+// a reordering, a resize or the first frame redraw everything. No GL and no ImGui, so every case is unit-tested.
 #pragma once
 #include <cstdint>
 #include <string>
@@ -36,6 +36,10 @@ struct DrawListSummary {
   std::string owner;                // its window's name: a changed sequence means reordering
   DirtyRect bounds_px;              // where it can have drawn, framebuffer pixels
   bool shows_live_texture = false;  // pixels change without its vertices changing
+  // Where the live texture (or the live callback) draws, framebuffer pixels; empty: the
+  // whole of bounds_px. Only this is redrawn when nothing else of the list changed (the
+  // title bar around a 3D view is left alone).
+  DirtyRect live_bounds_px;
 };
 
 // The previous frame as the next decision needs it. Setting force_full makes the next

@@ -74,8 +74,10 @@ render::DrawListSummary summarize(const ImDrawList* list, const ImDrawData* dd,
       s.shows_live_texture |= live_changed && live_callback && cmd.UserCallback == live_callback;
     }
     s.bounds_px = before->bounds_px;
+    s.live_bounds_px = before->live_bounds_px;
     return s;
   }
+  render::DirtyRect live;  // display units: what the live texture or callback paints
   std::vector<render::DrawCommandExtent> extents;
   extents.reserve(size_t(list->CmdBuffer.Size));
   for (const ImDrawCmd& cmd : list->CmdBuffer) {
@@ -85,6 +87,7 @@ render::DrawListSummary summarize(const ImDrawList* list, const ImDrawData* dd,
       s.shows_live_texture |= live_changed;
       const render::DirtyRect clip{cmd.ClipRect.x, cmd.ClipRect.y, cmd.ClipRect.z, cmd.ClipRect.w};
       extents.push_back({clip, clip});
+      live = render::rect_union(live, clip);
       continue;
     }
     if (cmd.ElemCount == 0 || cmd.UserCallback) continue;
@@ -96,12 +99,18 @@ render::DrawListSummary summarize(const ImDrawList* list, const ImDrawData* dd,
       v.x0 = std::min(v.x0, p.x), v.y0 = std::min(v.y0, p.y), v.x1 = std::max(v.x1, p.x),
       v.y1 = std::max(v.y1, p.y);
     }
-    extents.push_back({v, {cmd.ClipRect.x, cmd.ClipRect.y, cmd.ClipRect.z, cmd.ClipRect.w}});
+    const render::DirtyRect clip{cmd.ClipRect.x, cmd.ClipRect.y, cmd.ClipRect.z, cmd.ClipRect.w};
+    extents.push_back({v, clip});
+    if (live_texture != 0 && reinterpret_cast<std::uintptr_t>(cmd.TextureId) == live_texture)
+      live = render::rect_union(live, render::rect_intersection(v, clip));
   }
   const ImVec2 o = dd->DisplayPos, size = dd->DisplaySize, scale = dd->FramebufferScale;
-  const render::DirtyRect bounds =
-      render::draw_list_bounds(extents, {o.x, o.y, o.x + size.x, o.y + size.y});
+  const render::DirtyRect display{o.x, o.y, o.x + size.x, o.y + size.y};
+  const render::DirtyRect bounds = render::draw_list_bounds(extents, display);
   s.bounds_px = render::rect_display_to_pixels(bounds, o.x, o.y, scale.x, scale.y, w, h);
+  // An image or a callback has no anti-aliased edge: its own rectangle, not grown.
+  s.live_bounds_px = render::rect_display_to_pixels(render::rect_intersection(live, display), o.x,
+                                                    o.y, scale.x, scale.y, w, h);
   return s;
 }
 

@@ -12,7 +12,7 @@ using manimo::test::Rects;
 namespace {
 
 DrawListSummary list(std::uint64_t hash, const char* owner, DirtyRect bounds, bool live = false) {
-  return {hash, owner, bounds, live};
+  return {hash, owner, bounds, live, {}};
 }
 
 // A 1280 x 720 window with a background list, a plot and a 3D view, after its first frame.
@@ -103,6 +103,19 @@ TEST_CASE("a list showing the live texture is redrawn every frame, unchanged or 
     CHECK_FALSE(d.full);
     CHECK(d.dirty_px == Rects{{700, 100, 1100, 500}});
   }
+}
+
+TEST_CASE("an unchanged list redraws only where its live texture is, a changed one all of it") {
+  ThreeLists s;
+  s.lists[2].shows_live_texture = true;
+  s.lists[2].live_bounds_px = {720, 130, 1080, 490};  // the view, inside the window's frame
+  CHECK(frame_damage_next(s.history, s.lists, 1280, 720).dirty_px ==
+        Rects{{720, 130, 1080, 490}});
+  s.lists[2].content_hash = 33;  // its title or its size changed too
+  CHECK(frame_damage_next(s.history, s.lists, 1280, 720).dirty_px ==
+        Rects{{700, 100, 1100, 500}});
+  s.lists[2].shows_live_texture = false;  // a view not drawn again: nothing
+  CHECK(frame_damage_next(s.history, s.lists, 1280, 720).dirty_px.empty());
 }
 
 TEST_CASE("reordered, added or removed lists redraw everything") {
