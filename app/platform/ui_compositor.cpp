@@ -220,6 +220,12 @@ void ui_compositor_draw(UiCompositor& c, ImDrawData* dd, std::uintptr_t live_tex
     for (int i = 0; i < dd->CmdListsCount; ++i)
       for (const ImDrawCmd& cmd : dd->CmdLists[i]->CmdBuffer) clips.push_back(cmd.ClipRect);
     const std::vector<OpaqueQuad> opaque = opaque_quads(dd, live_texture, c.live_callback);
+    struct CutList {
+      ImDrawList* list;
+      int commands, vertices, indices;  // its sizes before the cut
+    };
+    std::vector<ImDrawList*> touching;
+    std::vector<CutList> cut;
     auto to_px = [&](const DirtyRect& u) {
       return DirtyRect{(u.x0 - off.x) * sx, (u.y0 - off.y) * sy, (u.x1 - off.x) * sx,
                        (u.y1 - off.y) * sy};
@@ -244,15 +250,53 @@ void ui_compositor_draw(UiCompositor& c, ImDrawData* dd, std::uintptr_t live_tex
         glClear(GL_COLOR_BUFFER_BIT);
       }
       glDisable(GL_SCISSOR_TEST);
+      // The backend uploads every vertex of every list it is given: it gets only the lists
+      // with a command reaching into d, each cut after the last such command (the plot's
+      // thousands of points stay home while only the 3D view beside it is redrawn).
+      touching.clear();
+      cut.clear();
       size_t k = 0;
-      for (int i = 0; i < dd->CmdListsCount; ++i)
-        for (ImDrawCmd& cmd : dd->CmdLists[i]->CmdBuffer) {
+      for (int i = 0; i < dd->CmdListsCount; ++i) {
+        ImDrawList* list = dd->CmdLists[i];
+        int last = -1;
+        for (int j = 0; j < list->CmdBuffer.Size; ++j) {
+          ImDrawCmd& cmd = list->CmdBuffer[j];
           const ImVec4& o = clips[k++];
           // An empty rectangle (all zero) makes the backend skip the command entirely.
           const DirtyRect clip = render::rect_intersection({o.x, o.y, o.z, o.w}, d);
           cmd.ClipRect = {clip.x0, clip.y0, clip.x1, clip.y1};
+          if (!render::rect_is_empty(clip)) last = j;
         }
-      ImGui_ImplOpenGL3_RenderDrawData(dd);
+        if (last < 0) continue;
+        touching.push_back(list);
+        if (last + 1 == list->CmdBuffer.Size) continue;
+        // Vertices are shared by the commands in any order: keep up to the highest one a
+        // drawn command uses.
+        unsigned vertices = 0;
+        for (int j = 0; j <= last; ++j) {
+          const ImDrawCmd& cmd = list->CmdBuffer[j];
+          if (cmd.UserCallback || cmd.ElemCount == 0 || cmd.ClipRect.z <= cmd.ClipRect.x) continue;
+          const ImDrawIdx* idx = list->IdxBuffer.Data + cmd.IdxOffset;
+          for (unsigned e = 0; e < cmd.ElemCount; ++e)
+            vertices = std::max(vertices, cmd.VtxOffset + unsigned(idx[e]) + 1);
+        }
+        const ImDrawCmd& end = list->CmdBuffer[last];
+        cut.push_back({list, list->CmdBuffer.Size, list->VtxBuffer.Size, list->IdxBuffer.Size});
+        list->CmdBuffer.Size = last + 1;
+        list->IdxBuffer.Size = std::min(list->IdxBuffer.Size, int(end.IdxOffset + end.ElemCount));
+        list->VtxBuffer.Size = std::min(list->VtxBuffer.Size, int(vertices));
+      }
+      if (!touching.empty()) {
+        ImDrawData part = *dd;
+        part.CmdLists = touching.data();
+        part.CmdListsCount = int(touching.size());
+        ImGui_ImplOpenGL3_RenderDrawData(&part);
+      }
+      for (const CutList& l : cut) {
+        l.list->CmdBuffer.Size = l.commands;
+        l.list->VtxBuffer.Size = l.vertices;
+        l.list->IdxBuffer.Size = l.indices;
+      }
     }
     size_t k = 0;
     for (int i = 0; i < dd->CmdListsCount; ++i)

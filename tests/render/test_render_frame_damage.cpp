@@ -109,11 +109,9 @@ TEST_CASE("an unchanged list redraws only where its live texture is, a changed o
   ThreeLists s;
   s.lists[2].shows_live_texture = true;
   s.lists[2].live_bounds_px = {720, 130, 1080, 490};  // the view, inside the window's frame
-  CHECK(frame_damage_next(s.history, s.lists, 1280, 720).dirty_px ==
-        Rects{{720, 130, 1080, 490}});
+  CHECK(frame_damage_next(s.history, s.lists, 1280, 720).dirty_px == Rects{{720, 130, 1080, 490}});
   s.lists[2].content_hash = 33;  // its title or its size changed too
-  CHECK(frame_damage_next(s.history, s.lists, 1280, 720).dirty_px ==
-        Rects{{700, 100, 1100, 500}});
+  CHECK(frame_damage_next(s.history, s.lists, 1280, 720).dirty_px == Rects{{700, 100, 1100, 500}});
   s.lists[2].shows_live_texture = false;  // a view not drawn again: nothing
   CHECK(frame_damage_next(s.history, s.lists, 1280, 720).dirty_px.empty());
 }
