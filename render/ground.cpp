@@ -288,27 +288,46 @@ float ground_far_row(const glm::vec3& forward, const glm::vec3& right, const glm
   return (std::abs(right.y) - forward.y - eye_height / far_plane) / up.y;
 }
 
+std::vector<glm::vec4> shadow_rects(const std::vector<BlobInstance>& blobs) {
+  std::vector<glm::vec4> rects;
+  auto overlap = [](const glm::vec4& a, const glm::vec4& b) {
+    return a.x < b.z && b.x < a.z && a.y < b.w && b.y < a.w;
+  };
+  for (const BlobInstance& b : blobs) {
+    glm::vec4 r{b.x - b.radius, b.z - b.radius, b.x + b.radius, b.z + b.radius};
+    // Swallow every rectangle it overlaps, again after each growth.
+    for (size_t i = 0; i < rects.size();) {
+      if (!overlap(r, rects[i])) {
+        ++i;
+        continue;
+      }
+      r = {std::min(r.x, rects[i].x), std::min(r.y, rects[i].y), std::max(r.z, rects[i].z),
+           std::max(r.w, rects[i].w)};
+      rects.erase(rects.begin() + std::ptrdiff_t(i));
+      i = 0;
+    }
+    rects.push_back(r);
+  }
+  return rects;
+}
+
 void ground_draw_shadows(GroundRenderer& g, const glm::mat4& view_proj, float ground_y,
                          const std::vector<BlobInstance>& blobs) {
   glDisable(GL_DEPTH_TEST);
   if (!blobs.empty()) {
-    glm::vec4 rect{1e30f, 1e30f, -1e30f, -1e30f};
-    for (const BlobInstance& b : blobs) {
-      rect.x = std::min(rect.x, b.x - b.radius);
-      rect.y = std::min(rect.y, b.z - b.radius);
-      rect.z = std::max(rect.z, b.x + b.radius);
-      rect.w = std::max(rect.w, b.z + b.radius);
-    }
+    const std::vector<glm::vec4> rects = shadow_rects(blobs);
     glUseProgram(g.darken_program);
     glUniformMatrix4fv(g.darken_view_proj, 1, GL_FALSE, glm::value_ptr(view_proj));
-    glUniform4fv(g.darken_rect, 1, glm::value_ptr(rect));
     glUniform1f(g.darken_y, ground_y);
     glBindVertexArray(g.quad_vao);
-    // Zero the alpha under the shadows' rectangle only: the room the blobs accumulate in.
+    // Zero the alpha under the shadows' rectangles only: the room the blobs accumulate in.
     glEnable(GL_BLEND);
     glColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_TRUE);
     glBlendFuncSeparate(GL_ZERO, GL_ONE, GL_ZERO, GL_ZERO);
-    glDrawArrays(GL_TRIANGLES, 0, 6);
+    for (const glm::vec4& rect : rects) {
+      glUniform4fv(g.darken_rect, 1, glm::value_ptr(rect));
+      glDrawArrays(GL_TRIANGLES, 0, 6);
+    }
 
     glBindBuffer(GL_ARRAY_BUFFER, g.blob_vbo);
     glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(blobs.size() * sizeof(BlobInstance)), blobs.data(),
@@ -325,7 +344,10 @@ void ground_draw_shadows(GroundRenderer& g, const glm::mat4& view_proj, float gr
     glUseProgram(g.darken_program);
     glBlendFuncSeparate(GL_ZERO, GL_ONE_MINUS_DST_ALPHA, GL_ONE, GL_ZERO);  // alpha back to 1
     glBindVertexArray(g.quad_vao);
-    glDrawArrays(GL_TRIANGLES, 0, 6);
+    for (const glm::vec4& rect : rects) {
+      glUniform4fv(g.darken_rect, 1, glm::value_ptr(rect));
+      glDrawArrays(GL_TRIANGLES, 0, 6);
+    }
     glBindVertexArray(0);
     glDisable(GL_BLEND);
   }

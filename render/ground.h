@@ -59,8 +59,13 @@ void ground_draw_sky(GroundRenderer& g, float bottom_row, const GroundStyle& sty
 // and `up` reaching the view's edges from its centre (1 when that cannot be told).
 float ground_far_row(const glm::vec3& forward, const glm::vec3& right, const glm::vec3& up,
                      float eye_height, float far_plane);
-// Zeroes alpha under the blobs' rectangle, accumulates the blobs into it, then darkens the
-// colour by it and restores alpha to 1, so the view stays opaque for the ui's image.
+// The rectangles (min x, min z, max x, max z) the blobs' squares fall in: overlapping squares
+// share one, and the rectangles do not overlap (each is resolved once: a second pass would
+// darken its pixels again), so two characters apart get one each, not one over both and the
+// ground between them.
+std::vector<glm::vec4> shadow_rects(const std::vector<BlobInstance>& blobs);
+// Zeroes alpha under the blobs' rectangles, accumulates the blobs into them, then darkens
+// the colour by it and restores alpha to 1, so the view stays opaque for the ui's image.
 void ground_draw_shadows(GroundRenderer& g, const glm::mat4& view_proj, float ground_y,
                          const std::vector<BlobInstance>& blobs);
 

@@ -234,6 +234,23 @@ TEST_CASE("skeleton bounds cover joints and end sites of every pose") {
   CHECK(skeleton_bounds({}).empty());
 }
 
+TEST_CASE(
+    "shadow rectangles: overlapping blobs share one, apart ones get their own, none overlap") {
+  // Two characters' blobs, each a chain of overlapping squares, far apart.
+  std::vector<BlobInstance> blobs{
+      {0, 0, 1, 0.5f}, {1.5f, 0, 1, 0.5f}, {100, 50, 2, 0.5f}, {101, 50, 2, 0.5f}, {3, 0, 1, 0.5f}};
+  std::vector<glm::vec4> r = shadow_rects(blobs);
+  REQUIRE(r.size() == 2);
+  CHECK(r[0] == glm::vec4(98, 48, 103, 52));
+  CHECK(r[1] == glm::vec4(-1, -1, 4, 1));
+  // A blob bridging both merges everything, and a growth that reaches a third merges it too.
+  blobs.push_back({50, 25, 60, 0.5f});
+  r = shadow_rects(blobs);
+  REQUIRE(r.size() == 1);
+  CHECK(r[0] == glm::vec4(-10, -35, 110, 85));
+  CHECK(shadow_rects({}).empty());
+}
+
 TEST_CASE("grid spacing is a 1-2-5 number near a quarter of the character") {
   CHECK(grid_cell_for_scale(170) == doctest::Approx(50));
   CHECK(grid_cell_for_scale(1.7f) == doctest::Approx(0.5));
