@@ -1,8 +1,8 @@
 // Frame-to-frame damage of an ImGui frame, decided from plain summaries of its draw lists
 // (app/platform/ui_compositor.cpp makes them from ImDrawData): a list that changed dirties
 // where it is now and where it was, an unchanged one showing a live texture where that is;
-// a reordering, a resize or the first frame redraw everything. No GL and no ImGui, so every case is
-// unit-tested.
+// a reordering, a resize or the first frame redraw everything. No GL and no ImGui, so
+// every case is unit-tested.
 #pragma once
 #include <cstdint>
 #include <string>
