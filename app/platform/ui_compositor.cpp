@@ -18,6 +18,18 @@ std::uint64_t mix(std::uint64_t h, std::uint64_t v) {
 std::uint64_t hash_bytes(std::uint64_t h, const void* data, size_t n) {
   const auto* p = static_cast<const unsigned char*>(data);
   size_t i = 0;
+  // Four independent lanes, folded at the end: a list of thousands of plot points is
+  // hashed every frame, and one chain of dependent multiplies would be four times slower.
+  std::uint64_t lane[4] = {h, h ^ 0x243f6a8885a308d3ull, h ^ 0x13198a2e03707344ull,
+                           h ^ 0xa4093822299f31d0ull};
+  for (; i + 32 <= n; i += 32) {
+    for (int k = 0; k < 4; ++k) {
+      std::uint64_t w;
+      std::memcpy(&w, p + i + 8 * k, 8);
+      lane[k] = mix(lane[k], w);
+    }
+  }
+  if (i > 0) h = mix(mix(mix(mix(h, lane[0]), lane[1]), lane[2]), lane[3]);
   for (; i + 8 <= n; i += 8) {
     std::uint64_t w;
     std::memcpy(&w, p + i, 8);
@@ -45,12 +57,27 @@ std::uint64_t hash_list(const ImDrawList* list) {
 // What damage tracking needs of a list: its hash, owner, whether it shows the live
 // texture, and where it can have drawn (in framebuffer pixels).
 // `live_callback` draws within its command's clip rectangle: that is its extent.
+// `before` is the list in the same place last frame (or null): when its contents and the
+// display are unchanged its bounds are too, and the walk over every index is skipped.
 render::DrawListSummary summarize(const ImDrawList* list, const ImDrawData* dd,
                                   std::uintptr_t live_texture, ImDrawCallback live_callback,
-                                  bool live_changed, int w, int h) {
+                                  bool live_changed, int w, int h,
+                                  const render::DrawListSummary* before, bool same_display) {
   render::DrawListSummary s;
   s.content_hash = hash_list(list);
   s.owner = list->_OwnerName ? list->_OwnerName : "";
+  if (before && same_display && before->content_hash == s.content_hash &&
+      before->owner == s.owner) {
+    for (const ImDrawCmd& cmd : list->CmdBuffer) {
+      s.shows_live_texture |= live_changed && live_texture != 0 &&
+                              reinterpret_cast<std::uintptr_t>(cmd.TextureId) == live_texture;
+      s.shows_live_texture |= live_changed && live_callback && cmd.UserCallback == live_callback;
+    }
+    s.bounds_px = before->bounds_px;
+    s.live_bounds_px = before->live_bounds_px;
+    return s;
+  }
+  render::DirtyRect live;  // display units: what the live texture or callback paints
   std::vector<render::DrawCommandExtent> extents;
   extents.reserve(size_t(list->CmdBuffer.Size));
   for (const ImDrawCmd& cmd : list->CmdBuffer) {
@@ -60,6 +87,7 @@ render::DrawListSummary summarize(const ImDrawList* list, const ImDrawData* dd,
       s.shows_live_texture |= live_changed;
       const render::DirtyRect clip{cmd.ClipRect.x, cmd.ClipRect.y, cmd.ClipRect.z, cmd.ClipRect.w};
       extents.push_back({clip, clip});
+      live = render::rect_union(live, clip);
       continue;
     }
     if (cmd.ElemCount == 0 || cmd.UserCallback) continue;
@@ -71,12 +99,18 @@ render::DrawListSummary summarize(const ImDrawList* list, const ImDrawData* dd,
       v.x0 = std::min(v.x0, p.x), v.y0 = std::min(v.y0, p.y), v.x1 = std::max(v.x1, p.x),
       v.y1 = std::max(v.y1, p.y);
     }
-    extents.push_back({v, {cmd.ClipRect.x, cmd.ClipRect.y, cmd.ClipRect.z, cmd.ClipRect.w}});
+    const render::DirtyRect clip{cmd.ClipRect.x, cmd.ClipRect.y, cmd.ClipRect.z, cmd.ClipRect.w};
+    extents.push_back({v, clip});
+    if (live_texture != 0 && reinterpret_cast<std::uintptr_t>(cmd.TextureId) == live_texture)
+      live = render::rect_union(live, render::rect_intersection(v, clip));
   }
   const ImVec2 o = dd->DisplayPos, size = dd->DisplaySize, scale = dd->FramebufferScale;
-  const render::DirtyRect bounds =
-      render::draw_list_bounds(extents, {o.x, o.y, o.x + size.x, o.y + size.y});
+  const render::DirtyRect display{o.x, o.y, o.x + size.x, o.y + size.y};
+  const render::DirtyRect bounds = render::draw_list_bounds(extents, display);
   s.bounds_px = render::rect_display_to_pixels(bounds, o.x, o.y, scale.x, scale.y, w, h);
+  // An image or a callback has no anti-aliased edge: its own rectangle, not grown.
+  s.live_bounds_px = render::rect_display_to_pixels(render::rect_intersection(live, display), o.x,
+                                                    o.y, scale.x, scale.y, w, h);
   return s;
 }
 
@@ -157,9 +191,20 @@ void ui_compositor_draw(UiCompositor& c, ImDrawData* dd, std::uintptr_t live_tex
 
   std::vector<render::DrawListSummary> lists;
   lists.reserve(size_t(dd->CmdListsCount));
-  for (int i = 0; i < dd->CmdListsCount; ++i)
-    lists.push_back(
-        summarize(dd->CmdLists[i], dd, live_texture, c.live_callback, live_changed, w, h));
+  const bool same_display =
+      dd->DisplayPos.x == c.display_pos[0] && dd->DisplayPos.y == c.display_pos[1] &&
+      dd->DisplaySize.x == c.display_size[0] && dd->DisplaySize.y == c.display_size[1] &&
+      dd->FramebufferScale.x == c.display_scale[0] && dd->FramebufferScale.y == c.display_scale[1];
+  c.display_pos[0] = dd->DisplayPos.x, c.display_pos[1] = dd->DisplayPos.y;
+  c.display_size[0] = dd->DisplaySize.x, c.display_size[1] = dd->DisplaySize.y;
+  c.display_scale[0] = dd->FramebufferScale.x, c.display_scale[1] = dd->FramebufferScale.y;
+  for (int i = 0; i < dd->CmdListsCount; ++i) {
+    const size_t k = size_t(i);
+    const render::DrawListSummary* before =
+        k < c.history.lists.size() ? &c.history.lists[k] : nullptr;
+    lists.push_back(summarize(dd->CmdLists[i], dd, live_texture, c.live_callback, live_changed, w,
+                              h, before, same_display));
+  }
   const render::FrameDamage damage = render::frame_damage_next(c.history, std::move(lists), w, h);
   const std::vector<DirtyRect>& dirty = damage.dirty_px;
   c.dirty = dirty;
@@ -175,6 +220,12 @@ void ui_compositor_draw(UiCompositor& c, ImDrawData* dd, std::uintptr_t live_tex
     for (int i = 0; i < dd->CmdListsCount; ++i)
       for (const ImDrawCmd& cmd : dd->CmdLists[i]->CmdBuffer) clips.push_back(cmd.ClipRect);
     const std::vector<OpaqueQuad> opaque = opaque_quads(dd, live_texture, c.live_callback);
+    struct CutList {
+      ImDrawList* list;
+      int commands, vertices, indices;  // its sizes before the cut
+    };
+    std::vector<ImDrawList*> touching;
+    std::vector<CutList> cut;
     auto to_px = [&](const DirtyRect& u) {
       return DirtyRect{(u.x0 - off.x) * sx, (u.y0 - off.y) * sy, (u.x1 - off.x) * sx,
                        (u.y1 - off.y) * sy};
@@ -199,15 +250,53 @@ void ui_compositor_draw(UiCompositor& c, ImDrawData* dd, std::uintptr_t live_tex
         glClear(GL_COLOR_BUFFER_BIT);
       }
       glDisable(GL_SCISSOR_TEST);
+      // The backend uploads every vertex of every list it is given: it gets only the lists
+      // with a command reaching into d, each cut after the last such command (the plot's
+      // thousands of points stay home while only the 3D view beside it is redrawn).
+      touching.clear();
+      cut.clear();
       size_t k = 0;
-      for (int i = 0; i < dd->CmdListsCount; ++i)
-        for (ImDrawCmd& cmd : dd->CmdLists[i]->CmdBuffer) {
+      for (int i = 0; i < dd->CmdListsCount; ++i) {
+        ImDrawList* list = dd->CmdLists[i];
+        int last = -1;
+        for (int j = 0; j < list->CmdBuffer.Size; ++j) {
+          ImDrawCmd& cmd = list->CmdBuffer[j];
           const ImVec4& o = clips[k++];
           // An empty rectangle (all zero) makes the backend skip the command entirely.
           const DirtyRect clip = render::rect_intersection({o.x, o.y, o.z, o.w}, d);
           cmd.ClipRect = {clip.x0, clip.y0, clip.x1, clip.y1};
+          if (!render::rect_is_empty(clip)) last = j;
         }
-      ImGui_ImplOpenGL3_RenderDrawData(dd);
+        if (last < 0) continue;
+        touching.push_back(list);
+        if (last + 1 == list->CmdBuffer.Size) continue;
+        // Vertices are shared by the commands in any order: keep up to the highest one a
+        // drawn command uses.
+        unsigned vertices = 0;
+        for (int j = 0; j <= last; ++j) {
+          const ImDrawCmd& cmd = list->CmdBuffer[j];
+          if (cmd.UserCallback || cmd.ElemCount == 0 || cmd.ClipRect.z <= cmd.ClipRect.x) continue;
+          const ImDrawIdx* idx = list->IdxBuffer.Data + cmd.IdxOffset;
+          for (unsigned e = 0; e < cmd.ElemCount; ++e)
+            vertices = std::max(vertices, cmd.VtxOffset + unsigned(idx[e]) + 1);
+        }
+        const ImDrawCmd& end = list->CmdBuffer[last];
+        cut.push_back({list, list->CmdBuffer.Size, list->VtxBuffer.Size, list->IdxBuffer.Size});
+        list->CmdBuffer.Size = last + 1;
+        list->IdxBuffer.Size = std::min(list->IdxBuffer.Size, int(end.IdxOffset + end.ElemCount));
+        list->VtxBuffer.Size = std::min(list->VtxBuffer.Size, int(vertices));
+      }
+      if (!touching.empty()) {
+        ImDrawData part = *dd;
+        part.CmdLists = touching.data();
+        part.CmdListsCount = int(touching.size());
+        ImGui_ImplOpenGL3_RenderDrawData(&part);
+      }
+      for (const CutList& l : cut) {
+        l.list->CmdBuffer.Size = l.commands;
+        l.list->VtxBuffer.Size = l.vertices;
+        l.list->IdxBuffer.Size = l.indices;
+      }
     }
     size_t k = 0;
     for (int i = 0; i < dd->CmdListsCount; ++i)
