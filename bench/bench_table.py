@@ -26,6 +26,8 @@ FRAME_BUDGET_MS = 1000.0 / 60.0
 BUILD_BUDGET_S = 5.0
 LIVE_BUDGET_S = 0.100  # issue 12: a slider change to the new plot, 500-sample space
 STARTUP_BUDGET_S = 2.0
+BUILD_CPU_BUDGET_S = 1.0      # issue 12: `manimo build` of the 35 walks, --samples 2000
+BUILD_MEMORY_BUDGET_MB = 150.0
 SYNTHESIS_BUDGET_US = 50.0  # issue 12: synthesis stays under 50 us a call
 FRAME_CPU_BUDGET_MS = 5.0   # issue 12: a frame that renders the view, 1280 x 720, Mesa
 
@@ -176,6 +178,12 @@ def rows_for(d):
         s = cli.get("summary") or {}
         mine = f"{fmt_time(med_w)} median of {len(walls)} (min {fmt_time(walls[0])}); {s.get('samples', '?')} samples"
         rows.append((what, mine, fmt_time(med_c), "5 s budget", "5.00 s", fmt_ratio(BUILD_BUDGET_S / med_w)))
+        if "peak_rss_mb" in cli:
+            peak = cli["peak_rss_mb"]
+            rows.append(("`manimo build`, the same runs: CPU time and peak memory (issue 12's line)",
+                         f"CPU {fmt_time(med_c)} (median), peak resident memory {peak:.0f} MB", fmt_time(med_c),
+                         "1.0 s of CPU and 150 MB", "1.00 s, 150 MB",
+                         f"{fmt_ratio(BUILD_CPU_BUDGET_S / med_c)} (CPU), {BUILD_MEMORY_BUDGET_MB / peak:.2f}× (memory)"))
     else:
         why = (cli or {}).get("skipped") or ("failed: " + " / ".join((cli or {}).get("stderr_tail", [])) if cli else "not run")
         skipped(what, why, "5 s budget")

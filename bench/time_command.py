@@ -1,7 +1,8 @@
 #!/usr/bin/env python3
 """Runs a command several times; prints one JSON object with each run's wall time, CPU time
-(user + system of the child, all threads: the change of RUSAGE_CHILDREN) and exit code, and the last stdout
-line of the last run parsed as JSON when it is JSON (manimo build prints its summary there).
+(user + system of the child, all threads: the change of RUSAGE_CHILDREN) and exit code, the peak
+resident memory of the largest run (RUSAGE_CHILDREN's ru_maxrss), and the last stdout line of the
+last run parsed as JSON when it is JSON (manimo build prints its summary there).
 
 usage: time_command.py --repeat N -- COMMAND [ARGS...]
 """
@@ -36,7 +37,8 @@ def main():
             summary = json.loads(lines[-1])
         except ValueError:
             summary = None
-    print(json.dumps({"command": cmd, "runs": runs, "summary": summary,
+    peak_mb = resource.getrusage(resource.RUSAGE_CHILDREN).ru_maxrss / 1024.0  # kB on Linux
+    print(json.dumps({"command": cmd, "runs": runs, "peak_rss_mb": peak_mb, "summary": summary,
                       "stderr_tail": last_err.splitlines()[-3:]}))
     return 0 if all(r["exit"] == 0 for r in runs) else 1
 
