@@ -41,8 +41,9 @@ fi
 # 2. The Library tab's path field (it shows the path just opened): click it, select all
 # (a tapped Ctrl+A), type, tap the keypad's Enter.
 xdotool mousemove --window "$wid" 150 640 click 1
-sleep 0.3
+sleep 1.2  # the click's frame focuses the field (late on a loaded machine, as for Ctrl+O above)
 tap ctrl+a
+sleep 0.8  # and the next one selects all: typing earlier was inserted into the old path
 xdotool type --window "$wid" --delay 30 "$work/clips"
 sleep 0.3
 tap KP_Enter

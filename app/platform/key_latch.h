@@ -9,11 +9,16 @@
 
 namespace manimo::app {
 
+// A chord tapped across a poll boundary (Ctrl pressed before one poll, A pressed and released
+// and Ctrl released during it: what a loaded machine makes of a quick Ctrl+A) would reach
+// ImGui as A without Ctrl, so a modifier released in a poll in which another key was pressed
+// stays down for that frame too.
 struct KeyLatch {
   static constexpr int kKeys = 512;  // ImGui 1.86's io.KeysDown size
   std::vector<bool> pressed_in_poll = std::vector<bool>(kKeys, false);
-  std::vector<int> tapped;    // pressed and released in the last poll: held for one frame
-  std::vector<int> releases;  // taps to release before the next poll
+  std::vector<int> tapped;              // pressed and released in the last poll: held for one frame
+  std::vector<int> releases;            // taps to release before the next poll
+  std::vector<int> modifiers_released;  // modifiers released in this poll (GLFW codes 340-347)
 };
 
 // Before polling events: the keys held down for last frame's taps are released.

@@ -47,6 +47,34 @@ TEST_CASE("Ctrl+O tapped: both keys are down together for one frame") {
   CHECK_FALSE(k.down[kO]);
 }
 
+TEST_CASE("Ctrl held from the poll before, A tapped and Ctrl released in this one: Ctrl+A") {
+  constexpr int kA = 65;
+  Keys k;
+  key_latch_begin_poll(k.latch, k.down);
+  k.event(kCtrl, true);  // the chord starts just before a frame
+  key_latch_end_poll(k.latch, k.down);
+  CHECK(k.down[kCtrl]);
+  key_latch_begin_poll(k.latch, k.down);
+  k.event(kA, true);
+  k.event(kA, false);
+  k.event(kCtrl, false);  // without the latch's rule ImGui saw A alone
+  key_latch_end_poll(k.latch, k.down);
+  CHECK(k.down[kCtrl]);
+  CHECK(k.down[kA]);
+  key_latch_begin_poll(k.latch, k.down);
+  key_latch_end_poll(k.latch, k.down);
+  CHECK_FALSE(k.down[kCtrl]);
+  CHECK_FALSE(k.down[kA]);
+  // A modifier released on its own is released at once, as before.
+  key_latch_begin_poll(k.latch, k.down);
+  k.event(kCtrl, true);
+  key_latch_end_poll(k.latch, k.down);
+  key_latch_begin_poll(k.latch, k.down);
+  k.event(kCtrl, false);
+  key_latch_end_poll(k.latch, k.down);
+  CHECK_FALSE(k.down[kCtrl]);
+}
+
 TEST_CASE("held keys are left to the events; a tap then a press stays down") {
   Keys k;
   key_latch_begin_poll(k.latch, k.down);
