@@ -123,6 +123,17 @@ const char* const kDarkenFragment = R"(#version 330 core
 out vec4 o_color;
 void main() { o_color = vec4(0.0, 0.0, 0.0, 1.0); }
 )";
+
+PlaneUniforms plane_uniforms(GLuint program) {
+  PlaneUniforms u;
+  u.view_proj = glGetUniformLocation(program, "u_view_proj");
+  u.center = glGetUniformLocation(program, "u_center");
+  u.extent = glGetUniformLocation(program, "u_extent");
+  u.far_radius = glGetUniformLocation(program, "u_far_radius");
+  u.y = glGetUniformLocation(program, "u_y");
+  u.cell = glGetUniformLocation(program, "u_cell");
+  return u;
+}
 }  // namespace
 
 float grid_cell_for_scale(float scale) {
@@ -151,22 +162,12 @@ Status ground_renderer_create(GroundRenderer& g) {
   g.darken_program = *darken;
   g.ring_program = *ring;
   g.sky_program = *sky;
-  g.grid_view_proj = glGetUniformLocation(g.grid_program, "u_view_proj");
-  g.grid_center = glGetUniformLocation(g.grid_program, "u_center");
-  g.grid_extent = glGetUniformLocation(g.grid_program, "u_extent");
-  g.grid_y = glGetUniformLocation(g.grid_program, "u_y");
-  g.grid_cell = glGetUniformLocation(g.grid_program, "u_cell");
+  g.grid_plane = plane_uniforms(g.grid_program);
+  g.ring_plane = plane_uniforms(g.ring_program);
   g.grid_ground = glGetUniformLocation(g.grid_program, "u_ground");
   g.grid_minor = glGetUniformLocation(g.grid_program, "u_minor");
   g.grid_major = glGetUniformLocation(g.grid_program, "u_major");
   g.grid_background = glGetUniformLocation(g.grid_program, "u_background");
-  g.grid_far_radius = glGetUniformLocation(g.grid_program, "u_far_radius");
-  g.ring_view_proj = glGetUniformLocation(g.ring_program, "u_view_proj");
-  g.ring_center = glGetUniformLocation(g.ring_program, "u_center");
-  g.ring_extent = glGetUniformLocation(g.ring_program, "u_extent");
-  g.ring_far_radius = glGetUniformLocation(g.ring_program, "u_far_radius");
-  g.ring_y = glGetUniformLocation(g.ring_program, "u_y");
-  g.ring_cell = glGetUniformLocation(g.ring_program, "u_cell");
   g.ring_background = glGetUniformLocation(g.ring_program, "u_background");
   g.sky_bottom = glGetUniformLocation(g.sky_program, "u_bottom");
   g.sky_background = glGetUniformLocation(g.sky_program, "u_background");
@@ -239,13 +240,16 @@ void ground_renderer_destroy(GroundRenderer& g) {
 
 void ground_draw_grid(GroundRenderer& g, const glm::mat4& view_proj, glm::vec2 center, float extent,
                       float far_radius, float ground_y, float cell, const GroundStyle& style) {
+  const auto set_plane = [&](const PlaneUniforms& u) {
+    glUniformMatrix4fv(u.view_proj, 1, GL_FALSE, glm::value_ptr(view_proj));
+    glUniform2f(u.center, center.x, center.y);
+    glUniform1f(u.extent, extent);
+    glUniform1f(u.far_radius, far_radius);
+    glUniform1f(u.y, ground_y);
+    glUniform1f(u.cell, cell);
+  };
   glUseProgram(g.grid_program);
-  glUniformMatrix4fv(g.grid_view_proj, 1, GL_FALSE, glm::value_ptr(view_proj));
-  glUniform2f(g.grid_center, center.x, center.y);
-  glUniform1f(g.grid_extent, extent);
-  glUniform1f(g.grid_far_radius, far_radius);
-  glUniform1f(g.grid_y, ground_y);
-  glUniform1f(g.grid_cell, cell);
+  set_plane(g.grid_plane);
   glUniform3fv(g.grid_ground, 1, glm::value_ptr(style.ground));
   glUniform3fv(g.grid_minor, 1, glm::value_ptr(style.minor_line));
   glUniform3fv(g.grid_major, 1, glm::value_ptr(style.major_line));
@@ -254,12 +258,7 @@ void ground_draw_grid(GroundRenderer& g, const glm::mat4& view_proj, glm::vec2 c
   glBindVertexArray(g.disc_vao);
   glDrawArrays(GL_TRIANGLES, 0, g.disc_vertex_count);
   glUseProgram(g.ring_program);
-  glUniformMatrix4fv(g.ring_view_proj, 1, GL_FALSE, glm::value_ptr(view_proj));
-  glUniform2f(g.ring_center, center.x, center.y);
-  glUniform1f(g.ring_extent, extent);
-  glUniform1f(g.ring_far_radius, far_radius);
-  glUniform1f(g.ring_y, ground_y);
-  glUniform1f(g.ring_cell, cell);
+  set_plane(g.ring_plane);
   glUniform3fv(g.ring_background, 1, glm::value_ptr(style.background));
   glDrawArrays(GL_TRIANGLE_STRIP, g.disc_vertex_count, g.ring_vertex_count);
   glBindVertexArray(0);

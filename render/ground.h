@@ -24,14 +24,17 @@ struct GroundStyle {
   glm::vec3 major_line{0.42f, 0.43f, 0.46f};
 };
 
+// The uniforms of the plane's vertex shader, which the grid and the ring programs share.
+struct PlaneUniforms {
+  GLint view_proj = -1, center = -1, extent = -1, far_radius = -1, y = -1, cell = -1;
+};
+
 // Valid between ground_renderer_create (succeeded) and ground_renderer_destroy.
 struct GroundRenderer {
   GLuint grid_program = 0, blob_program = 0, darken_program = 0, ring_program = 0, sky_program = 0;
-  GLint grid_view_proj = -1, grid_center = -1, grid_extent = -1, grid_y = -1, grid_cell = -1;
+  PlaneUniforms grid_plane, ring_plane;
   GLint grid_ground = -1, grid_minor = -1, grid_major = -1, grid_background = -1;
-  GLint grid_far_radius = -1;
-  GLint ring_view_proj = -1, ring_center = -1, ring_extent = -1, ring_far_radius = -1, ring_y = -1,
-        ring_cell = -1, ring_background = -1;
+  GLint ring_background = -1;
   GLint sky_bottom = -1, sky_background = -1;
   GLint blob_view_proj = -1, blob_y = -1;
   GLint darken_view_proj = -1, darken_rect = -1, darken_y = -1;
