@@ -185,7 +185,6 @@ void view_renderer_render(ViewRenderer& v, const ViewTarget& t) {
   glBlendEquation(GL_FUNC_ADD);
   glDisable(GL_CULL_FACE);
   glClearColor(v.style.background.r, v.style.background.g, v.style.background.b, 1.0f);
-  glDepthFunc(GL_LESS);
   if (v.show_ground) {
     if (v.clear_colour) glClear(GL_COLOR_BUFFER_BIT);
     glDepthMask(GL_FALSE);  // nothing is drawn below the ground, so it needs no depth

@@ -77,7 +77,9 @@ void view_renderer_destroy(ViewRenderer& v);
 // otherwise. A request of no area changes nothing and returns false.
 bool view_renderer_update(ViewRenderer& v, const ViewRequest& request);
 // Draws the scene of the last update into the bound framebuffer at `target`, touching only
-// its scissor box (cleared first, colour and depth; the framebuffer needs a depth buffer).
+// its scissor box: every pixel of it painted (the ground, its ring and the sky cover it, no
+// colour clear unless they may not; without the ground, a clear), depth cleared only where
+// skeletons and trails can land (the framebuffer needs a depth buffer).
 // Leaves depth test, culling, blending and the scissor test off, and the binding alone.
 void view_renderer_render(ViewRenderer& v, const ViewTarget& target);
 // view_renderer_update, then renders into the offscreen viewport texture unless it already
