@@ -15,11 +15,13 @@ int largest_weight(const double* w, int n) {
 }
 
 // The sign-aligned weighted sum of quaternion coefficients, aligned to the reference r
-// (the source with the largest weight): c(i) is the i-th source's coefficients.
-template <class CoeffsAt>
+// (the source with the largest weight): c(i) is the i-th source's coefficients. K > 0: n is
+// K, known at compile time, so the loop unrolls (a blend of 3 or 4 samples ran at half the
+// speed with the count a run-time value).
+template <int K = 0, class CoeffsAt>
 Eigen::Vector4d aligned_sum(const CoeffsAt& c, const double* w, int n, const Eigen::Vector4d& r) {
   Eigen::Vector4d sum = Eigen::Vector4d::Zero();
-  for (int i = 0; i < n; ++i) {
+  for (int i = 0; i < (K > 0 ? K : n); ++i) {
     if (w[i] == 0.0) continue;
     const Eigen::Vector4d ci = c(i);
     // w or -w by a multiplication with exactly 1 or -1, not a branch: which sign a source
@@ -45,20 +47,14 @@ Eigen::Quaterniond average_aligned_to(const QuatAt& q, const double* w, int n, i
 // for all. Two passes: the sums, then the norms of all of them at once, so that the square
 // roots (much of a blend when done one element at a time) run as Eigen's packet operations,
 // two elements per instruction. The same operations as average_aligned_to per element, so
-// the same bits (the demo spaces are reproduced byte for byte). K is the number of sources
-// when it is known at compile time (the loops over them unroll: a blend of 3 or 4 samples
-// ran at half the speed with the count a run-time value), 0 otherwise; `from` holds only
-// sources with a nonzero weight (a zero weight adds nothing, to the bit).
-struct Source {
-  const double* rotation;     // 4 coefficients (x y z w) per element
-  const double* translation;  // 3 per element
-  double w;
-};
-
+// the same bits (the demo spaces are reproduced byte for byte). rotation[i] (4 coefficients
+// x y z w per element) and translation[i] (3) are the i-th source's, w[i] its nonzero weight
+// (a zero weight adds nothing, to the bit); K as aligned_sum's.
 constexpr Eigen::Index kAhead = 24;  // elements prefetched ahead of the sums
 
 template <int K>
-void blend_elements(const Source* from, int count, int ref, Motion& out) {
+void blend_elements(const double* const* rotation, const double* const* translation,
+                    const double* w, int count, int ref, Motion& out) {
   const int k = K > 0 ? K : count;
   const Eigen::Index elements = static_cast<Eigen::Index>(out.rotations.size());
   using Coeffs = Eigen::Map<const Eigen::Vector4d>;
@@ -71,20 +67,14 @@ void blend_elements(const Source* from, int count, int ref, Motion& out) {
     // them a few hundred bytes ahead of the sums, as the hardware alone did not.
     if (e % 2 == 0)
       for (int i = 0; i < k; ++i) {
-        __builtin_prefetch(from[i].rotation + 4 * (e + kAhead));
-        if (e % 4 == 0) __builtin_prefetch(from[i].translation + 3 * (e + kAhead));
+        __builtin_prefetch(rotation[i] + 4 * (e + kAhead));
+        if (e % 4 == 0) __builtin_prefetch(translation[i] + 3 * (e + kAhead));
       }
     Eigen::Vector3d t = Eigen::Vector3d::Zero();
-    for (int i = 0; i < k; ++i) t += from[i].w * Point(from[i].translation + 3 * e);
+    for (int i = 0; i < k; ++i) t += w[i] * Point(translation[i] + 3 * e);
     Eigen::Map<Eigen::Vector3d>(translations + 3 * e) = t;
-    const Coeffs r(from[ref].rotation + 4 * e);
-    Eigen::Vector4d sum = Eigen::Vector4d::Zero();
-    for (int i = 0; i < k; ++i) {
-      const Coeffs ci(from[i].rotation + 4 * e);
-      // w or -w by a multiplication with exactly 1 or -1, not a branch: which sign a source
-      // gets varies from joint to joint, and mispredicted branches were much of the blend.
-      sum += (from[i].w * (1.0 - 2.0 * static_cast<double>(ci.dot(r) < 0.0))) * ci;
-    }
+    const Eigen::Vector4d sum = aligned_sum<K>([&](int i) { return Coeffs(rotation[i] + 4 * e); },
+                                               w, k, Coeffs(rotation[ref] + 4 * e));
     Eigen::Map<Eigen::Vector4d>(rotations + 4 * e) = sum;
     norm[e] = sum.squaredNorm();
   }
@@ -97,32 +87,36 @@ void blend_elements(const Source* from, int count, int ref, Motion& out) {
     if (norm[e] > 1e-12)
       q *= inverse[e];
     else
-      q = Coeffs(from[ref].rotation + 4 * e);
+      q = Coeffs(rotation[ref] + 4 * e);
   }
 }
 
 void blend_elements(const std::vector<const Motion*>& motions, const double* w, int ref,
                     Motion& out) {
-  std::vector<Source> from;
-  int from_ref = 0;
+  std::vector<const double*> rotation, translation;
+  std::vector<double> weight;
+  int used_ref = 0;
   for (size_t i = 0; i < motions.size(); ++i) {
     if (w[i] == 0.0) continue;
-    if (static_cast<int>(i) == ref) from_ref = static_cast<int>(from.size());
-    from.push_back({motions[i]->rotations.data()->coeffs().data(),
-                    motions[i]->translations.data()->data(), w[i]});
+    if (static_cast<int>(i) == ref) used_ref = static_cast<int>(weight.size());
+    rotation.push_back(motions[i]->rotations.data()->coeffs().data());
+    translation.push_back(motions[i]->translations.data()->data());
+    weight.push_back(w[i]);
   }
-  const int count = static_cast<int>(from.size());
-  switch (count) {
+  const int n = static_cast<int>(weight.size());
+  const double* const* r = rotation.data();
+  const double* const* t = translation.data();
+  switch (n) {
     case 2:
-      return blend_elements<2>(from.data(), count, from_ref, out);
+      return blend_elements<2>(r, t, weight.data(), n, used_ref, out);
     case 3:
-      return blend_elements<3>(from.data(), count, from_ref, out);
+      return blend_elements<3>(r, t, weight.data(), n, used_ref, out);
     case 4:
-      return blend_elements<4>(from.data(), count, from_ref, out);
+      return blend_elements<4>(r, t, weight.data(), n, used_ref, out);
     case 5:
-      return blend_elements<5>(from.data(), count, from_ref, out);
+      return blend_elements<5>(r, t, weight.data(), n, used_ref, out);
     default:
-      return blend_elements<0>(from.data(), count, from_ref, out);
+      return blend_elements<0>(r, t, weight.data(), n, used_ref, out);
   }
 }
 }  // namespace
