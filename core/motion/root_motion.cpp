@@ -16,10 +16,12 @@ double wrap_pi(double a) {
   return a - kPi;
 }
 
-Eigen::Vector2d rotate_xz(const Eigen::Vector2d& xz, double heading_rad) {
-  // H(h) applied to (x, 0, z): x' = x cos h + z sin h, z' = -x sin h + z cos h.
-  const double c = std::cos(heading_rad), s = std::sin(heading_rad);
+// H(h) applied to (x, 0, z), given c = cos h and s = sin h: x' = x c + z s, z' = -x s + z c.
+Eigen::Vector2d rotate_xz(const Eigen::Vector2d& xz, double c, double s) {
   return {c * xz.x() + s * xz.y(), -s * xz.x() + c * xz.y()};
+}
+Eigen::Vector2d rotate_xz(const Eigen::Vector2d& xz, double heading_rad) {
+  return rotate_xz(xz, std::cos(heading_rad), std::sin(heading_rad));
 }
 }  // namespace
 
@@ -61,9 +63,7 @@ void integrate_root_motion(const RootMotion& root, int body_root, Motion& motion
   double cos_h = 1.0, sin_h = 0.0;  // of the previous frame's heading
   for (int f = 0; f < root.frame_count() && f < motion.frame_count; ++f) {
     if (f > 0) {
-      const Eigen::Vector2d& step = root.step_xz[f];
-      xz += Eigen::Vector2d(cos_h * step.x() + sin_h * step.y(),
-                            -sin_h * step.x() + cos_h * step.y());
+      xz += rotate_xz(root.step_xz[f], cos_h, sin_h);
       h += root.turn_rad[f];
     }
     // One sine and cosine a frame, of the half heading (the yaw quaternion, as
