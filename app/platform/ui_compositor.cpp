@@ -54,25 +54,34 @@ std::uint64_t hash_list(const ImDrawList* list) {
   return h;
 }
 
+// The 3D view's commands: an image of its texture, or its draw callback (which paints all
+// of its command's clip rectangle).
+struct LiveView {
+  std::uintptr_t texture = 0;  // 0: none
+  ImDrawCallback callback = nullptr;
+  bool is_image(const ImDrawCmd& cmd) const {
+    return texture != 0 && !cmd.UserCallback &&
+           reinterpret_cast<std::uintptr_t>(cmd.TextureId) == texture;
+  }
+  bool is_callback(const ImDrawCmd& cmd) const { return callback && cmd.UserCallback == callback; }
+};
+
 // What damage tracking needs of a list: its hash, owner, whether it shows the live
-// texture, and where it can have drawn (in framebuffer pixels).
-// `live_callback` draws within its command's clip rectangle: that is its extent.
+// view (and its pixels changed: `live_changed`), and where it can have drawn (in
+// framebuffer pixels).
 // `before` is the list in the same place last frame (or null): when its contents and the
 // display are unchanged its bounds are too, and the walk over every index is skipped.
 render::DrawListSummary summarize(const ImDrawList* list, const ImDrawData* dd,
-                                  std::uintptr_t live_texture, ImDrawCallback live_callback,
-                                  bool live_changed, int w, int h,
+                                  const LiveView& live_view, bool live_changed, int w, int h,
                                   const render::DrawListSummary* before, bool same_display) {
   render::DrawListSummary s;
   s.content_hash = hash_list(list);
   s.owner = list->_OwnerName ? list->_OwnerName : "";
+  if (live_changed)
+    for (const ImDrawCmd& cmd : list->CmdBuffer)
+      s.shows_live_texture |= live_view.is_image(cmd) || live_view.is_callback(cmd);
   if (before && same_display && before->content_hash == s.content_hash &&
       before->owner == s.owner) {
-    for (const ImDrawCmd& cmd : list->CmdBuffer) {
-      s.shows_live_texture |= live_changed && live_texture != 0 &&
-                              reinterpret_cast<std::uintptr_t>(cmd.TextureId) == live_texture;
-      s.shows_live_texture |= live_changed && live_callback && cmd.UserCallback == live_callback;
-    }
     s.bounds_px = before->bounds_px;
     s.live_bounds_px = before->live_bounds_px;
     return s;
@@ -81,10 +90,7 @@ render::DrawListSummary summarize(const ImDrawList* list, const ImDrawData* dd,
   std::vector<render::DrawCommandExtent> extents;
   extents.reserve(size_t(list->CmdBuffer.Size));
   for (const ImDrawCmd& cmd : list->CmdBuffer) {
-    s.shows_live_texture |= live_changed && live_texture != 0 &&
-                            reinterpret_cast<std::uintptr_t>(cmd.TextureId) == live_texture;
-    if (live_callback && cmd.UserCallback == live_callback) {
-      s.shows_live_texture |= live_changed;
+    if (live_view.is_callback(cmd)) {
       const render::DirtyRect clip{cmd.ClipRect.x, cmd.ClipRect.y, cmd.ClipRect.z, cmd.ClipRect.w};
       extents.push_back({clip, clip});
       live = render::rect_union(live, clip);
@@ -101,7 +107,7 @@ render::DrawListSummary summarize(const ImDrawList* list, const ImDrawData* dd,
     }
     const render::DirtyRect clip{cmd.ClipRect.x, cmd.ClipRect.y, cmd.ClipRect.z, cmd.ClipRect.w};
     extents.push_back({v, clip});
-    if (live_texture != 0 && reinterpret_cast<std::uintptr_t>(cmd.TextureId) == live_texture)
+    if (live_view.is_image(cmd))
       live = render::rect_union(live, render::rect_intersection(v, clip));
   }
   const ImVec2 o = dd->DisplayPos, size = dd->DisplaySize, scale = dd->FramebufferScale;
@@ -123,22 +129,19 @@ struct OpaqueQuad {
 // ImDrawList::AddImage makes it: corners a, b, c, d, indices 0 1 2 0 2 3). With an opaque
 // texture they paint every pixel they cover, whatever lay under it. So does `callback`
 // over its clip rectangle.
-std::vector<OpaqueQuad> opaque_quads(const ImDrawData* dd, std::uintptr_t texture,
-                                     ImDrawCallback callback) {
+std::vector<OpaqueQuad> opaque_quads(const ImDrawData* dd, const LiveView& live_view) {
   std::vector<OpaqueQuad> out;
-  if (!texture && !callback) return out;
+  if (!live_view.texture && !live_view.callback) return out;
   for (int l = 0; l < dd->CmdListsCount; ++l) {
     const ImDrawList* list = dd->CmdLists[l];
     for (const ImDrawCmd& cmd : list->CmdBuffer) {
-      if (callback && cmd.UserCallback == callback) {
+      if (live_view.is_callback(cmd)) {
         const render::DirtyRect clip{cmd.ClipRect.x, cmd.ClipRect.y, cmd.ClipRect.z,
                                      cmd.ClipRect.w};
         out.push_back({clip, clip});
         continue;
       }
-      if (!texture || cmd.UserCallback ||
-          reinterpret_cast<std::uintptr_t>(cmd.TextureId) != texture || cmd.ElemCount != 6)
-        continue;
+      if (!live_view.is_image(cmd) || cmd.ElemCount != 6) continue;
       const ImDrawIdx* i = list->IdxBuffer.Data + cmd.IdxOffset;
       const ImDrawVert* v = list->VtxBuffer.Data + cmd.VtxOffset;
       if (i[3] != i[0] || i[4] != i[2]) continue;
@@ -189,6 +192,7 @@ void ui_compositor_draw(UiCompositor& c, ImDrawData* dd, std::uintptr_t live_tex
   const float sx = dd->FramebufferScale.x, sy = dd->FramebufferScale.y;
   const ImVec2 off = dd->DisplayPos;
 
+  const LiveView live_view{live_texture, c.live_callback};
   std::vector<render::DrawListSummary> lists;
   lists.reserve(size_t(dd->CmdListsCount));
   const bool same_display =
@@ -202,8 +206,8 @@ void ui_compositor_draw(UiCompositor& c, ImDrawData* dd, std::uintptr_t live_tex
     const size_t k = size_t(i);
     const render::DrawListSummary* before =
         k < c.history.lists.size() ? &c.history.lists[k] : nullptr;
-    lists.push_back(summarize(dd->CmdLists[i], dd, live_texture, c.live_callback, live_changed, w,
-                              h, before, same_display));
+    lists.push_back(
+        summarize(dd->CmdLists[i], dd, live_view, live_changed, w, h, before, same_display));
   }
   const render::FrameDamage damage = render::frame_damage_next(c.history, std::move(lists), w, h);
   const std::vector<DirtyRect>& dirty = damage.dirty_px;
@@ -219,7 +223,7 @@ void ui_compositor_draw(UiCompositor& c, ImDrawData* dd, std::uintptr_t live_tex
     std::vector<ImVec4> clips;
     for (int i = 0; i < dd->CmdListsCount; ++i)
       for (const ImDrawCmd& cmd : dd->CmdLists[i]->CmdBuffer) clips.push_back(cmd.ClipRect);
-    const std::vector<OpaqueQuad> opaque = opaque_quads(dd, live_texture, c.live_callback);
+    const std::vector<OpaqueQuad> opaque = opaque_quads(dd, live_view);
     struct CutList {
       ImDrawList* list;
       int commands, vertices, indices;  // its sizes before the cut
