@@ -18,7 +18,7 @@ struct Search {
   const FeatureBasis* basis;
   const Eigen::VectorXd* target;
   int evaluations = 0;
-  std::string error;  // the first synthesis error met, if any
+  std::string error{};  // the first synthesis error met, if any
 
   // Squared feature distance of synthesis at `p` to the clip (infinity where it fails).
   double cost(const Eigen::VectorXd& p) {
@@ -80,10 +80,7 @@ Result<RefinedPoint> refine_projected_point(Space& space, const FeatureBasis& ba
                                             const Eigen::VectorXd& start,
                                             const SynthesisOptions& options, int max_evaluations) {
   Search search{[&](const Eigen::VectorXd& p) { return synthesize_replaying(space, p, options); },
-                &basis,
-                &clip_feature,
-                0,
-                {}};
+                &basis, &clip_feature};
   return refine(space, std::move(search), start, max_evaluations);
 }
 
@@ -95,11 +92,8 @@ Result<RefinedPoint> refine_projected_point(const Space& space, const FeatureBas
   if (waiting > 0)
     return Error{"refining a projection needs the space's samples made (" +
                  std::to_string(waiting) + " pending)"};
-  Search search{[&](const Eigen::VectorXd& p) { return synthesize(space, p, options); },
-                &basis,
-                &clip_feature,
-                0,
-                {}};
+  Search search{[&](const Eigen::VectorXd& p) { return synthesize(space, p, options); }, &basis,
+                &clip_feature};
   return refine(space, std::move(search), start, max_evaluations);
 }
 
