@@ -15,6 +15,7 @@ void key_latch_begin_poll(KeyLatch& latch, bool* keys_down) {
   latch.releases.clear();
   latch.tapped.clear();
   latch.modifiers_released.clear();
+  latch.other_pressed = false;
   std::fill(latch.pressed_in_poll.begin(), latch.pressed_in_poll.end(), false);
 }
 
@@ -22,6 +23,7 @@ void key_latch_event(KeyLatch& latch, int key, bool pressed) {
   if (!valid(key)) return;
   if (pressed) {
     latch.pressed_in_poll[key] = true;
+    latch.other_pressed = latch.other_pressed || !modifier(key);
     // Pressed again after a tap in the same poll: it is down now, not tapped.
     latch.tapped.erase(std::remove(latch.tapped.begin(), latch.tapped.end(), key),
                        latch.tapped.end());
@@ -34,10 +36,7 @@ void key_latch_event(KeyLatch& latch, int key, bool pressed) {
 }
 
 void key_latch_end_poll(KeyLatch& latch, bool* keys_down) {
-  bool other_pressed = false;
-  for (int k = 0; k < KeyLatch::kKeys; ++k)
-    other_pressed = other_pressed || (latch.pressed_in_poll[k] && !modifier(k));
-  if (other_pressed)
+  if (latch.other_pressed)
     for (int m : latch.modifiers_released)
       if (!keys_down[m] &&
           std::find(latch.tapped.begin(), latch.tapped.end(), m) == latch.tapped.end())

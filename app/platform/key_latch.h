@@ -19,6 +19,7 @@ struct KeyLatch {
   std::vector<int> tapped;              // pressed and released in the last poll: held for one frame
   std::vector<int> releases;            // taps to release before the next poll
   std::vector<int> modifiers_released;  // modifiers released in this poll (GLFW codes 340-347)
+  bool other_pressed = false;           // a key that is not a modifier was pressed in this poll
 };
 
 // Before polling events: the keys held down for last frame's taps are released.
